@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(silimp VERSION 0.1.0 LANGUAGES CXX)
+
+# silimp: line-art rendering guided by probabilistic silhouette importance
+# (Elber & Cohen). See README.md and docs/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SILIMP_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(SILIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SILIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(SILIMP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder with the shared third-party data (tests skip what needs it when absent)")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(SilimpCompiler)
+include(SilimpDependencies)
+
+add_subdirectory(src)
+add_subdirectory(apps/silimp)
+add_subdirectory(tools)
+if(SILIMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SILIMP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,80 @@
+// silimp: the command-line program. Each subcommand lives in its own file
+// (cmd_*.cpp) and registers itself through commands.hpp. Exit codes: 0 ok,
+// 1 failure, 2 bad input (docs/cli.md).
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace silimp::cli {
+namespace {
+
+struct Entry {
+  std::string name, description;
+  CommandSetup setup;
+};
+
+std::multimap<int, Entry>& registry() {
+  static std::multimap<int, Entry> r;
+  return r;
+}
+
+extern "C" void onSignal(int sig) {
+  removePendingTemporaries();
+  ::_exit(128 + sig);
+}
+
+}  // namespace
+
+CommandRegistration::CommandRegistration(int order, std::string name, std::string description, CommandSetup setup) {
+  registry().emplace(order, Entry{std::move(name), std::move(description), std::move(setup)});
+}
+
+void addThreadsOption(CLI::App& sub, CommonOptions& o) {
+  sub.add_option("--threads", o.threads, "Worker threads (0: all cores); output does not depend on it")
+      ->check(CLI::NonNegativeNumber);
+}
+
+}  // namespace silimp::cli
+
+int main(int argc, char** argv) {
+  using namespace silimp;
+  std::signal(SIGINT, cli::onSignal);
+  std::signal(SIGTERM, cli::onSignal);
+  std::signal(SIGHUP, cli::onSignal);
+
+  CLI::App app{"silimp: line-art drawings of NURBS surfaces and meshes guided by probabilistic\n"
+               "silhouette importance (Elber & Cohen). Exit status: 0 success, 1 failure, 2 bad input."};
+  app.set_version_flag("--version", std::string("silimp ") + SILIMP_VERSION);
+  app.require_subcommand(1);
+  std::function<int()> action;
+  for (auto& [order, e] : cli::registry()) {
+    CLI::App* sub = app.add_subcommand(e.name, e.description);
+    auto run = e.setup(*sub);
+    sub->callback([&action, run] { action = run; });
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    return action ? action() : kExitOk;
+  } catch (const InputError& e) {
+    std::cerr << "silimp: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "silimp: out of memory\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "silimp: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

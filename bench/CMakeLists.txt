@@ -1,0 +1,1 @@
+# Google Benchmark programs (built by default, never run as tests).

@@ -1,0 +1,10 @@
+# Compiler flags shared by every silimp target (added through silimp_options).
+include(CheckCXXCompilerFlag)
+add_library(silimp_options INTERFACE)
+target_compile_options(silimp_options INTERFACE -Wall -Wextra -Wno-missing-field-initializers)
+if(SILIMP_NATIVE)
+  check_cxx_compiler_flag(-march=native SILIMP_HAS_MARCH_NATIVE)
+  if(SILIMP_HAS_MARCH_NATIVE)
+    target_compile_options(silimp_options INTERFACE -march=native)
+  endif()
+endif()

@@ -1,0 +1,39 @@
+# One library per folder; dependencies flow one way (docs/architecture.md):
+# core <- nurbs <- mesh <- io, scene <- importance <- strokes <- render.
+# Each folder globs its own sources so that adding a file needs no edit here.
+function(silimp_library name dir)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(_src)
+    add_library(${name} STATIC ${_src})
+    target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC silimp_options ${ARGN})
+  else()  # a layer with headers only (so far)
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE silimp_options ${ARGN})
+  endif()
+endfunction()
+
+silimp_library(silimp_core core Eigen3::Eigen TBB::tbb ${CMAKE_DL_LIBS})
+target_compile_definitions(silimp_core PRIVATE SILIMP_BUILD_MODULE_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+silimp_library(silimp_nurbs nurbs silimp_core)
+silimp_library(silimp_mesh mesh silimp_nurbs OpenSubdiv::osdCPU)
+silimp_library(silimp_scene scene silimp_mesh)
+silimp_library(silimp_io io silimp_scene assimp::assimp nlohmann_json::nlohmann_json)
+silimp_library(silimp_importance importance silimp_scene)
+silimp_library(silimp_strokes strokes silimp_importance)
+silimp_library(silimp_render render silimp_strokes PkgConfig::CAIRO)
+
+# OpenCASCADE readers and writers: compiled once into a static library for
+# tests and tools, and into a module that `silimp` opens only when it reads
+# a STEP or IGES file (OCCT costs ~0.1 s to load).
+silimp_library(silimp_cad io/cad silimp_nurbs silimp_occt)
+add_library(silimp_cad_module MODULE io/cad/module/cad_module.cpp)
+target_link_libraries(silimp_cad_module PRIVATE silimp_cad)
+set_target_properties(silimp_cad_module PROPERTIES OUTPUT_NAME silimp_cad CXX_VISIBILITY_PRESET hidden)
+
+# OpenImageIO (EXR/TIFF/PNG image files): a module, since it loads ~260
+# shared libraries (~0.4 s).
+add_library(silimp_image_module MODULE render/image/image_module.cpp)
+target_link_libraries(silimp_image_module PRIVATE silimp_core PkgConfig::OIIO)
+set_target_properties(silimp_image_module PROPERTIES OUTPUT_NAME silimp_image CXX_VISIBILITY_PRESET hidden)

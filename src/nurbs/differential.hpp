@@ -1,0 +1,83 @@
+// Differential geometry of a parametric surface at a point: the unit normal N
+// and its analytic partials N_u, N_v (paper §2.2; ../shared/notes/MATH.md §2),
+// fundamental forms and principal curvatures (MATH.md §3, §5).
+#pragma once
+
+#include <cmath>
+
+#include "core/vec.hpp"
+
+namespace silimp {
+
+// Position and partial derivatives up to second order.
+struct SurfaceDerivs {
+  Vec3 p = Vec3::Zero();
+  Vec3 su = Vec3::Zero(), sv = Vec3::Zero();
+  Vec3 suu = Vec3::Zero(), suv = Vec3::Zero(), svv = Vec3::Zero();
+};
+
+// Unit normal N = S_u x S_v / |S_u x S_v| and its partials.
+struct NormalFrame {
+  Vec3 n = Vec3::UnitZ();
+  Vec3 nu = Vec3::Zero(), nv = Vec3::Zero();
+  double area = 0.0;        // |S_u x S_v|, the area element
+  bool degenerate = false;  // S_u x S_v vanishes here: n is a limit
+};
+
+// A point with everything the importance and stroke code asks for.
+struct SurfacePoint {
+  SurfaceDerivs d;
+  NormalFrame f;
+};
+
+// True when S_u x S_v is too small against |S_u|, |S_v| to define N.
+inline bool isDegenerate(double crossNorm, double suNorm, double svNorm) {
+  const double s = std::max(suNorm, svNorm);
+  return !(crossNorm > 1e-10 * s * s) || !(s > 0.0);
+}
+
+// N, N_u, N_v at a regular point (MATH.md §2):
+//   n_u = S_uu x S_v + S_u x S_uv,  n_v = S_uv x S_v + S_u x S_vv,
+//   N_u = (n_u - (N.n_u) N) / |n|,  N_v = (n_v - (N.n_v) N) / |n|.
+// At a degenerate point sets `degenerate` and leaves n, nu, nv to the caller
+// (ParametricSurface::evaluate supplies the limit).
+inline NormalFrame normalFrame(const SurfaceDerivs& d) {
+  NormalFrame f;
+  const Vec3 n = d.su.cross(d.sv);
+  const double len = n.norm();
+  f.area = len;
+  if (isDegenerate(len, d.su.norm(), d.sv.norm())) {
+    f.degenerate = true;
+    return f;
+  }
+  f.n = n / len;
+  const Vec3 nu = d.suu.cross(d.sv) + d.su.cross(d.suv);
+  const Vec3 nv = d.suv.cross(d.sv) + d.su.cross(d.svv);
+  f.nu = (nu - f.n.dot(nu) * f.n) / len;
+  f.nv = (nv - f.n.dot(nv) * f.n) / len;
+  return f;
+}
+
+// First (E, F, G) and second (L, M, N) fundamental forms with respect to n.
+struct FundamentalForms {
+  double E = 0, F = 0, G = 0;
+  double L = 0, M = 0, N = 0;
+};
+FundamentalForms fundamentalForms(const SurfaceDerivs& d, const Vec3& n);
+
+// Principal curvatures k1 >= k2 with respect to n, Gaussian K and mean H,
+// and principal directions both in (u,v) and as unit 3-D tangents.
+struct Curvature {
+  double k1 = 0, k2 = 0, K = 0, H = 0;
+  Vec2 dir1 = Vec2::UnitX(), dir2 = Vec2::UnitY();  // (du, dv), unit in 3-D
+  Vec3 t1 = Vec3::UnitX(), t2 = Vec3::UnitY();
+  bool umbilic = false;  // |k1 - k2| below tolerance: directions undefined
+};
+Curvature curvature(const SurfaceDerivs& d, const Vec3& n);
+
+// Intrinsic importance density (MATH.md §3): expected silhouette length per
+// unit area, sigma = (1/4pi) Integral_0^2pi sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt,
+// evaluated in closed form with the complete elliptic integral of the second kind.
+double silhouetteDensity(double k1, double k2);
+
+}  // namespace silimp

@@ -1,0 +1,57 @@
+#include "nurbs/parametric.hpp"
+
+namespace silimp {
+
+void ParametricSurface::derivsGrid(std::span<const double> us, std::span<const double> vs,
+                                   std::span<SurfaceDerivs> out, int order) const {
+  for (std::size_t b = 0; b < vs.size(); ++b)
+    for (std::size_t a = 0; a < us.size(); ++a) out[b * us.size() + a] = derivs(us[a], vs[b], order);
+}
+
+SurfacePoint ParametricSurface::evaluate(double u, double v) const {
+  SurfacePoint sp;
+  sp.d = derivs(u, v, 2);
+  sp.f = frameAt(u, v, sp.d);
+  return sp;
+}
+
+NormalFrame ParametricSurface::frameAt(double u, double v, const SurfaceDerivs& d) const {
+  NormalFrame f = normalFrame(d);
+  if (!f.degenerate) return f;
+  // Degenerate point (e.g. a pole): approach it from the domain's interior
+  // along a, in domain-relative units. To first order
+  //   n(p + h a) = h (a_u n_u + a_v n_v),  n_u = S_uu x S_v + S_u x S_uv, ...
+  const Domain dom = domain();
+  Vec2 a = dom.center() - Vec2(u, v);
+  a.x() /= dom.width();
+  a.y() /= dom.height();
+  if (a.squaredNorm() == 0.0) a = Vec2(1.0, 1.0);
+  a.normalize();
+  const Vec3 nu = d.suu.cross(d.sv) + d.su.cross(d.suv);
+  const Vec3 nv = d.suv.cross(d.sv) + d.su.cross(d.svv);
+  const Vec3 lim = a.x() * nu + a.y() * nv;
+  // The partials N_u, N_v are taken a little inside, where they are defined.
+  NormalFrame inner;
+  for (double h = 1e-7; h <= 1e-2; h *= 10.0) {
+    const double ui = u + h * a.x() * dom.width(), vi = v + h * a.y() * dom.height();
+    inner = normalFrame(derivs(ui, vi, 2));
+    if (!inner.degenerate) break;
+  }
+  const double scale = std::max({nu.norm(), nv.norm(), 1e-300});
+  if (lim.norm() > 1e-8 * scale) {
+    f.n = lim.normalized();
+  } else if (!inner.degenerate) {
+    f.n = inner.n;
+  } else {
+    f.n = Vec3::UnitZ();  // no normal anywhere near: a point-like patch
+  }
+  if (!inner.degenerate) {
+    f.nu = inner.nu;
+    f.nv = inner.nv;
+  }
+  f.area = 0.0;
+  f.degenerate = true;
+  return f;
+}
+
+}  // namespace silimp

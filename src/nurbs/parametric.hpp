@@ -1,0 +1,55 @@
+// The one question every smooth surface answers — "differential data at (u,v)" —
+// so that importance (paper §2.2), seeding, tracing and silhouettes are written
+// once for NURBS faces and subdivision limit patches alike.
+#pragma once
+
+#include <span>
+
+#include "core/vec.hpp"
+#include "nurbs/differential.hpp"
+
+namespace silimp {
+
+// Rectangular parameter domain [u0,u1] x [v0,v1].
+struct Domain {
+  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
+  double width() const { return u1 - u0; }
+  double height() const { return v1 - v0; }
+  Vec2 center() const { return {0.5 * (u0 + u1), 0.5 * (v0 + v1)}; }
+  bool contains(double u, double v) const { return u >= u0 && u <= u1 && v >= v0 && v <= v1; }
+  Vec2 clamp(Vec2 p) const {
+    return {std::min(std::max(p.x(), u0), u1), std::min(std::max(p.y(), v0), v1)};
+  }
+};
+
+class ParametricSurface {
+ public:
+  virtual ~ParametricSurface() = default;
+
+  virtual Domain domain() const = 0;
+  // Closed with continuity across u = u0 ~ u1 (resp. v): tracers wrap there.
+  virtual bool periodicU() const { return false; }
+  virtual bool periodicV() const { return false; }
+
+  // Position and derivatives up to `order` (1 or 2; second derivatives are
+  // zero when order is 1).
+  virtual SurfaceDerivs derivs(double u, double v, int order = 2) const = 0;
+  virtual Vec3 point(double u, double v) const { return derivs(u, v, 1).p; }
+
+  // out[b * us.size() + a] = derivs(us[a], vs[b], order). Implementations
+  // reuse basis rows across the grid; the default calls derivs().
+  virtual void derivsGrid(std::span<const double> us, std::span<const double> vs,
+                          std::span<SurfaceDerivs> out, int order = 2) const;
+
+  // A box containing the whole surface (control-hull bounds for NURBS).
+  virtual Box3 bounds() const = 0;
+
+  // Derivatives plus N, N_u, N_v. At degenerate points (S_u x S_v = 0, e.g.
+  // a pole) N is the limit approached from the domain's interior and N_u,
+  // N_v are taken just inside; f.degenerate is set. Never NaN.
+  SurfacePoint evaluate(double u, double v) const;
+  // Completes the normal frame of derivatives already computed at (u, v).
+  NormalFrame frameAt(double u, double v, const SurfaceDerivs& d) const;
+};
+
+}  // namespace silimp

@@ -1,0 +1,32 @@
+// Knot insertion and Bézier extraction (Boehm; Piegl & Tiller A5.1, A5.4):
+// the surface is unchanged, which the importance tests use to check that the
+// intrinsic density does not depend on the parametrisation (MATH.md §3).
+#pragma once
+
+#include <vector>
+
+#include "nurbs/curve.hpp"
+#include "nurbs/surface.hpp"
+
+namespace silimp {
+
+// Inserts knot t `times` times (up to the degree minus its multiplicity).
+template <int D>
+NurbsCurve<D> insertKnot(const NurbsCurve<D>& c, double t, int times = 1);
+NurbsSurface insertKnotU(const NurbsSurface& s, double u, int times = 1);
+NurbsSurface insertKnotV(const NurbsSurface& s, double v, int times = 1);
+
+// Inserts every knot of `ts` (sorted) once more (refinement, A5.4).
+NurbsSurface refineU(const NurbsSurface& s, const std::vector<double>& us);
+NurbsSurface refineV(const NurbsSurface& s, const std::vector<double>& vs);
+
+// The Bézier patches of a surface, row-major over its non-empty spans.
+struct BezierPatch {
+  NurbsSurface patch;  // clamped, one span each way, its own part of the domain
+  int spanU = 0, spanV = 0;
+};
+std::vector<BezierPatch> bezierPatches(const NurbsSurface& s);
+template <int D>
+std::vector<NurbsCurve<D>> bezierSegments(const NurbsCurve<D>& c);
+
+}  // namespace silimp

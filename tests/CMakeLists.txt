@@ -1,0 +1,35 @@
+# Tests mirror src/: one GoogleTest program per folder, each test case a CTest
+# test. Tests that need ../shared/data skip visibly without it, and fail
+# instead when SILIMP_REQUIRE_SHARED=1 (as in .ci/run).
+include(GoogleTest)
+
+add_library(silimp_test_support STATIC support/test_support.cpp)
+target_include_directories(silimp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(silimp_test_support PUBLIC silimp_options silimp_nurbs GTest::gtest)
+target_compile_definitions(silimp_test_support PUBLIC
+  SILIMP_SHARED_DIR="${SILIMP_SHARED_DIR}"
+  SILIMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SILIMP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+function(silimp_test name dir)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT _src)
+    return()
+  endif()
+  add_executable(${name} ${_src})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_link_libraries(${name} PRIVATE silimp_test_support GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900)
+endfunction()
+
+silimp_test(test_nurbs nurbs silimp_nurbs silimp_cad)
+silimp_test(test_mesh mesh silimp_mesh silimp_io)
+silimp_test(test_io io silimp_io silimp_cad)
+silimp_test(test_importance importance silimp_importance silimp_io)
+silimp_test(test_strokes strokes silimp_strokes silimp_io)
+silimp_test(test_render render silimp_render silimp_io)
+silimp_test(test_cli cli silimp_core)
+if(TARGET test_cli)
+  add_dependencies(test_cli silimp silimp_cad_module silimp_image_module)
+endif()

@@ -1,0 +1,31 @@
+// Helpers shared by the test programs: where the shared data and the built
+// program are, and a visible skip when ../shared is absent.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace silimp::test {
+
+// Absolute path of a file under ../shared/data (may not exist).
+std::string sharedData(const std::string& relative);
+// True when ../shared/data is present.
+bool haveSharedData();
+// True when SILIMP_REQUIRE_SHARED=1: absent shared data is then a failure.
+bool sharedDataRequired();
+// Path of a file in the source tree / build tree.
+std::string sourcePath(const std::string& relative);
+std::string binaryPath(const std::string& relative);
+
+}  // namespace silimp::test
+
+// Skips the test (or fails it under SILIMP_REQUIRE_SHARED=1) when the shared
+// data folder is missing. Use at the top of a test body.
+#define SILIMP_NEED_SHARED_DATA()                                                                    \
+  do {                                                                                               \
+    if (!::silimp::test::haveSharedData()) {                                                         \
+      if (::silimp::test::sharedDataRequired()) FAIL() << "../shared/data is required but absent";   \
+      GTEST_SKIP() << "needs ../shared/data (absent in this clone)";                                 \
+    }                                                                                                \
+  } while (0)

@@ -1,0 +1,1 @@
+# Programs that build the scenes/ folder and other data (see scenes/README.md).
