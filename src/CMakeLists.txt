@@ -34,6 +34,6 @@ set_target_properties(silimp_cad_module PROPERTIES OUTPUT_NAME silimp_cad CXX_VI
 
 # OpenImageIO (EXR/TIFF/PNG image files): a module, since it loads ~260
 # shared libraries (~0.4 s).
-add_library(silimp_image_module MODULE render/image/image_module.cpp)
+add_library(silimp_image_module MODULE io/image/image_module.cpp)
 target_link_libraries(silimp_image_module PRIVATE silimp_core PkgConfig::OIIO)
 set_target_properties(silimp_image_module PROPERTIES OUTPUT_NAME silimp_image CXX_VISIBILITY_PRESET hidden)

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -42,7 +43,14 @@ void removePendingTemporaries() {
 }
 
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  // Hidden sibling that keeps the extension (writers choose formats by it).
+  const std::filesystem::path p(path);
+  std::string name(".");
+  name += p.stem().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
+  name += p.extension().string();
+  const std::string tmp = (p.parent_path() / name).string();
   const int slot = registerPending(tmp);
   try {
     write(tmp);

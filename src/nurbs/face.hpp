@@ -18,6 +18,7 @@ struct Face {
   bool reversed = false;             // outward normal is -S_u x S_v
   std::string name;
   std::optional<Vec3> color;         // RGB in [0,1] where the file gives one
+  int sourceIndex = -1;              // the face's number in its source (file order)
 
   const NurbsSurface* nurbs() const { return dynamic_cast<const NurbsSurface*>(surface.get()); }
   bool inside(double u, double v) const { return !trim || trim->inside(u, v); }

@@ -21,20 +21,15 @@ NormalFrame ParametricSurface::frameAt(double u, double v, const SurfaceDerivs& 
   // Degenerate point (e.g. a pole): approach it from the domain's interior
   // along a, in domain-relative units. To first order
   //   n(p + h a) = h (a_u n_u + a_v n_v),  n_u = S_uu x S_v + S_u x S_uv, ...
-  const Domain dom = domain();
-  Vec2 a = dom.center() - Vec2(u, v);
-  a.x() /= dom.width();
-  a.y() /= dom.height();
-  if (a.squaredNorm() == 0.0) a = Vec2(1.0, 1.0);
-  a.normalize();
+  const Vec2 a = inward(u, v, 1.0) - Vec2(u, v);
   const Vec3 nu = d.suu.cross(d.sv) + d.su.cross(d.suv);
   const Vec3 nv = d.suv.cross(d.sv) + d.su.cross(d.svv);
-  const Vec3 lim = a.x() * nu + a.y() * nv;
+  const Vec3 lim = a.x() * nu + a.y() * nv;  // a's scale does not matter
   // The partials N_u, N_v are taken a little inside, where they are defined.
   NormalFrame inner;
   for (double h = 1e-7; h <= 1e-2; h *= 10.0) {
-    const double ui = u + h * a.x() * dom.width(), vi = v + h * a.y() * dom.height();
-    inner = normalFrame(derivs(ui, vi, 2));
+    const Vec2 q = inward(u, v, h);
+    inner = normalFrame(derivs(q.x(), q.y(), 2));
     if (!inner.degenerate) break;
   }
   const double scale = std::max({nu.norm(), nv.norm(), 1e-300});
@@ -52,6 +47,33 @@ NormalFrame ParametricSurface::frameAt(double u, double v, const SurfaceDerivs& 
   f.area = 0.0;
   f.degenerate = true;
   return f;
+}
+
+Vec2 ParametricSurface::inward(double u, double v, double h) const {
+  const Domain dom = domain();
+  Vec2 a((dom.center().x() - u) / dom.width(), (dom.center().y() - v) / dom.height());
+  if (a.squaredNorm() == 0.0) a = Vec2(1.0, 1.0);
+  a.normalize();
+  return {u + h * a.x() * dom.width(), v + h * a.y() * dom.height()};
+}
+
+Curvature ParametricSurface::curvatureAt(double u, double v) const {
+  const SurfacePoint sp = evaluate(u, v);
+  if (!sp.f.degenerate) return curvature(sp.d, sp.f.n);
+  for (double h = 1e-6; h <= 1e-2; h *= 10.0) {
+    const Vec2 q = inward(u, v, h);
+    const SurfaceDerivs d = derivs(q.x(), q.y(), 2);
+    const NormalFrame f = normalFrame(d);
+    // Curvature w.r.t. the limit normal: flip if the inner normal disagrees.
+    if (!f.degenerate) {
+      Curvature c = curvature(d, f.n);
+      if (f.n.dot(sp.f.n) < 0.0) {
+        c = Curvature{-c.k2, -c.k1, c.K, -c.H, c.dir2, c.dir1, c.t2, c.t1, c.umbilic};
+      }
+      return c;
+    }
+  }
+  return Curvature{};
 }
 
 }  // namespace silimp

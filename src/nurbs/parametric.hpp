@@ -50,6 +50,13 @@ class ParametricSurface {
   SurfacePoint evaluate(double u, double v) const;
   // Completes the normal frame of derivatives already computed at (u, v).
   NormalFrame frameAt(double u, double v, const SurfaceDerivs& d) const;
+  // Principal curvatures with respect to N (the limit normal at degenerate
+  // points, where the curvature is taken just inside).
+  Curvature curvatureAt(double u, double v) const;
+
+ private:
+  // A point a relative distance h from (u, v) towards the domain's centre.
+  Vec2 inward(double u, double v, double h) const;
 };
 
 }  // namespace silimp

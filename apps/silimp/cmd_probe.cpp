@@ -1,0 +1,89 @@
+// `silimp probe FILE --points PTS`: the native evaluator's differential data
+// (paper §2.2: S, its derivatives, N, N_u, N_v, principal curvatures) at
+// given (face, u, v), one JSON object per line.
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/load.hpp"
+
+namespace silimp::cli {
+namespace {
+
+nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+struct ProbeOptions {
+  std::string file, points;
+};
+
+int runProbe(const ProbeOptions& o) {
+  const SceneObject obj = loadGeometry(o.file);
+  if (obj.faces.empty()) throw InputError(o.file + ": has no surfaces to probe");
+  // Faces are addressed by their number in the file.
+  std::map<int, const Face*> byIndex;
+  for (const Face& f : obj.faces) byIndex[f.sourceIndex] = &f;
+
+  std::ifstream in(o.points);
+  if (!in) throw InputError(o.points + ": cannot open file");
+  std::string line, out;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    long long face;
+    double u, v;
+    if (!(ls >> face)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
+      throw InputError(o.points + ":" + std::to_string(lineNo) + ": expected \"face u v\"");
+    }
+    std::string rest;
+    if (!(ls >> u >> v) || (ls >> rest))
+      throw InputError(o.points + ":" + std::to_string(lineNo) + ": expected \"face u v\"");
+    const auto it = byIndex.find(static_cast<int>(face));
+    if (face < 0 || face > 1 << 30 || it == byIndex.end())
+      throw InputError(o.points + ":" + std::to_string(lineNo) + ": no face " + std::to_string(face) + " in " + o.file);
+    const ParametricSurface& s = *it->second->surface;
+    const Domain d = s.domain();
+    const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
+    if (!(u >= d.u0 - slack && u <= d.u1 + slack && v >= d.v0 - slack && v <= d.v1 + slack)) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << o.points << ":" << lineNo << ": (" << u << ", " << v << ") outside face " << face << "'s domain ["
+          << d.u0 << ", " << d.u1 << "] x [" << d.v0 << ", " << d.v1 << "]";
+      throw InputError(msg.str());
+    }
+    const SurfacePoint sp = s.evaluate(u, v);
+    const Curvature c = s.curvatureAt(u, v);
+    nlohmann::json j{{"face", face}, {"u", u}, {"v", v}, {"p", vec(sp.d.p)}, {"su", vec(sp.d.su)},
+                     {"sv", vec(sp.d.sv)}, {"suu", vec(sp.d.suu)}, {"suv", vec(sp.d.suv)}, {"svv", vec(sp.d.svv)},
+                     {"n", vec(sp.f.n)}, {"nu", vec(sp.f.nu)}, {"nv", vec(sp.f.nv)}, {"k1", c.k1}, {"k2", c.k2}};
+    if (sp.f.degenerate) j["degenerate"] = true;
+    out += j.dump() + "\n";
+  }
+  std::cout << out;
+  return kExitOk;
+}
+
+const CommandRegistration reg(
+    20, "probe", "Differential data of faces at given parameters (one JSON object per line)", [](CLI::App& sub) {
+      auto o = std::make_shared<ProbeOptions>();
+      sub.add_option("FILE", o->file, "Surface file: native JSON, STEP, IGES or teapot")->required();
+      sub.add_option("--points", o->points, "Text file with one \"face u v\" per line ('#' comments)")->required();
+      sub.footer(
+          "Output keys: face, u, v, p, su, sv, suu, suv, svv, n, nu, nv, k1, k2 (vectors as [x,y,z]).\n"
+          "n = S_u x S_v / |S_u x S_v| (not flipped by face orientation); nu, nv its analytic partials;\n"
+          "k1 >= k2 the principal curvatures with respect to n. Faces are numbered from 0 in file order\n"
+          "(STEP/IGES: TopExp_Explorer order over the reader's shape). \"degenerate\": true marks points\n"
+          "where S_u x S_v = 0 (n is then the limit from inside the domain).");
+      return [o] { return runProbe(*o); };
+    });
+
+}  // namespace
+}  // namespace silimp::cli

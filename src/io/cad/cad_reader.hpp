@@ -1,0 +1,21 @@
+// STEP and IGES through OpenCASCADE into native faces (the only place, with
+// the rest of io/cad, where OCCT is used). Paper §2.2 input; Fig. 12 scenes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/cad_model.hpp"
+
+namespace silimp::occt {
+
+// The real reader behind silimp::loadCad (which goes through the module).
+// Throws InputError naming the file and the problem.
+CadModel readCad(const std::string& path);
+
+// Writes faces (NURBS surfaces with their trims; reversed faces reversed) as
+// a STEP AP214 or IGES 5.3 file, atomically. Used by the scene generator.
+void writeStep(const std::string& path, const std::vector<Face>& faces, const std::string& unit = "mm");
+void writeIges(const std::string& path, const std::vector<Face>& faces, const std::string& unit = "mm");
+
+}  // namespace silimp::occt

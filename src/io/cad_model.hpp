@@ -1,0 +1,34 @@
+// What a STEP or IGES file holds once converted to native faces: the input of
+// the freeform path of the paper (§2.2, Fig. 12). No OCCT types here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nurbs/face.hpp"
+
+namespace silimp {
+
+struct CadModel {
+  std::string format;            // "STEP" or "IGES"
+  // Faces in the order TopExp_Explorer(shape, TopAbs_FACE) visits the shape
+  // the reader returns; Face::sourceIndex is that visiting index (skipped
+  // faces leave gaps). Trim curves' neighborFace/neighborCurve index into
+  // this vector and that face's Trim::flatIndex.
+  std::vector<Face> faces;
+  std::vector<std::string> warnings;  // one line per skipped face or repair, naming the face
+  std::string unit = "mm";            // the scene's single length unit
+  double metersPerUnit = 0.001;
+  int sourceFaceCount = 0;            // faces in the file, converted or not
+};
+
+// Reads a STEP or IGES file (recognised by content) through the CAD module,
+// which is opened on first use. Throws InputError naming the file and the
+// problem when the file cannot be read or holds no faces.
+CadModel loadCad(const std::string& path);
+
+// True when the first bytes of the file look like STEP or IGES.
+bool looksLikeStep(const std::string& head);
+bool looksLikeIges(const std::string& head);
+
+}  // namespace silimp

@@ -1,0 +1,32 @@
+// One entry point for every input the program takes: STEP, IGES, native
+// surface JSON, scene JSON, meshes (OBJ/PLY/STL/OFF), subdivision control
+// meshes and Newell's teapot format, recognised by content first.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace silimp {
+
+enum class FileKind { Step, Iges, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
+const char* fileKindName(FileKind k);
+
+// Looks at the first bytes (and, only when they are ambiguous, the
+// extension). Throws InputError when the file cannot be opened.
+FileKind detectFileKind(const std::string& path);
+
+enum class Subdivision { None, CatmullClark, Loop };
+
+struct LoadOptions {
+  Subdivision subdivision = Subdivision::None;  // treat a mesh as a control mesh
+};
+
+// Reads one geometry file into a scene object (faces and/or a mesh).
+// Throws InputError "<file>: <problem>".
+SceneObject loadGeometry(const std::string& path, const LoadOptions& options = {});
+
+// A scene file, or a single geometry file with default camera, light and style.
+Scene loadScene(const std::string& path);
+
+}  // namespace silimp

@@ -1,0 +1,310 @@
+#include "io/scene_json.hpp"
+
+#include <fnmatch.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/load.hpp"
+#include "io/surface_json.hpp"
+#include "scene/transform.hpp"
+
+namespace silimp {
+namespace {
+
+using json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& why) { throw InputError(where + ": " + why); }
+
+double number(const json& j, const std::string& where) {
+  if (!j.is_number()) fail(where, "expected a number");
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) fail(where, "not finite");
+  return x;
+}
+
+bool boolean(const json& j, const std::string& where) {
+  if (!j.is_boolean()) fail(where, "expected true or false");
+  return j.get<bool>();
+}
+
+std::string string(const json& j, const std::string& where) {
+  if (!j.is_string()) fail(where, "expected a string");
+  return j.get<std::string>();
+}
+
+Vec3 vec3(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z]");
+  return {number(j[0], where), number(j[1], where), number(j[2], where)};
+}
+
+Vec3 direction(const json& j, const std::string& where) {
+  const Vec3 d = vec3(j, where);
+  if (!(d.norm() > 0.0)) fail(where, "direction must not be zero");
+  return d.normalized();
+}
+
+int boundedInt(const json& j, const std::string& where, int lo, int hi) {
+  if (!j.is_number_integer()) fail(where, "expected an integer");
+  const auto v = j.get<long long>();
+  if (v < lo || v > hi) fail(where, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+void checkKeys(const json& j, const std::string& where, std::initializer_list<const char*> allowed) {
+  for (const auto& [key, value] : j.items()) {
+    bool ok = key.rfind("$", 0) == 0 || key == "comment";
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) fail(where, "unknown key \"" + key + "\"");
+  }
+}
+
+Eigen::Affine3d parseTransform(const json& j, const std::string& where) {
+  if (!j.is_object()) fail(where, "expected an object");
+  checkKeys(j, where, {"matrix", "scale", "rotate", "translate"});
+  Eigen::Affine3d xf = Eigen::Affine3d::Identity();
+  if (j.contains("matrix")) {
+    const json& M = j.at("matrix");
+    if (!M.is_array() || M.size() != 4) fail(where + ".matrix", "expected 4 rows of 4 numbers");
+    Mat4 m;
+    for (int r = 0; r < 4; ++r) {
+      if (!M[r].is_array() || M[r].size() != 4) fail(where + ".matrix", "expected 4 rows of 4 numbers");
+      for (int c = 0; c < 4; ++c) m(r, c) = number(M[r][c], where + ".matrix");
+    }
+    if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) fail(where + ".matrix", "last row must be 0 0 0 1 (affine)");
+    xf.matrix() = m;
+  }
+  // Applied in the order scale, rotate, translate (after any matrix).
+  if (j.contains("scale")) {
+    const json& s = j.at("scale");
+    const Vec3 k = s.is_array() ? vec3(s, where + ".scale") : Vec3::Constant(number(s, where + ".scale"));
+    if (!(k.cwiseAbs().minCoeff() > 0.0)) fail(where + ".scale", "must not be zero");
+    xf = Eigen::Scaling(k) * xf;
+  }
+  if (j.contains("rotate")) {
+    const json& r = j.at("rotate");
+    checkKeys(r, where + ".rotate", {"axis", "degrees"});
+    const Vec3 axis = direction(r.value("axis", json::array({0, 0, 1})), where + ".rotate.axis");
+    const double deg = number(r.value("degrees", json(0.0)), where + ".rotate.degrees");
+    xf = Eigen::AngleAxisd(deg * M_PI / 180.0, axis) * xf;
+  }
+  if (j.contains("translate")) xf = Eigen::Translation3d(vec3(j.at("translate"), where + ".translate")) * xf;
+  if (!(std::abs(xf.linear().determinant()) > 0.0)) fail(where, "transform is singular");
+  return xf;
+}
+
+// "select": [index, [first, last], "name glob", ...] keeps the faces whose
+// source index or name matches any entry.
+std::vector<Face> selectFaces(const std::vector<Face>& faces, const json& sel, const std::string& where) {
+  if (!sel.is_array()) fail(where, "expected an array of indices, [first, last] ranges or name patterns");
+  std::vector<Face> out;
+  for (const Face& f : faces) {
+    bool keep = false;
+    for (const json& e : sel) {
+      if (e.is_number_integer()) {
+        keep = keep || f.sourceIndex == e.get<int>();
+      } else if (e.is_array() && e.size() == 2 && e[0].is_number_integer() && e[1].is_number_integer()) {
+        keep = keep || (f.sourceIndex >= e[0].get<int>() && f.sourceIndex <= e[1].get<int>());
+      } else if (e.is_string()) {
+        keep = keep || ::fnmatch(e.get<std::string>().c_str(), f.name.c_str(), 0) == 0;
+      } else {
+        fail(where, "entries are face indices, [first, last] ranges or name patterns");
+      }
+    }
+    if (keep) out.push_back(f);
+  }
+  if (out.empty()) fail(where, "selects no face");
+  return out;
+}
+
+void parseStyle(const json& j, Style& s, const std::string& where) {
+  if (!j.is_object()) fail(where, "expected an object");
+  checkKeys(j, where,
+            {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
+             "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
+             "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed"});
+  auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = boolean(j.at(k), where + "." + k); };
+  auto count = [&](const char* k, int& v) { if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000); };
+  auto real = [&](const char* k, double& v, double lo, double hi) {
+    if (!j.contains(k)) return;
+    v = number(j.at(k), where + "." + k);
+    if (v < lo || v > hi) fail(where + "." + k, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  };
+  b("silhouettes", s.silhouettes);
+  b("boundaries", s.boundaries);
+  b("creases", s.creases);
+  count("isoclines", s.isoclines);
+  count("orthoclines", s.orthoclines);
+  count("curvature", s.curvatureLines);
+  count("isoparametric", s.isoparametric);
+  real("length", s.strokeLength, 0.0, 1e12);
+  b("length_absolute", s.lengthAbsolute);
+  b("length_by_importance", s.lengthByImportance);
+  real("threshold", s.threshold, 0.0, 1.0);
+  real("crease_angle", s.creaseAngleDegrees, 0.0, 180.0);
+  real("separation", s.separation, 0.0, 1e12);
+  b("inverse_shading", s.inverseShading);
+  real("line_width", s.lineWidth, 0.0, 1000.0);
+  real("silhouette_width", s.silhouetteWidth, 0.0, 1000.0);
+  if (j.contains("placement")) {
+    const std::string p = string(j.at("placement"), where + ".placement");
+    if (p == "random") s.placement = SeedPlacement::Random;
+    else if (p == "stratified") s.placement = SeedPlacement::Stratified;
+    else if (p == "blue-noise") s.placement = SeedPlacement::BlueNoise;
+    else fail(where + ".placement", "expected \"random\", \"stratified\" or \"blue-noise\"");
+  }
+  if (j.contains("shading_direction")) {
+    const std::string d = string(j.at("shading_direction"), where + ".shading_direction");
+    if (d != "orthocline" && d != "isocline") fail(where + ".shading_direction", "expected \"orthocline\" or \"isocline\"");
+    s.shadingIsoclines = d == "isocline";
+  }
+  if (j.contains("hidden")) {
+    const std::string h = string(j.at("hidden"), where + ".hidden");
+    if (h != "drop" && h != "dashed") fail(where + ".hidden", "expected \"drop\" or \"dashed\"");
+    s.hidden = h == "dashed" ? HiddenStyle::Dashed : HiddenStyle::Drop;
+  }
+  if (j.contains("seed")) {
+    if (!j.at("seed").is_number_unsigned()) fail(where + ".seed", "expected a non-negative integer");
+    s.seed = j.at("seed").get<std::uint64_t>();
+  }
+}
+
+void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
+  if (!j.is_object()) fail(where, "expected an object");
+  checkKeys(j, where, {"projection", "direction", "eye", "target", "up", "fov", "margin"});
+  if (j.contains("projection")) {
+    const std::string p = string(j.at("projection"), where + ".projection");
+    if (p == "orthographic") c.projection = Projection::Orthographic;
+    else if (p == "perspective") c.projection = Projection::Perspective;
+    else fail(where + ".projection", "expected \"orthographic\" or \"perspective\"");
+  }
+  if (j.contains("direction")) c.direction = direction(j.at("direction"), where + ".direction");
+  if (j.contains("eye")) c.eye = vec3(j.at("eye"), where + ".eye");
+  if (j.contains("target")) c.target = vec3(j.at("target"), where + ".target");
+  if (j.contains("up")) c.up = direction(j.at("up"), where + ".up");
+  if (j.contains("fov")) {
+    c.fovDegrees = number(j.at("fov"), where + ".fov");
+    if (!(c.fovDegrees > 0.0 && c.fovDegrees < 180.0)) fail(where + ".fov", "must lie in (0, 180) degrees");
+  }
+  if (j.contains("margin")) {
+    c.margin = number(j.at("margin"), where + ".margin");
+    if (!(c.margin >= 0.0 && c.margin < 0.5)) fail(where + ".margin", "must lie in [0, 0.5)");
+  }
+  if (c.eye && c.target && (*c.eye - *c.target).norm() == 0.0) fail(where, "eye and target coincide");
+}
+
+SceneObject parseObject(const json& j, const std::string& where, const std::filesystem::path& base,
+                        std::map<std::string, SceneObject>& cache) {
+  if (!j.is_object()) fail(where, "expected an object");
+  checkKeys(j, where, {"name", "file", "surface", "surfaces", "subdivision", "select", "transform", "transparent", "importance"});
+  SceneObject obj;
+  const int sources = int(j.contains("file")) + int(j.contains("surface")) + int(j.contains("surfaces"));
+  if (sources != 1) fail(where, "give exactly one of \"file\", \"surface\" or \"surfaces\"");
+  if (j.contains("file")) {
+    const std::string rel = string(j.at("file"), where + ".file");
+    const std::string path = (base / rel).lexically_normal().string();
+    LoadOptions opt;
+    if (j.contains("subdivision")) {
+      const std::string s = string(j.at("subdivision"), where + ".subdivision");
+      if (s == "catmull-clark") opt.subdivision = Subdivision::CatmullClark;
+      else if (s == "loop") opt.subdivision = Subdivision::Loop;
+      else if (s != "none") fail(where + ".subdivision", "expected \"catmull-clark\", \"loop\" or \"none\"");
+    }
+    const std::string key = path + "|" + std::to_string(int(opt.subdivision));
+    auto it = cache.find(key);
+    if (it == cache.end()) it = cache.emplace(key, loadGeometry(path, opt)).first;
+    obj = it->second;
+  } else {
+    obj.source = "inline";
+    const json faces = j.contains("surface") ? json::array({j.at("surface")}) : j.at("surfaces");
+    if (!faces.is_array() || faces.empty()) fail(where + ".surfaces", "expected a non-empty array");
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      obj.faces.push_back(parseFace(faces[i], where + ".surfaces[" + std::to_string(i) + "]"));
+      obj.faces.back().sourceIndex = static_cast<int>(i);
+    }
+  }
+  if (j.contains("select")) {
+    obj.faces = selectFaces(obj.faces, j.at("select"), where + ".select");
+    if (obj.mesh) fail(where + ".select", "selects faces, but this object is a mesh");
+  }
+  if (j.contains("name")) obj.name = string(j.at("name"), where + ".name");
+  if (obj.name.empty()) obj.name = where;
+  if (j.contains("transparent")) obj.transparent = boolean(j.at("transparent"), where + ".transparent");
+  if (j.contains("importance")) obj.importance = boolean(j.at("importance"), where + ".importance");
+  if (j.contains("transform")) transformObject(obj, parseTransform(j.at("transform"), where + ".transform"));
+  return obj;
+}
+
+}  // namespace
+
+bool looksLikeSceneJson(const std::string& head) {
+  const auto brace = head.find_first_not_of(" \t\r\n");
+  return brace != std::string::npos && head[brace] == '{' && head.find("\"objects\"") != std::string::npos;
+}
+
+Scene parseScene(const std::string& text, const std::string& path) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
+  }
+  try {
+    if (!j.is_object()) fail("scene", "the top level must be an object");
+    checkKeys(j, "scene", {"unit", "objects", "camera", "lights", "style", "output"});
+    Scene scene;
+    scene.path = path;
+    const auto base = std::filesystem::path(path).parent_path();
+    if (j.contains("unit")) scene.unit = string(j.at("unit"), "unit");
+    if (!j.contains("objects") || !j.at("objects").is_array() || j.at("objects").empty())
+      fail("objects", "expected a non-empty array");
+    std::map<std::string, SceneObject> cache;
+    const json& objs = j.at("objects");
+    for (std::size_t i = 0; i < objs.size(); ++i)
+      scene.objects.push_back(parseObject(objs[i], "objects[" + std::to_string(i) + "]", base, cache));
+    if (j.contains("camera")) parseCamera(j.at("camera"), scene.camera, "camera");
+    if (j.contains("lights")) {
+      const json& L = j.at("lights");
+      if (!L.is_array() || L.size() > 8) fail("lights", "expected an array of at most 8 lights");
+      scene.lights.clear();
+      for (std::size_t i = 0; i < L.size(); ++i) {
+        const std::string w = "lights[" + std::to_string(i) + "]";
+        if (!L[i].is_object()) fail(w, "expected an object");
+        checkKeys(L[i], w, {"direction", "intensity"});
+        Light light;
+        if (L[i].contains("direction")) light.direction = direction(L[i].at("direction"), w + ".direction");
+        if (L[i].contains("intensity")) light.intensity = number(L[i].at("intensity"), w + ".intensity");
+        scene.lights.push_back(light);
+      }
+    }
+    if (j.contains("style")) parseStyle(j.at("style"), scene.style, "style");
+    if (j.contains("output")) {
+      const json& o = j.at("output");
+      if (!o.is_object()) fail("output", "expected an object");
+      checkKeys(o, "output", {"width", "height"});
+      if (o.contains("width")) scene.width = boundedInt(o.at("width"), "output.width", 16, 16384);
+      if (o.contains("height")) scene.height = boundedInt(o.at("height"), "output.height", 16, 16384);
+    }
+    return scene;
+  } catch (const InputError& e) {
+    rethrowWithFile(path, e);
+  } catch (const json::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+Scene readSceneFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseScene(ss.str(), path);
+}
+
+}  // namespace silimp

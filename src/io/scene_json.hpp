@@ -1,0 +1,19 @@
+// The scene file (JSON; schema docs/scene.schema.json, guide docs/scenes.md):
+// objects with transforms and options, camera, lights, style, output size.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace silimp {
+
+// Parses a scene file; object files are resolved relative to the scene's
+// folder and loaded. Throws InputError "<path>: <problem>".
+Scene readSceneFile(const std::string& path);
+Scene parseScene(const std::string& text, const std::string& path);
+
+// True for JSON whose top level has "objects" (a scene) rather than "faces".
+bool looksLikeSceneJson(const std::string& head);
+
+}  // namespace silimp

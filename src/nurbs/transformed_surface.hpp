@@ -1,0 +1,43 @@
+// A parametric surface moved by an affine map, for surfaces whose control
+// data cannot simply be transformed (subdivision limit patches). Plumbing.
+#pragma once
+
+#include <memory>
+
+#include "nurbs/parametric.hpp"
+
+namespace silimp {
+
+class TransformedSurface : public ParametricSurface {
+ public:
+  TransformedSurface(std::shared_ptr<const ParametricSurface> inner, const Eigen::Affine3d& xf)
+      : inner_(std::move(inner)), xf_(xf) {}
+
+  Domain domain() const override { return inner_->domain(); }
+  bool periodicU() const override { return inner_->periodicU(); }
+  bool periodicV() const override { return inner_->periodicV(); }
+  SurfaceDerivs derivs(double u, double v, int order = 2) const override { return apply(inner_->derivs(u, v, order)); }
+  Vec3 point(double u, double v) const override { return xf_ * inner_->point(u, v); }
+  void derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
+                  int order = 2) const override {
+    inner_->derivsGrid(us, vs, out, order);
+    for (std::size_t i = 0; i < us.size() * vs.size(); ++i) out[i] = apply(out[i]);
+  }
+  Box3 bounds() const override {
+    const Box3 b = inner_->bounds();
+    Box3 r;
+    for (int k = 0; k < 8; ++k)
+      r.add(Vec3(xf_ * Vec3(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z())));
+    return r;
+  }
+
+ private:
+  SurfaceDerivs apply(const SurfaceDerivs& d) const {
+    const Mat3 L = xf_.linear();
+    return {xf_ * d.p, L * d.su, L * d.sv, L * d.suu, L * d.suv, L * d.svv};
+  }
+  std::shared_ptr<const ParametricSurface> inner_;
+  Eigen::Affine3d xf_;
+};
+
+}  // namespace silimp

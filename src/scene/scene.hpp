@@ -1,0 +1,82 @@
+// A scene: objects (NURBS faces, subdivision patches, triangle meshes) with
+// per-object options, a camera, lights, a drawing style and an output size.
+// Plain data; io/scene_json.hpp reads it, render/ draws it (paper §3–4, Fig. 12).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/trimesh.hpp"
+#include "nurbs/face.hpp"
+
+namespace silimp {
+
+struct SceneObject {
+  std::string name;
+  std::string source;             // file it came from, or "inline"
+  std::vector<Face> faces;        // smooth parts: NURBS faces, subdivision limit or Bézier patches
+  std::shared_ptr<const TriMesh> mesh;  // polygonal part (may be null)
+  bool transparent = false;       // drawn, but hides nothing (glassware, paper Fig. 12)
+  bool importance = true;         // false: no importance/shading strokes, only lines
+  std::vector<std::string> warnings;  // what loading skipped, and why
+  Box3 bounds() const;
+};
+
+enum class Projection { Orthographic, Perspective };
+
+// Unset fields are chosen by automatic framing of the scene.
+struct CameraSpec {
+  Projection projection = Projection::Orthographic;
+  std::optional<Vec3> direction;  // orthographic view direction (from the viewer into the scene)
+  std::optional<Vec3> eye, target, up;
+  double fovDegrees = 35.0;       // perspective: vertical field of view
+  double margin = 0.05;           // automatic framing: fraction of the frame left empty
+};
+
+struct Light {
+  Vec3 direction = Vec3(1.0, 1.0, 1.0).normalized();  // towards the light
+  double intensity = 1.0;
+};
+
+enum class SeedPlacement { Random, Stratified, BlueNoise };
+enum class HiddenStyle { Drop, Dashed };
+
+// What to draw and how (paper §3: importance strokes along isoclines, cosine
+// shading strokes along orthoclines; plus silhouettes, boundaries, creases).
+struct Style {
+  bool silhouettes = true, boundaries = true, creases = true;
+  int isoclines = 4000;        // importance strokes (seed count)
+  int orthoclines = 4000;      // cosine shading strokes (seed count)
+  int curvatureLines = 0;      // strokes along lines of curvature
+  int isoparametric = 0;       // strokes along u and v lines
+  double strokeLength = 0.05;  // fraction of the scene's diagonal (absolute if lengthAbsolute)
+  bool lengthAbsolute = false;
+  bool lengthByImportance = false;  // scale each stroke's length by its seed's importance
+  double threshold = 0.0;      // seeds only where normalised importance >= threshold
+  double creaseAngleDegrees = 30.0;
+  double separation = 0.0;     // > 0: stop strokes this close (fraction of diagonal) to others
+  SeedPlacement placement = SeedPlacement::Stratified;
+  bool inverseShading = false;
+  bool shadingIsoclines = false;  // shading strokes along isoclines instead of orthoclines
+  HiddenStyle hidden = HiddenStyle::Drop;
+  double lineWidth = 1.0;      // base stroke width in output pixels
+  double silhouetteWidth = 2.0;
+  std::uint64_t seed = 1;
+};
+
+struct Scene {
+  std::string path;  // the scene file, or the geometry file it was made from
+  std::string unit = "mm";
+  std::vector<SceneObject> objects;
+  CameraSpec camera;
+  std::vector<Light> lights{Light{}};
+  Style style;
+  int width = 1024, height = 1024;
+  Box3 bounds() const;
+  int faceCount() const;
+};
+
+}  // namespace silimp
