@@ -1,1 +1,2 @@
 # Programs that build the scenes/ folder and other data (see scenes/README.md).
+add_subdirectory(scenegen)
