@@ -93,7 +93,7 @@ NurbsCurve<D> NurbsCurve<D>::reparametrized(double a, double b) const {
   const auto [a0, b0] = domain();
   std::vector<double> k = knots_;
   const double s = (b - a) / (b0 - a0);
-  for (double& x : k) x = a + (x - a0) * s;
+  for (double& x : k) x = (x == b0) ? b : a + (x - a0) * s;  // the domain ends exactly at b
   return fromHomogeneous(degree_, std::move(k), hpoles_);
 }
 

@@ -26,6 +26,11 @@ void validateKnots(const std::vector<double>& knots, int degree, int poles, cons
     const int mult = static_cast<int>(j - i);
     if (mult > degree + 1)
       fail("knot " + std::to_string(knots[i]) + " has multiplicity " + std::to_string(mult) + " > degree + 1");
+    // Inside the domain a knot of multiplicity degree + 1 would break the
+    // curve apart (the basis is not even continuous there).
+    if (mult > degree && knots[i] > knots[degree] && knots[i] < knots[poles])
+      fail("interior knot " + std::to_string(knots[i]) + " has multiplicity " + std::to_string(mult) +
+           " > degree " + std::to_string(degree));
     i = j;
   }
   if (!(knots[poles] > knots[degree])) fail("empty parameter domain");
