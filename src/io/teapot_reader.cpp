@@ -259,30 +259,4 @@ std::vector<Face> readTeapot(const std::string& path) {
   return faces;
 }
 
-bool looksLikeTeapot(const std::string& head) {
-  std::istringstream in(head);
-  std::string first, second;
-  while (std::getline(in, first) && trim(first).empty()) {
-  }
-  while (std::getline(in, second) && trim(second).empty()) {
-  }
-  first = trim(first);
-  second = trim(second);
-  auto isInteger = [](const std::string& s) {
-    if (s.empty()) return false;
-    long long v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-  };
-  if (!isInteger(first)) return false;
-  std::istringstream fields(second);
-  std::string f;
-  int count = 0;
-  while (std::getline(fields, f, ',')) {
-    if (!isInteger(trim(f))) return false;
-    ++count;
-  }
-  return count == 16;
-}
-
 }  // namespace silimp

@@ -30,8 +30,4 @@ namespace silimp {
 // or trailing data.
 std::vector<Face> readTeapot(const std::string& path);
 
-// True when the first bytes look like this format: an integer line, then a
-// line of 16 comma-separated integers.
-bool looksLikeTeapot(const std::string& head);
-
 }  // namespace silimp
