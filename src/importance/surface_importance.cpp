@@ -1,0 +1,134 @@
+#include "importance/surface_importance.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "importance/spherical.hpp"
+
+namespace silimp {
+namespace {
+
+constexpr double kHemisphereEps = 1e-12;
+
+// A direction c with p.c > 0 for every p, or false. The normalised sum works
+// for every cell small enough to matter; wide sets go through a perceptron
+// (which finds c whenever the margin is not tiny; when it gives up, the set
+// spans nearly a great circle and the perimeter is within rounding of 2 pi).
+bool hemisphereCentre(std::span<const Vec3> p, Vec3& c) {
+  c = Vec3::Zero();
+  for (const Vec3& q : p) c += q;
+  if (!(c.norm() > 1e-300)) c = p[0];
+  for (int iter = 0; iter < 256; ++iter) {
+    const Vec3 cn = c.normalized();
+    std::size_t worst = 0;
+    double low = cn.dot(p[0]);
+    for (std::size_t k = 1; k < p.size(); ++k) {
+      const double d = cn.dot(p[k]);
+      if (d < low) low = d, worst = k;
+    }
+    if (low > kHemisphereEps) {
+      c = cn;
+      return true;
+    }
+    c = cn + p[worst];
+    if (!(c.norm() > 1e-300)) return false;
+  }
+  return false;
+}
+
+double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain over the points idx refers to; the hull's vertex
+// indices, counter-clockwise, collinear points dropped, are written to hull.
+template <class IdxVec>
+std::size_t convexHull2(const Vec2* q, IdxVec& idx, std::size_t n, IdxVec& hull) {
+  std::sort(idx.begin(), idx.begin() + n, [q](int a, int b) {
+    return q[a].x() < q[b].x() || (q[a].x() == q[b].x() && q[a].y() < q[b].y());
+  });
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // lower hull
+    while (k >= 2 && cross2(q[hull[k - 2]], q[hull[k - 1]], q[idx[i]]) <= 0.0) --k;
+    hull[k++] = idx[i];
+  }
+  for (std::size_t i = n - 1, t = k + 1; i-- > 0;) {  // upper hull
+    while (k >= t && cross2(q[hull[k - 2]], q[hull[k - 1]], q[idx[i]]) <= 0.0) --k;
+    hull[k++] = idx[i];
+  }
+  if (k > 1) --k;  // the last point repeats the first
+  // All points equal: the chain holds copies of one point.
+  if (k == 2 && q[hull[0]] == q[hull[1]]) k = 1;
+  return k;
+}
+
+template <class Vec2Buf, class IdxBuf>
+double hullPerimeter(std::span<const Vec3> p, const Vec3& c, Vec2Buf& q, IdxBuf& idx, IdxBuf& hull) {
+  const std::size_t n = p.size();
+  const Vec3 e1 = anyOrthogonal(c), e2 = c.cross(e1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = 1.0 / p[k].dot(c);
+    q[k] = Vec2(p[k].dot(e1) * w, p[k].dot(e2) * w);
+    idx[k] = static_cast<int>(k);
+  }
+  const std::size_t m = convexHull2(q.data(), idx, n, hull);
+  if (m < 2) return 0.0;
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < m; ++i) perimeter += arcLength(p[hull[i]], p[hull[(i + 1) % m]]);
+  return perimeter;  // m == 2: there and back, twice the segment
+}
+
+}  // namespace
+
+double sphericalHullPerimeter(std::span<const Vec3> p, bool* inHemisphere) {
+  if (inHemisphere) *inHemisphere = true;
+  if (p.size() < 2) return 0.0;
+  Vec3 c;
+  if (!hemisphereCentre(p, c)) {
+    if (inHemisphere) *inHemisphere = false;
+    return 2.0 * M_PI;
+  }
+  if (p.size() <= 16) {
+    std::array<Vec2, 16> q;
+    std::array<int, 33> idx, hull;
+    return hullPerimeter(p, c, q, idx, hull);
+  }
+  std::vector<Vec2> q(p.size());
+  std::vector<int> idx(p.size()), hull(2 * p.size() + 1);
+  return hullPerimeter(p, c, q, idx, hull);
+}
+
+double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisphere) {
+  bool in = true;
+  const double perimeter = sphericalHullPerimeter(cornerNormals, &in);
+  if (inHemisphere) *inHemisphere = in;
+  if (!in) return 1.0;
+  return std::min(1.0, perimeter / (2.0 * M_PI));
+}
+
+double paperCellProbability(const NormalFrame& centre, double du, double dv) {
+  const double p = (centre.nu.norm() * std::abs(du) + centre.nv.norm() * std::abs(dv)) / M_PI;
+  return std::isfinite(p) ? std::min(1.0, p) : 1.0;
+}
+
+double intrinsicDensity(const Curvature& c) {
+  const double s = silhouetteDensity(c.k1, c.k2);
+  return std::isfinite(s) ? s : 0.0;
+}
+
+CellImportance cellImportance(const ParametricSurface& s, const Domain& cell) {
+  CellImportance r;
+  const std::array<Vec3, 4> corners = {s.evaluate(cell.u0, cell.v0).f.n, s.evaluate(cell.u1, cell.v0).f.n,
+                                       s.evaluate(cell.u1, cell.v1).f.n, s.evaluate(cell.u0, cell.v1).f.n};
+  r.exact = exactCellProbability(corners, &r.inHemisphere);
+  const Vec2 m = cell.center();
+  const SurfacePoint sp = s.evaluate(m.x(), m.y());
+  r.paper = paperCellProbability(sp.f, cell.width(), cell.height());
+  r.intrinsic = intrinsicDensity(sp.f.degenerate ? s.curvatureAt(m.x(), m.y()) : curvature(sp.d, sp.f.n));
+  return r;
+}
+
+}  // namespace silimp

@@ -1,0 +1,44 @@
+// Importance of a parameter cell [u0,u1] x [v0,v1] of a smooth surface
+// (paper §2.2): Eq. 3, the exact Theorem 2 value, and the intrinsic density.
+#pragma once
+
+#include <span>
+
+#include "core/vec.hpp"
+#include "nurbs/parametric.hpp"
+
+namespace silimp {
+
+// Perimeter of the spherical convex hull of unit vectors that lie in an open
+// hemisphere (MATH.md §2). The gnomonic projection onto the plane normal to
+// a centre of that hemisphere maps great arcs to lines, so a 2-D hull of the
+// projected points gives the hull's vertices in order; the perimeter is the
+// sum of great-arc lengths between them (a hull that is a segment counts its
+// length twice, a point gives 0). Sets *inHemisphere to false, and returns
+// 2 pi, when no open hemisphere holds all the points.
+double sphericalHullPerimeter(std::span<const Vec3> unitNormals, bool* inHemisphere = nullptr);
+
+// Theorem 2, exact: the probability that a uniformly random view direction
+// V gives the corner normals mixed signs of V.N. By Cauchy-Crofton on S^2 it
+// is perimeter(hull) / (2 pi); when the normals lie in no open hemisphere
+// their hull holds the origin, no V sees them all on one side, and it is 1.
+double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisphere = nullptr);
+
+// Eq. 3: (|N_u| du + |N_v| dv) / pi from the analytic partials at the cell's
+// centre (first order in the cell size), clamped to 1.
+double paperCellProbability(const NormalFrame& centre, double du, double dv);
+
+// MATH.md §3: sigma = (1/4pi) Int sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt, the
+// expected silhouette length per unit area (parametrisation-free, 1/length).
+double intrinsicDensity(const Curvature& c);
+
+// Everything about one cell. `paper` and `intrinsic` use the centre, `exact`
+// the four corners; the normals are the surface's limit normals at degenerate
+// points (never NaN). Orientation does not matter (all three are even in N).
+struct CellImportance {
+  double paper = 0.0, exact = 0.0, intrinsic = 0.0;
+  bool inHemisphere = true;  // false: exact = 1, the cell is too large for its curvature
+};
+CellImportance cellImportance(const ParametricSurface& s, const Domain& cell);
+
+}  // namespace silimp
