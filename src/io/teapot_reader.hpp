@@ -17,13 +17,17 @@ namespace silimp {
 // pole(i, j) = vertex[index[4 i + j]] (i along u, j along v), in a Face named
 // "patch k+1" (1-based, as in the file) with sourceIndex k.
 //
-// Orientation: the file's patches do not all share one orientation (see
-// orientPatches in the source). Neighbouring patches share boundary control
-// points, so the reader makes each connected group of patches consistent
-// across shared edges (adjacent patches run a shared edge in opposite
-// directions), then turns each group so that its signed volume
-// (1/3) Integral S . (S_u x S_v) du dv, taken about the group's centre, is
-// positive; Face::reversed is set where the outward normal is -S_u x S_v.
+// Orientation: the files do not share one convention. In the shared data
+// S_u x S_v points inward on all 32 teapot patches and outward on the
+// teacup's and teaspoon's; a direction-from-the-centre test would misjudge
+// the cup's inner wall and the inside of the handle. So the reader decides
+// per connected group of patches (patches that share a whole side, i.e. its
+// 4 control points): it makes the group consistent (neighbours run a shared
+// side in opposite directions), then turns it so that its signed volume
+// (1/3) Integral (S - c).(S_u x S_v) du dv about the group's centre c is
+// positive (for a closed group, the enclosed volume; for an open tube such as
+// the spout, r times its area). Face::reversed is set where the outward
+// normal is -S_u x S_v: on all 32 teapot patches, on none of the others.
 //
 // Throws InputError "<file>: line L: <problem>" for a wrong count, a missing
 // or extra number, a non-numeric or non-finite value, an index out of range,
