@@ -136,6 +136,24 @@ SurfaceDerivs SubdivisionSurface::Impl::evaluate(int face, double u, double v, i
     const Vec3 p(q.x, q.y, q.z);
     for (int k = 0; k < 6; ++k) *out[k] += w[k][i] * p;
   }
+  // Two departures of OpenSubdiv 3.5's derivative weights from d/du, d/dv
+  // of the ptex face (found against finite differences, which the tests
+  // keep checking): on the sub-faces of a non-quad they are twice (second
+  // derivatives four times) too large, and on the rotated middle triangles
+  // of Loop patches the second derivatives have the wrong sign.
+  const Far::PatchParam param = patches->GetPatchParam(*h);
+  if (!triangular() && param.NonQuadRoot()) {
+    d.su *= 0.5;
+    d.sv *= 0.5;
+    d.suu *= 0.25;
+    d.suv *= 0.25;
+    d.svv *= 0.25;
+  }
+  if (triangular() && param.IsTriangleRotated()) {
+    d.suu = -d.suu;
+    d.suv = -d.suv;
+    d.svv = -d.svv;
+  }
   const double du = u - c.x(), dv = v - c.y();
   if (du != 0.0 || dv != 0.0) {
     // Second-order Taylor continuation beyond the domain.
@@ -190,8 +208,14 @@ SubdivisionSurface::SubdivisionSurface(const PolygonMesh& control, const Subdivi
     primvar.Interpolate(level, src, dst);
     src = dst;
   }
-  if (impl->patches->GetNumLocalPoints() > 0)
-    impl->patches->ComputeLocalPointValues(impl->points.data(), impl->points.data() + refined);
+  // (PatchTable::ComputeLocalPointValues assumes float stencils; ours are
+  // double, so go through the typed table.)
+  if (impl->patches->GetNumLocalPoints() > 0) {
+    if (!impl->patches->LocalPointStencilPrecisionMatchesType<double>())
+      throw InputError("OpenSubdiv built single-precision end-cap stencils");
+    impl->patches->GetLocalPointStencilTable<double>()->UpdateValues(impl->points.data(),
+                                                                     impl->points.data() + refined);
+  }
 
   // Ptex faces and their edges on the control mesh.
   const Far::TopologyLevel& base = refiner.GetLevel(0);

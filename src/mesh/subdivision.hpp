@@ -59,6 +59,13 @@ class SubdivisionSurface {
   // weights). Outside the ptex domain (the square, or the triangle under
   // Loop) the surface is continued by its second-order Taylor expansion at
   // the nearest domain point, so it is defined and finite everywhere.
+  // Accuracy: exact on regular patches; within 2^-isolationLevel of an
+  // extraordinary vertex the end caps are Gregory patches, whose position is
+  // OpenSubdiv's approximation of the limit (exact at the vertex itself) and
+  // whose derivatives are OpenSubdiv's approximate Gregory derivatives (its
+  // exact ones need a build option Debian does not set): there S_u x S_v is
+  // off by up to about 0.6 degrees from the position's true normal (0.03 at
+  // the valence-3 corners of a cube; measured in tests/mesh).
   SurfaceDerivs derivs(int ptexFace, double u, double v, int order = 2) const;
   // Contains the limit surface of the ptex face: the box of the control
   // vertices of the faces around it (subdivision rules are convex
