@@ -17,8 +17,8 @@ struct HDerivs {
 
 // S and its derivatives from the homogeneous ones (MATH.md §2):
 // S_u = (A_u - w_u S)/w, S_uu = (A_uu - 2 w_u S_u - w_uu S)/w, ...
-inline SurfaceDerivs rationalize(const HDerivs& h, int order, bool rational) {
-  SurfaceDerivs d;
+// Always inlined, so that the grid kernel keeps everything in registers.
+[[gnu::always_inline]] inline void rationalize(const HDerivs& h, int order, bool rational, SurfaceDerivs& d) {
   if (!rational) {
     d.p = h.a00.head<3>();
     d.su = h.a10.head<3>();
@@ -28,19 +28,19 @@ inline SurfaceDerivs rationalize(const HDerivs& h, int order, bool rational) {
       d.suv = h.a11.head<3>();
       d.svv = h.a02.head<3>();
     }
-    return d;
+  } else {
+    const double iw = 1.0 / h.a00[3];
+    const double wu = h.a10[3], wv = h.a01[3];
+    d.p = h.a00.head<3>() * iw;
+    d.su = (h.a10.head<3>() - wu * d.p) * iw;
+    d.sv = (h.a01.head<3>() - wv * d.p) * iw;
+    if (order >= 2) {
+      d.suu = (h.a20.head<3>() - 2.0 * wu * d.su - h.a20[3] * d.p) * iw;
+      d.suv = (h.a11.head<3>() - wu * d.sv - wv * d.su - h.a11[3] * d.p) * iw;
+      d.svv = (h.a02.head<3>() - 2.0 * wv * d.sv - h.a02[3] * d.p) * iw;
+    }
   }
-  const double iw = 1.0 / h.a00[3];
-  const double wu = h.a10[3], wv = h.a01[3];
-  d.p = h.a00.head<3>() * iw;
-  d.su = (h.a10.head<3>() - wu * d.p) * iw;
-  d.sv = (h.a01.head<3>() - wv * d.p) * iw;
-  if (order >= 2) {
-    d.suu = (h.a20.head<3>() - 2.0 * wu * d.su - h.a20[3] * d.p) * iw;
-    d.suv = (h.a11.head<3>() - wu * d.sv - wv * d.su - h.a11[3] * d.p) * iw;
-    d.svv = (h.a02.head<3>() - 2.0 * wv * d.sv - h.a02[3] * d.p) * iw;
-  }
-  return d;
+  if (order < 2) d.suu = d.suv = d.svv = Vec3::Zero();
 }
 
 inline double clampTo(double t, double a, double b) { return std::min(std::max(t, a), b); }
@@ -114,7 +114,9 @@ SurfaceDerivs NurbsSurface::derivs(double u, double v, int order) const {
       h.a02 += bu(0, i) * t2;
     }
   }
-  return rationalize(h, order, rational_);
+  SurfaceDerivs d;
+  rationalize(h, order, rational_, d);
+  return d;
 }
 
 Vec3 NurbsSurface::point(double u, double v) const {
@@ -134,6 +136,53 @@ Vec3 NurbsSurface::point(double u, double v) const {
   return a.head<3>() / a[3];
 }
 
+namespace {
+
+// The per-point half of derivsGrid: with the v-contracted rows R (three
+// Vec4 per pole row: orders 0, 1, 2 in v) and the packed u-basis B (orders
+// 0..2, P values each), sum over the P pole rows. P, ORDER and RATIONAL are
+// compile-time for the common cases so the loop unrolls and nothing leaves
+// the registers before the final stores. The sums run in the same order as
+// derivs(), so both agree to rounding.
+template <int PC, int ORDER, bool RATIONAL>
+void gridRow(int Pdyn, std::size_t m, const double* basis, const int* base, const Vec4* R, SurfaceDerivs* dst) {
+  const int P = PC > 0 ? PC : Pdyn;
+  for (std::size_t a = 0; a < m; ++a) {
+    const double* B = basis + a * 3 * P;
+    const Vec4* r = R + 3 * static_cast<std::size_t>(base[a]);
+    HDerivs h{Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero()};
+    for (int i = 0; i < P; ++i) {
+      const Vec4& t0 = r[3 * i];
+      const Vec4& t1 = r[3 * i + 1];
+      h.a00 += B[i] * t0;
+      h.a10 += B[P + i] * t0;
+      h.a01 += B[i] * t1;
+      if constexpr (ORDER >= 2) {
+        h.a20 += B[2 * P + i] * t0;
+        h.a11 += B[P + i] * t1;
+        h.a02 += B[i] * r[3 * i + 2];
+      }
+    }
+    rationalize(h, ORDER, RATIONAL, dst[a]);
+  }
+}
+
+using GridRowFn = void (*)(int, std::size_t, const double*, const int*, const Vec4*, SurfaceDerivs*);
+
+template <int ORDER, bool RATIONAL>
+GridRowFn gridRowFor(int P) {
+  switch (P) {
+    case 2: return gridRow<2, ORDER, RATIONAL>;
+    case 3: return gridRow<3, ORDER, RATIONAL>;
+    case 4: return gridRow<4, ORDER, RATIONAL>;
+    case 5: return gridRow<5, ORDER, RATIONAL>;
+    case 6: return gridRow<6, ORDER, RATIONAL>;
+    default: return gridRow<0, ORDER, RATIONAL>;
+  }
+}
+
+}  // namespace
+
 void NurbsSurface::derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
                               int order) const {
   order = std::clamp(order, 1, 2);
@@ -141,54 +190,49 @@ void NurbsSurface::derivsGrid(std::span<const double> us, std::span<const double
   if (out.size() < m * vs.size()) throw std::invalid_argument("derivsGrid: output too small");
   if (m == 0 || vs.empty()) return;
   const Domain dom = domain();
-  // Basis rows in u, computed once for the whole grid.
-  std::vector<BasisDerivs> bu(m);
+  const int P = pu_ + 1;
+  // Basis rows in u, computed once for the whole grid and packed
+  // (orders 0..2, P values each) so that a row of points reads them from L1.
+  std::vector<double> basis(m * 3 * P);
+  std::vector<int> base(m);
   int rowLo = nu_, rowHi = 0;
-  for (std::size_t a = 0; a < m; ++a) {
-    const double u = clampTo(us[a], dom.u0, dom.u1);
-    basisDerivs(ku_, pu_, findSpan(ku_, pu_, nu_, u), u, order, bu[a]);
-    rowLo = std::min(rowLo, bu[a].span - pu_);
-    rowHi = std::max(rowHi, bu[a].span);
+  {
+    std::vector<int> spans(m);
+    for (std::size_t a = 0; a < m; ++a) {
+      const double u = clampTo(us[a], dom.u0, dom.u1);
+      BasisDerivs bu;
+      spans[a] = findSpan(ku_, pu_, nu_, u);
+      basisDerivs(ku_, pu_, spans[a], u, order, bu);
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < P; ++i) basis[(a * 3 + k) * P + i] = k <= order ? bu(k, i) : 0.0;
+      rowLo = std::min(rowLo, spans[a] - pu_);
+      rowHi = std::max(rowHi, spans[a]);
+    }
+    for (std::size_t a = 0; a < m; ++a) base[a] = spans[a] - pu_ - rowLo;
   }
   // For each v, contract every needed row of poles in v once:
-  // R_i^(l) = sum_j N_j^(l)(v) P_ij, then per u only (p+1) terms remain.
+  // R_i^(l) = sum_j N_j^(l)(v) P_ij, then per u only P terms remain.
   const int rows = rowHi - rowLo + 1;
-  std::vector<Vec4> r0(rows), r1(rows), r2(order >= 2 ? rows : 0);
+  std::vector<Vec4> R(3 * static_cast<std::size_t>(rows), Vec4::Zero());
+  const GridRowFn row = order >= 2 ? (rational_ ? gridRowFor<2, true>(P) : gridRowFor<2, false>(P))
+                                   : (rational_ ? gridRowFor<1, true>(P) : gridRowFor<1, false>(P));
   for (std::size_t b = 0; b < vs.size(); ++b) {
     const double v = clampTo(vs[b], dom.v0, dom.v1);
     BasisDerivs bv;
     basisDerivs(kv_, pv_, findSpan(kv_, pv_, nv_, v), v, order, bv);
     for (int i = 0; i < rows; ++i) {
-      const Vec4* row = &hp_[static_cast<std::size_t>(rowLo + i) * nv_ + (bv.span - pv_)];
+      const Vec4* poles = &hp_[static_cast<std::size_t>(rowLo + i) * nv_ + (bv.span - pv_)];
       Vec4 t0 = Vec4::Zero(), t1 = Vec4::Zero(), t2 = Vec4::Zero();
       for (int j = 0; j <= pv_; ++j) {
-        t0 += bv(0, j) * row[j];
-        t1 += bv(1, j) * row[j];
-        if (order >= 2) t2 += bv(2, j) * row[j];
+        t0 += bv(0, j) * poles[j];
+        t1 += bv(1, j) * poles[j];
+        if (order >= 2) t2 += bv(2, j) * poles[j];
       }
-      r0[i] = t0;
-      r1[i] = t1;
-      if (order >= 2) r2[i] = t2;
+      R[3 * i] = t0;
+      R[3 * i + 1] = t1;
+      R[3 * i + 2] = t2;
     }
-    SurfaceDerivs* dst = out.data() + b * m;
-    for (std::size_t a = 0; a < m; ++a) {
-      const BasisDerivs& B = bu[a];
-      const int base = B.span - pu_ - rowLo;
-      HDerivs h{Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero()};
-      for (int i = 0; i <= pu_; ++i) {
-        const Vec4& t0 = r0[base + i];
-        const Vec4& t1 = r1[base + i];
-        h.a00 += B(0, i) * t0;
-        h.a10 += B(1, i) * t0;
-        h.a01 += B(0, i) * t1;
-        if (order >= 2) {
-          h.a20 += B(2, i) * t0;
-          h.a11 += B(1, i) * t1;
-          h.a02 += B(0, i) * r2[base + i];
-        }
-      }
-      dst[a] = rationalize(h, order, rational_);
-    }
+    row(P, m, basis.data(), base.data(), R.data(), out.data() + b * m);
   }
 }
 

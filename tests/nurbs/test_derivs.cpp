@@ -141,3 +141,44 @@ INSTANTIATE_TEST_SUITE_P(Families, DerivativeTest, testing::ValuesIn(test::allFa
 
 }  // namespace
 }  // namespace silimp
+
+namespace silimp {
+namespace {
+
+// normalFrame is written out in scalars for speed: it must equal the
+// vector formulas of MATH.md §2 to rounding.
+TEST(NormalFrame, EqualsTheVectorFormulas) {
+  Rng rng(24);
+  for (int i = 0; i < 2000; ++i) {
+    SurfaceDerivs d;
+    d.su = rng.direction() * rng.uniform(0.1, 10);
+    d.sv = rng.direction() * rng.uniform(0.1, 10);
+    d.suu = rng.direction() * rng.uniform(0, 10);
+    d.suv = rng.direction() * rng.uniform(0, 10);
+    d.svv = rng.direction() * rng.uniform(0, 10);
+    const NormalFrame f = normalFrame(d);
+    const Vec3 n = d.su.cross(d.sv);
+    if (isDegenerate(n.norm(), d.su.norm(), d.sv.norm())) {
+      EXPECT_TRUE(f.degenerate);
+      continue;
+    }
+    const Vec3 N = n.normalized();
+    const Vec3 nu = d.suu.cross(d.sv) + d.su.cross(d.suv), nv = d.suv.cross(d.sv) + d.su.cross(d.svv);
+    const Vec3 Nu = (nu - N.dot(nu) * N) / n.norm(), Nv = (nv - N.dot(nv) * N) / n.norm();
+    ASSERT_FALSE(f.degenerate);
+    EXPECT_NEAR(f.area, n.norm(), 1e-14 * n.norm());
+    EXPECT_LE((f.n - N).norm(), 1e-15 * 4);
+    EXPECT_LE((f.nu - Nu).norm(), 1e-13 * std::max(1.0, Nu.norm()));
+    EXPECT_LE((f.nv - Nv).norm(), 1e-13 * std::max(1.0, Nv.norm()));
+  }
+  // Parallel tangents: degenerate, defaults kept, no NaN.
+  SurfaceDerivs d;
+  d.su = Vec3(1, 2, 3);
+  d.sv = Vec3(2, 4, 6);
+  const NormalFrame f = normalFrame(d);
+  EXPECT_TRUE(f.degenerate);
+  EXPECT_TRUE(f.n.allFinite() && f.nu.allFinite() && f.nv.allFinite());
+}
+
+}  // namespace
+}  // namespace silimp
