@@ -213,6 +213,8 @@ NurbsSurface torus(const Vec3& center, double R, double r) {
 
 NurbsSurface cylinder(const Vec3& base, double r, double z0, double z1) {
   checkRadius(r, "cylinder");
+  if (!std::isfinite(z0) || !std::isfinite(z1) || !(z1 > z0))
+    throw InputError("cylinder: height range [" + num(z0) + ", " + num(z1) + "] is empty");
   return cone(base, r, r, z0, z1);
 }
 
