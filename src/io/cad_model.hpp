@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/cad_sniff.hpp"  // looksLikeStep, looksLikeIges
 #include "nurbs/face.hpp"
 
 namespace silimp {
@@ -26,9 +27,5 @@ struct CadModel {
 // which is opened on first use. Throws InputError naming the file and the
 // problem when the file cannot be read or holds no faces.
 CadModel loadCad(const std::string& path);
-
-// True when the first bytes of the file look like STEP or IGES.
-bool looksLikeStep(const std::string& head);
-bool looksLikeIges(const std::string& head);
 
 }  // namespace silimp

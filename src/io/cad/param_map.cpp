@@ -1,0 +1,122 @@
+#include "io/cad/param_map.hpp"
+
+#include <Bnd_Box.hxx>
+#include <gp_Vec.hxx>
+
+#include <algorithm>
+#include <cmath>
+
+namespace silimp::occt {
+namespace {
+
+constexpr int kSamples = 17;   // per direction, for starting guesses
+constexpr int kMaxNewton = 40;
+
+}  // namespace
+
+double ParamMap::interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x) {
+  // Piecewise linear, extended linearly past both ends.
+  const auto it = std::upper_bound(xs.begin() + 1, xs.end() - 1, x);
+  const std::size_t k = static_cast<std::size_t>(it - xs.begin()) - 1;
+  const double t = (x - xs[k]) / (xs[k + 1] - xs[k]);
+  return ys[k] + t * (ys[k + 1] - ys[k]);
+}
+
+double ParamMap::solve(bool alongU, double s, double guess) const {
+  const gp_Pnt p = alongU ? from_->Value(s, vMid_) : from_->Value(uMid_, s);
+  double t = guess;
+  gp_Pnt q;
+  gp_Vec du, dv;
+  for (int it = 0; it < kMaxNewton; ++it) {
+    if (alongU)
+      to_->D1(t, vMidT_, q, du, dv);
+    else
+      to_->D1(uMidT_, t, q, du, dv);
+    const gp_Vec d = alongU ? du : dv;
+    const gp_Vec r(p, q);
+    const double dd = d.SquareMagnitude();
+    if (!(dd > 0.0)) break;
+    // Gauss-Newton on |to - p|^2: quadratic convergence, the residual is 0.
+    const double step = r.Dot(d) / dd;
+    t -= step;
+    if (std::abs(step) <= 1e-15 * (1.0 + std::abs(t))) break;
+  }
+  if (alongU)
+    q = to_->Value(t, vMidT_);
+  else
+    q = to_->Value(uMidT_, t);
+  if (!(q.Distance(p) <= tol_) || !std::isfinite(t))
+    throw ParamMapFailure("parameter " + std::to_string(s) + " has no image on the B-spline");
+  return t;
+}
+
+double ParamMap::mapU(double u) const { return solve(true, u, interpolate(us_, usT_, u)); }
+double ParamMap::mapV(double v) const { return solve(false, v, interpolate(vs_, vsT_, v)); }
+
+std::optional<ParamMap> ParamMap::build(const Handle(Geom_Surface)& from, const Handle(Geom_BSplineSurface)& to,
+                                        double u0, double u1, double v0, double v1) {
+  if (!(u1 > u0) || !(v1 > v0) || from.IsNull() || to.IsNull()) return std::nullopt;
+  ParamMap m;
+  m.from_ = from;
+  m.to_ = to;
+  Bnd_Box box;
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) box.Add(from->Value(u0 + (u1 - u0) * i / 4, v0 + (v1 - v0) * j / 4));
+  m.tol_ = 1e-9 * std::sqrt(box.SquareExtent()) + 1e-12;
+  m.uMid_ = 0.5 * (u0 + u1);
+  m.vMid_ = 0.5 * (v0 + v1);
+
+  // The image of the middle point: 2-D Gauss-Newton from the affine guess.
+  double a0, a1, b0, b1;
+  to->Bounds(a0, a1, b0, b1);
+  double s = a0 + (m.uMid_ - u0) / (u1 - u0) * (a1 - a0);
+  double t = b0 + (m.vMid_ - v0) / (v1 - v0) * (b1 - b0);
+  const gp_Pnt p = from->Value(m.uMid_, m.vMid_);
+  gp_Pnt q;
+  gp_Vec du, dv;
+  for (int it = 0; it < kMaxNewton; ++it) {
+    to->D1(s, t, q, du, dv);
+    const gp_Vec r(p, q);
+    const double a = du.Dot(du), b = du.Dot(dv), c = dv.Dot(dv);
+    const double det = a * c - b * b;
+    if (!(det > 1e-300)) return std::nullopt;  // degenerate middle point
+    const double ru = r.Dot(du), rv = r.Dot(dv);
+    const double ds = -(c * ru - b * rv) / det, dt = -(a * rv - b * ru) / det;
+    s += ds;
+    t += dt;
+    if (std::abs(ds) + std::abs(dt) <= 1e-15 * (1.0 + std::abs(s) + std::abs(t))) break;
+  }
+  if (!(to->Value(s, t).Distance(p) <= m.tol_)) return std::nullopt;
+  m.uMidT_ = s;
+  m.vMidT_ = t;
+
+  try {
+    // Sampled maps, each solve starting from the previous one.
+    for (int dir = 0; dir < 2; ++dir) {
+      auto& xs = dir == 0 ? m.us_ : m.vs_;
+      auto& ys = dir == 0 ? m.usT_ : m.vsT_;
+      const double lo = dir == 0 ? u0 : v0, hi = dir == 0 ? u1 : v1;
+      const double tlo = dir == 0 ? a0 : b0, thi = dir == 0 ? a1 : b1;
+      double guess = tlo;
+      for (int k = 0; k < kSamples; ++k) {
+        const double x = lo + (hi - lo) * k / (kSamples - 1);
+        if (k > 0) guess = ys.back() + (thi - tlo) / (kSamples - 1);
+        xs.push_back(x);
+        ys.push_back(m.solve(dir == 0, x, guess));
+      }
+      for (std::size_t k = 1; k < ys.size(); ++k)
+        if (!(ys[k] > ys[k - 1])) return std::nullopt;  // not monotone: not a reparametrisation
+    }
+    // Separable: the product of the two 1-D maps reproduces the surface.
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 4; ++j) {
+        const double u = u0 + (u1 - u0) * (i + 0.37) / 5, v = v0 + (v1 - v0) * (j + 0.61) / 5;
+        if (!(to->Value(m.mapU(u), m.mapV(v)).Distance(from->Value(u, v)) <= m.tol_)) return std::nullopt;
+      }
+  } catch (const ParamMapFailure&) {
+    return std::nullopt;
+  }
+  return m;
+}
+
+}  // namespace silimp::occt

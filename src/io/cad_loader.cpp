@@ -1,0 +1,35 @@
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/module.hpp"
+#include "io/cad_model.hpp"
+
+namespace silimp {
+namespace {
+
+using ReadFn = int (*)(const char* path, CadModel* out, std::string* error);
+
+ReadFn cadReader() {
+  try {
+    return reinterpret_cast<ReadFn>(moduleSymbol("silimp_cad", "silimp_cad_read"));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("STEP and IGES files need the CAD module: ") + e.what());
+  }
+}
+
+}  // namespace
+
+CadModel loadCad(const std::string& path) {
+  // The module repeats this check; doing it here first means that a file
+  // that is plainly not STEP or IGES never loads OpenCASCADE.
+  if (cadKind(path, fileHead(path)) == CadKind::Unknown) throw InputError(path + ": not a STEP or IGES file");
+
+  CadModel model;
+  std::string error;
+  const int status = cadReader()(path.c_str(), &model, &error);
+  if (status == kExitBadInput) throw InputError(error);
+  if (status != kExitOk) throw std::runtime_error(path + ": " + error);
+  return model;
+}
+
+}  // namespace silimp

@@ -1,0 +1,169 @@
+#include "cad_checks.hpp"
+
+#include <BRepBuilderAPI_NurbsConvert.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom_Surface.hxx>
+#include <Precision.hxx>
+#include <TopoDS.hxx>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "core/rng.hpp"
+
+namespace silimp::test {
+namespace {
+
+Domain sampleBox(const Face& f) {
+  const Domain d = f.surface->domain();
+  if (!f.trim || f.trim->empty()) return d;
+  const Domain e = f.trim->extent();
+  return {std::max(d.u0, e.u0), std::min(d.u1, e.u1), std::max(d.v0, e.v0), std::min(d.v1, e.v1)};
+}
+
+Vec3 vec(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// Smallest singular value of [S_u S_v]: 3-D length per unit (u, v) length,
+// at worst.
+double sigmaMin(const SurfaceDerivs& d) {
+  const double E = d.su.dot(d.su), F = d.su.dot(d.sv), G = d.sv.dot(d.sv);
+  const double tr = 0.5 * (E + G), det = E * G - F * F;
+  return std::sqrt(std::max(0.0, tr - std::sqrt(std::max(0.0, tr * tr - det))));
+}
+
+// Gauss-Legendre nodes and weights on [-1, 1].
+constexpr double kGx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+constexpr double kGw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                           0.2369268850561891};
+
+}  // namespace
+
+TopoDS_Face occtConverted(const TopoDS_Face& face) {
+  BRepBuilderAPI_NurbsConvert conv(face.Oriented(TopAbs_FORWARD), Standard_True);
+  return TopoDS::Face(conv.Shape().Oriented(TopAbs_FORWARD));
+}
+
+EvalError compareEvaluation(const TopoDS_Face& converted, const Face& native, double scale, int n) {
+  EvalError err;
+  const Handle(Geom_Surface) s = BRep_Tool::Surface(converted);  // world coordinates
+  const Domain box = sampleBox(native);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = box.u0 + box.width() * (i + 0.5) / n, v = box.v0 + box.height() * (j + 0.5) / n;
+      gp_Pnt p;
+      gp_Vec du, dv;
+      s->D1(u, v, p, du, dv);
+      const SurfaceDerivs d = native.surface->derivs(u, v, 1);
+      const Vec3 su = vec(du.XYZ()), sv = vec(dv.XYZ());
+      const double dscale = std::max(su.norm(), sv.norm());
+      err.point = std::max(err.point, (d.p - vec(p.XYZ())).norm() / scale);
+      if (dscale > 0.0)
+        err.derivative = std::max(err.derivative, std::max((d.su - su).norm(), (d.sv - sv).norm()) / dscale);
+      const Vec3 cr = su.cross(sv);
+      if (cr.norm() > 1e-6 * su.norm() * sv.norm()) {
+        const SurfacePoint sp = native.surface->evaluate(u, v);
+        const double c = std::clamp(sp.f.n.dot(cr.normalized()), -1.0, 1.0);
+        err.normal = std::max(err.normal, std::acos(c));
+      }
+      ++err.samples;
+    }
+  return err;
+}
+
+ClassifyResult compareClassification(const TopoDS_Face& converted, const Face& native, double band3d, int n,
+                                     std::uint64_t seed) {
+  ClassifyResult r;
+  BRepTopAdaptor_FClass2d occt(converted, Precision::PConfusion());
+  // Within the surface's domain (the native trim does not wrap around a
+  // periodic surface's seam; OCCT's classifier does).
+  const Domain d = native.surface->domain();
+  const Domain e = sampleBox(native);
+  const double mu = 0.05 * e.width(), mv = 0.05 * e.height();
+  const Domain b{std::max(d.u0, e.u0 - mu), std::min(d.u1, e.u1 + mu), std::max(d.v0, e.v0 - mv),
+                 std::min(d.v1, e.v1 + mv)};
+  Rng rng(seed);
+  for (int k = 0; k < n; ++k) {
+    const double u = rng.uniform(b.u0, b.u1), v = rng.uniform(b.v0, b.v1);
+    const Vec2 q(u, v);
+    const double s = sigmaMin(native.surface->derivs(q.x(), q.y(), 1));
+    const double dist = native.trim ? native.trim->distanceToBoundary(Vec2(u, v)) : 0.0;
+    if (!native.trim || !(s * dist > band3d)) {
+      ++r.skipped;
+      continue;
+    }
+    const TopAbs_State st = occt.Perform(gp_Pnt2d(u, v));
+    if (st == TopAbs_ON) {
+      ++r.skipped;
+      continue;
+    }
+    ++r.checked;
+    const bool theirs = st == TopAbs_IN, ours = native.inside(u, v);
+    if (ours != theirs) {
+      if (r.disagree++ == 0) {
+        std::ostringstream m;
+        m.precision(17);
+        m << "(" << u << ", " << v << "): native " << ours << ", OCCT " << theirs << ", boundary "
+          << s * dist << " away in 3-D (band " << band3d << ")";
+        r.first = m.str();
+      }
+    }
+  }
+  return r;
+}
+
+Integrals integrate(const std::vector<Face>& faces, int rows) {
+  Integrals out;
+  std::vector<std::pair<double, double>> spans;
+  for (const Face& f : faces) {
+    const Domain b = sampleBox(f);
+    const double h = b.height() / rows;
+    for (int r = 0; r < rows; ++r)
+      for (int g = 0; g < 5; ++g) {
+        const double v = b.v0 + h * (r + 0.5 + 0.5 * kGx[g]);
+        if (f.trim)
+          f.trim->spans(v, spans);
+        else
+          spans.assign(1, {b.u0, b.u1});
+        for (const auto& [a, c] : spans) {
+          // Spans split into pieces so that Gauss follows the surface.
+          const int pieces = std::max(1, static_cast<int>(std::ceil(8.0 * (c - a) / b.width())));
+          for (int p = 0; p < pieces; ++p) {
+            const double a0 = a + (c - a) * p / pieces, a1 = a + (c - a) * (p + 1) / pieces;
+            for (int q = 0; q < 5; ++q) {
+              const double u = 0.5 * (a0 + a1) + 0.5 * (a1 - a0) * kGx[q];
+              const SurfaceDerivs d = f.surface->derivs(u, v, 1);
+              const Vec3 cr = d.su.cross(d.sv);
+              const double w = 0.25 * kGw[g] * kGw[q] * h * (a1 - a0);
+              out.area += w * cr.norm();
+              out.volume += w * d.p.dot(f.outward(cr)) / 3.0;
+            }
+          }
+        }
+      }
+  }
+  return out;
+}
+
+double faceDiagonal(const Face& f) {
+  const Domain b = sampleBox(f);
+  Box3 box;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) box.add(f.surface->point(b.u0 + b.width() * i / 8, b.v0 + b.height() * j / 8));
+  return box.diagonal();
+}
+
+std::vector<std::vector<double>> stepFileColours(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  std::vector<std::vector<double>> out;
+  static const std::regex re(R"(COLOUR_RGB\s*\(\s*'[^']*'\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+)\s*,\s*([-+0-9.eE]+))");
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])});
+  return out;
+}
+
+}  // namespace silimp::test
