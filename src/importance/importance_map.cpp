@@ -218,40 +218,55 @@ void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMet
   for (std::size_t t = 0; t < tasks.size(); ++t) out[tasks[t].job].wideTexels += wide[t];
 }
 
+namespace {
+
+// Values this far below the largest count as none (planes give rounding noise).
+constexpr double kNegligible = 1e-9;
+
+double largest(std::span<const std::span<const float>> values) {
+  double m = 0.0;
+  for (const auto& v : values)
+    for (float x : v)
+      if (std::isfinite(x)) m = std::max(m, double(x));
+  return m;
+}
+
+// Weights of the area quantile: area where the value is not negligible.
+void bearingArea(std::span<const float> value, std::span<const float> area, std::span<const float> coverage,
+                 double floor, std::vector<float>& out) {
+  out.resize(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i)
+    out[i] = value[i] > floor ? area[i] * (coverage.empty() ? 1.0f : coverage[i]) : 0.0f;
+}
+
+}  // namespace
+
 double faceNormalizer(std::span<const FaceImportance* const> faces, double q) {
-  std::vector<std::vector<float>> mass(faces.size());
-  parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k) {
-      const FaceImportance& f = *faces[k];
-      mass[k].resize(f.value.size());
-      for (std::size_t i = 0; i < f.value.size(); ++i) mass[k][i] = f.value[i] * f.area[i] * f.coverage[i];
-    }
-  });
   std::vector<std::span<const float>> v(faces.size()), w(faces.size());
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    v[k] = faces[k]->value;
-    w[k] = mass[k];
-  }
+  for (std::size_t k = 0; k < faces.size(); ++k) v[k] = faces[k]->value;
+  const double floor = kNegligible * largest(v);
+  std::vector<std::vector<float>> weight(faces.size());
+  parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) bearingArea(faces[k]->value, faces[k]->area, faces[k]->coverage, floor, weight[k]);
+  });
+  for (std::size_t k = 0; k < faces.size(); ++k) w[k] = weight[k];
   return weightedQuantile(v, w, q);
 }
 
 double meshNormalizer(std::span<const MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes,
                       double q) {
-  std::vector<std::vector<float>> mass(meshes.size());
+  std::vector<std::span<const float>> v(meshes.size()), w(meshes.size());
+  for (std::size_t k = 0; k < meshes.size(); ++k) v[k] = meshes[k]->triangle;
+  const double floor = kNegligible * largest(v);
+  std::vector<std::vector<float>> area(meshes.size()), weight(meshes.size());
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     const TriMesh& M = *triMeshes[k];
-    const std::vector<float>& val = meshes[k]->triangle;
-    mass[k].resize(val.size());
-    parallelFor(val.size(), std::size_t(1) << 15, [&](std::size_t t0, std::size_t t1) {
-      for (std::size_t t = t0; t < t1; ++t) {
-        mass[k][t] = static_cast<float>(val[t] * triangleArea(M, t));
-      }
+    area[k].resize(M.triangles.size());
+    parallelFor(M.triangles.size(), std::size_t(1) << 15, [&](std::size_t t0, std::size_t t1) {
+      for (std::size_t t = t0; t < t1; ++t) area[k][t] = static_cast<float>(triangleArea(M, t));
     });
-  }
-  std::vector<std::span<const float>> v(meshes.size()), w(meshes.size());
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    v[k] = meshes[k]->triangle;
-    w[k] = mass[k];
+    bearingArea(v[k], area[k], {}, floor, weight[k]);
+    w[k] = weight[k];
   }
   return weightedQuantile(v, w, q);
 }

@@ -53,12 +53,13 @@ void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMet
 void rowCoverage(const Trim& trim, const Domain& domain, int width, double v0, double v1, int samples,
                  std::span<float> out);
 
-// The scene normaliser: the smallest raw value above which lies at most
-// (1 - q) of the total importance mass (value x area x coverage) of the
-// faces, so that large flat regions do not pull it to 0 and isolated spikes
-// (poles, apexes) do not set the scale. q = 1: the largest value.
+// The scene normaliser: the q-quantile of the raw values weighted by the
+// area they cover (texel area x coverage), over the importance-bearing
+// area only (values above 1e-9 of the largest), so that planes do not pull
+// it to 0 and isolated spikes (poles, apexes) do not set the scale: 1 - q of
+// that area saturates at normalised 1. q = 1: the largest value.
 double faceNormalizer(std::span<const FaceImportance* const> faces, double q);
-// The same over mesh triangles (value x triangle area).
+// The same over mesh triangles (weighted by triangle area).
 double meshNormalizer(std::span<const MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes,
                       double q);
 

@@ -23,8 +23,9 @@ struct ImportanceOptions {
   int maxResolution = 512;
   // Automatic resolution: at least this many texels per side.
   int minResolution = 8;
-  // Normalisation: raw values are divided by this quantile of the scene's
-  // values (surfaces and meshes separately, docs/importance.md); 1 is the maximum.
+  // Normalisation: raw values are divided by this area-weighted quantile of
+  // the scene's values (surfaces and meshes separately; importance_map.hpp,
+  // docs/importance.md); 1 is the maximum.
   double normalizePercentile = 0.99;
   // Sub-rows per texel row used to measure how much of a texel is inside the trim.
   int trimSamples = 4;

@@ -3,6 +3,7 @@
 // reference, non-conjugate grids, and the Monte Carlo z-scores.
 #include <gtest/gtest.h>
 
+#include "analytic_surfaces.hpp"
 #include "core/error.hpp"
 #include "importance/compare.hpp"
 #include "importance/grid_tessellation.hpp"
@@ -77,6 +78,21 @@ TEST(Compare, MonteCarloAgreesWithBothTheorems) {
     EXPECT_NEAR(l.cells->meanZ, 0.8, 0.2);
     EXPECT_LT(l.edges->maxZ, 4.5);
   }
+}
+
+TEST(Compare, MaxErrorIsFirstOrderOnlyAlongTheRationalCirclesKnots) {
+  // The NURBS torus's angles are rational quadratic quarter arcs, only C1 at
+  // their joints: the flat-normal error changes there, so the worst triangle
+  // (on a knot line) converges at first order while the mean stays second
+  // order. The trigonometric torus, smooth everywhere, has both second order.
+  CompareOptions o;
+  o.levels = {32, 64, 128};
+  const CompareResult nurbs = compareSurface("torus", *builtinSurface("torus"), o);
+  const CompareResult trig = compareSurface("trig torus", test::TrigTorus(1.0, 0.4), o);
+  const auto maxOrder = [](const CompareResult& r) { return std::log2(r.levels[1].maxError / r.levels[2].maxError); };
+  EXPECT_NEAR(maxOrder(nurbs), 1.0, 0.15);
+  EXPECT_NEAR(maxOrder(trig), 2.0, 0.15);
+  EXPECT_NEAR(*trig.levels[2].order, 2.0, 0.1);
 }
 
 TEST(GridTessellation, WeldsSeamsAndPoles) {

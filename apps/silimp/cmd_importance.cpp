@@ -1,0 +1,340 @@
+// `silimp importance FILE`: silhouette importance (paper §2) of given cells
+// (--cells, one JSON object per line), as map files per face and value files
+// per mesh (--maps DIR, paper §3's importance texture), or as a summary.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "importance/importance_map.hpp"
+#include "importance/scene_importance.hpp"
+#include "importance/surface_importance.hpp"
+#include "io/image_file.hpp"
+#include "io/load.hpp"
+
+namespace silimp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct ImportanceCliOptions {
+  std::string file, cells, maps, format = "exr", meshFormat = "ply", method = "paper", rule = "average";
+  bool json = false;
+  int resolution = 0, maxResolution = 512;
+  double percentile = 0.99;
+  CommonOptions common;
+};
+
+const std::map<std::string, SurfaceMethod> kMethods = {
+    {"paper", SurfaceMethod::Paper}, {"exact", SurfaceMethod::Exact}, {"intrinsic", SurfaceMethod::Intrinsic}};
+
+std::string where(const std::string& file, int line) { return file + ":" + std::to_string(line) + ": "; }
+
+// --cells: "face u0 u1 v0 v1" per line ('#' comments, blank lines skipped).
+int runCells(const ImportanceCliOptions& o) {
+  const SceneObject obj = loadGeometry(o.file);
+  if (obj.faces.empty()) throw InputError(o.file + ": has no surfaces (cells need a parameter domain)");
+  std::map<int, const Face*> byIndex;
+  for (const Face& f : obj.faces) byIndex[f.sourceIndex] = &f;
+  std::ifstream in(o.cells);
+  if (!in) throw InputError(o.cells + ": cannot open file");
+  std::string line, out;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream ls(line);
+    long long face;
+    double u0, u1, v0, v1;
+    std::string rest;
+    if (!(ls >> face >> u0 >> u1 >> v0 >> v1) || (ls >> rest))
+      throw InputError(where(o.cells, lineNo) + "expected \"face u0 u1 v0 v1\"");
+    const auto it = byIndex.find(static_cast<int>(face));
+    if (face < 0 || face > 1 << 30 || it == byIndex.end())
+      throw InputError(where(o.cells, lineNo) + "no face " + std::to_string(face) + " in " + o.file);
+    const Face& f = *it->second;
+    const Domain d = f.surface->domain();
+    const double slack = 1e-12 * std::max({1.0, std::abs(d.u0), std::abs(d.u1), std::abs(d.v0), std::abs(d.v1)});
+    if (!(u0 < u1) || !(v0 < v1)) throw InputError(where(o.cells, lineNo) + "empty cell (need u0 < u1 and v0 < v1)");
+    if (!(u0 >= d.u0 - slack && u1 <= d.u1 + slack && v0 >= d.v0 - slack && v1 <= d.v1 + slack)) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << where(o.cells, lineNo) << "cell [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1
+          << "] leaves face " << face << "'s domain [" << d.u0 << ", " << d.u1 << "] x [" << d.v0 << ", " << d.v1 << "]";
+      throw InputError(msg.str());
+    }
+    const Domain cell{std::max(u0, d.u0), std::min(u1, d.u1), std::max(v0, d.v0), std::min(v1, d.v1)};
+    const CellImportance c = cellImportance(*f.surface, cell);
+    float inside = 1.0f;
+    if (f.trim && !f.trim->empty()) rowCoverage(*f.trim, cell, 1, cell.v0, cell.v1, 64, {&inside, 1});
+    json j{{"face", face},       {"u0", u0},          {"u1", u1},
+           {"v0", v0},           {"v1", v1},          {"paper", c.paper},
+           {"exact", c.exact},   {"intrinsic", c.intrinsic}, {"inside", inside}};
+    if (!c.inHemisphere) j["in_hemisphere"] = false;
+    if (o.json) {
+      out += j.dump() + "\n";
+    } else {
+      std::ostringstream os;
+      os.precision(6);
+      os << "face " << face << " [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1 << "]: paper " << c.paper
+         << "  exact " << c.exact << "  intrinsic " << c.intrinsic << "  inside " << inside
+         << (c.inHemisphere ? "" : "  (normals span more than a hemisphere)") << "\n";
+      out += os.str();
+    }
+  }
+  std::cout << out;
+  return kExitOk;
+}
+
+ImportanceOptions importanceOptions(const ImportanceCliOptions& o) {
+  ImportanceOptions io;
+  io.method = kMethods.at(o.method);
+  io.rule = o.rule == "maximum" ? TriangleRule::Maximum : TriangleRule::Average;
+  io.resolution = o.resolution;
+  io.maxResolution = o.maxResolution;
+  io.minResolution = std::min(io.minResolution, o.maxResolution);
+  io.normalizePercentile = o.percentile;
+  io.allChannels = true;
+  return io;
+}
+
+// Image rows run from the top, i.e. from v1 down to v0, columns from u0.
+FloatImage mapImage(const FaceImportance& f, bool png) {
+  FloatImage img;
+  img.width = f.width;
+  img.height = f.height;
+  if (png) img.channels = {"Y", "A"};  // normalised importance, trim mask
+  else img.channels = {"paper", "exact", "intrinsic", "mask"};
+  const std::size_t nc = img.channels.size();
+  img.pixels.resize(static_cast<std::size_t>(f.width) * f.height * nc);
+  for (int r = 0; r < f.height; ++r)
+    for (int c = 0; c < f.width; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * f.width + c;
+      float* px = img.pixels.data() + (static_cast<std::size_t>(f.height - 1 - r) * f.width + c) * nc;
+      if (png) {
+        px[0] = f.normalized[i];
+        px[1] = f.coverage[i];
+      } else {
+        px[0] = f.paper[i];
+        px[1] = f.exact[i];
+        px[2] = f.intrinsic[i];
+        px[3] = f.coverage[i];
+      }
+    }
+  return img;
+}
+
+std::string meshPly(const TriMesh& m, const MeshImportance& mi) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "ply\nformat ascii 1.0\ncomment silimp importance: Theorem 1 (alpha/pi), normalised to [0,1]\n"
+     << "element vertex " << m.vertexCount()
+     << "\nproperty float x\nproperty float y\nproperty float z\nproperty float importance\n"
+        "property float importance_normalized\n"
+     << "element face " << m.triangleCount()
+     << "\nproperty list uchar int vertex_indices\nproperty float importance\nproperty float importance_normalized\n"
+        "property float seed_weight\nend_header\n";
+  for (int v = 0; v < m.vertexCount(); ++v) {
+    const Vec3& p = m.positions[v];
+    os << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << mi.vertex[v] << ' ' << mi.vertexNormalized[v] << '\n';
+  }
+  for (int t = 0; t < m.triangleCount(); ++t) {
+    const Eigen::Vector3i& f = m.triangles[t];
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << ' ' << mi.triangle[t] << ' ' << mi.triangleNormalized[t]
+       << ' ' << mi.seedWeight[t] << '\n';
+  }
+  return os.str();
+}
+
+std::string vertexCsv(const TriMesh& m, const MeshImportance& mi) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "vertex,x,y,z,importance,importance_normalized\n";
+  for (int v = 0; v < m.vertexCount(); ++v) {
+    const Vec3& p = m.positions[v];
+    os << v << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << mi.vertex[v] << ',' << mi.vertexNormalized[v]
+       << '\n';
+  }
+  return os.str();
+}
+
+std::string triangleCsv(const TriMesh& m, const MeshImportance& mi) {
+  std::ostringstream os;
+  os.precision(9);
+  os << "triangle,a,b,c,importance,importance_normalized,seed_weight\n";
+  for (int t = 0; t < m.triangleCount(); ++t) {
+    const Eigen::Vector3i& f = m.triangles[t];
+    os << t << ',' << f[0] << ',' << f[1] << ',' << f[2] << ',' << mi.triangle[t] << ',' << mi.triangleNormalized[t]
+       << ',' << mi.seedWeight[t] << '\n';
+  }
+  return os.str();
+}
+
+json domainJson(const Domain& d) { return json::array({d.u0, d.u1, d.v0, d.v1}); }
+
+int runMaps(const ImportanceCliOptions& o) {
+  const Scene scene = loadScene(o.file);
+  const SceneImportance si = computeImportance(scene, importanceOptions(o));
+  std::error_code ec;
+  fs::create_directories(o.maps, ec);
+  if (!fs::is_directory(o.maps)) throw InputError(o.maps + ": cannot create folder");
+  const bool png = o.format == "png";
+  const std::string ext = o.format == "tiff" ? "tif" : o.format;
+  json maps = json::array(), meshes = json::array();
+  for (std::size_t ob = 0; ob < scene.objects.size(); ++ob) {
+    const SceneObject& obj = scene.objects[ob];
+    const ObjectImportance& oi = si.objects[ob];
+    for (std::size_t k = 0; k < oi.faces.size(); ++k) {
+      const FaceImportance& f = oi.faces[k];
+      const int index = obj.faces[k].sourceIndex >= 0 ? obj.faces[k].sourceIndex : static_cast<int>(k);
+      const std::string name = "o" + std::to_string(ob) + "_f" + std::to_string(index) + "." + ext;
+      writeImageFile((fs::path(o.maps) / name).string(), mapImage(f, png), png ? PixelType::UInt16 : PixelType::Float);
+      maps.push_back({{"object", ob},
+                      {"object_name", obj.name},
+                      {"face", index},
+                      {"file", name},
+                      {"width", f.width},
+                      {"height", f.height},
+                      {"domain", domainJson(f.domain)},
+                      {"wide_texels", f.wideTexels},
+                      {"expected_silhouette_length", expectedSilhouetteLength(f)}});
+    }
+    if (oi.mesh && obj.mesh) {
+      json files = json::array();
+      const std::string stem = "o" + std::to_string(ob) + "_mesh";
+      if (o.meshFormat == "ply") {
+        writeFileAtomically((fs::path(o.maps) / (stem + ".ply")).string(), meshPly(*obj.mesh, *oi.mesh));
+        files.push_back(stem + ".ply");
+      } else {
+        writeFileAtomically((fs::path(o.maps) / (stem + "_vertices.csv")).string(), vertexCsv(*obj.mesh, *oi.mesh));
+        writeFileAtomically((fs::path(o.maps) / (stem + "_triangles.csv")).string(), triangleCsv(*obj.mesh, *oi.mesh));
+        files = {stem + "_vertices.csv", stem + "_triangles.csv"};
+      }
+      meshes.push_back({{"object", ob},
+                        {"object_name", obj.name},
+                        {"files", files},
+                        {"boundary_edges", oi.mesh->topology->boundaryEdgeCount},
+                        {"non_manifold_edges", oi.mesh->topology->nonManifoldEdgeCount}});
+    }
+  }
+  const json index{{"source", o.file},
+                   {"method", o.method},
+                   {"surface_normalizer", si.surfaceNormalizer},
+                   {"mesh_normalizer", si.meshNormalizer},
+                   {"percentile", o.percentile},
+                   {"image_rows", png ? "top row is v = v1; Y = normalised importance, A = trim coverage"
+                                      : "top row is v = v1; paper, exact: probability per texel; intrinsic: sigma "
+                                        "(1/length); mask: trim coverage"},
+                   {"maps", maps},
+                   {"meshes", meshes}};
+  writeFileAtomically((fs::path(o.maps) / "importance.json").string(), index.dump(2) + "\n");
+  if (!o.common.quiet)
+    std::cout << "wrote " << maps.size() << " map(s) and " << meshes.size() << " mesh file set(s) to " << o.maps
+              << " (index: importance.json)\n";
+  return kExitOk;
+}
+
+// No mode: a summary of the scene's importance.
+int runSummary(const ImportanceCliOptions& o) {
+  const Scene scene = loadScene(o.file);
+  const SceneImportance si = computeImportance(scene, importanceOptions(o));
+  json objects = json::array();
+  std::ostringstream os;
+  os.precision(5);
+  os << "method " << o.method << ", normalisers: surfaces " << si.surfaceNormalizer << ", meshes " << si.meshNormalizer
+     << "\n";
+  for (std::size_t ob = 0; ob < scene.objects.size(); ++ob) {
+    const SceneObject& obj = scene.objects[ob];
+    const ObjectImportance& oi = si.objects[ob];
+    double length = 0.0, area = 0.0;
+    std::size_t texels = 0;
+    int wide = 0;
+    for (const FaceImportance& f : oi.faces) {
+      length += expectedSilhouetteLength(f);
+      for (std::size_t i = 0; i < f.area.size(); ++i) area += double(f.area[i]) * f.coverage[i];
+      texels += f.value.size();
+      wide += f.wideTexels;
+    }
+    json j{{"object", ob}, {"name", obj.name}, {"faces", oi.faces.size()}, {"texels", texels}, {"area", area},
+           {"expected_silhouette_length", length}, {"wide_texels", wide}};
+    os << "object " << ob << " \"" << obj.name << "\": " << oi.faces.size() << " faces, " << texels
+       << " texels, area " << area << ", expected silhouette length " << length;
+    if (oi.mesh) {
+      double sum = 0.0;
+      for (float t : oi.mesh->triangle) sum += t;
+      const double mean = oi.mesh->triangle.empty() ? 0.0 : sum / oi.mesh->triangle.size();
+      j["mesh"] = {{"edges", oi.mesh->edge.size()},
+                   {"boundary_edges", oi.mesh->topology->boundaryEdgeCount},
+                   {"non_manifold_edges", oi.mesh->topology->nonManifoldEdgeCount},
+                   {"mean_triangle_importance", mean}};
+      os << "; mesh: " << oi.mesh->edge.size() << " edges (" << oi.mesh->topology->boundaryEdgeCount << " boundary, "
+         << oi.mesh->topology->nonManifoldEdgeCount << " non-manifold), mean triangle importance " << mean;
+    }
+    if (!obj.importance) os << " (importance: false)";
+    os << "\n";
+    objects.push_back(j);
+  }
+  if (o.json) {
+    std::cout << json{{"method", o.method}, {"surface_normalizer", si.surfaceNormalizer},
+                      {"mesh_normalizer", si.meshNormalizer}, {"objects", objects}}
+                     .dump()
+              << "\n";
+  } else {
+    std::cout << os.str();
+  }
+  return kExitOk;
+}
+
+int runImportance(const ImportanceCliOptions& o) {
+  ThreadLimit limit(o.common.threads);
+  if (!o.cells.empty() && !o.maps.empty()) throw InputError("--cells and --maps: choose one");
+  if (!o.cells.empty()) return runCells(o);
+  if (!o.maps.empty()) return runMaps(o);
+  return runSummary(o);
+}
+
+const CommandRegistration reg(
+    50, "importance", "Silhouette importance of cells (--cells), as map files (--maps), or a summary", [](CLI::App& sub) {
+      auto o = std::make_shared<ImportanceCliOptions>();
+      sub.add_option("FILE", o->file, "Surface, mesh or scene file")->required();
+      sub.add_option("--cells", o->cells, "Text file with one \"face u0 u1 v0 v1\" per line ('#' comments)");
+      sub.add_flag("--json", o->json, "One JSON object per cell (--cells) or a JSON summary");
+      sub.add_option("--maps", o->maps, "Folder for one map per face, one value file per mesh, and importance.json");
+      sub.add_option("--format", o->format, "Map files: exr, tiff (float, named channels) or png (16-bit, normalised)")
+          ->check(CLI::IsMember({"exr", "tiff", "png"}));
+      sub.add_option("--mesh-format", o->meshFormat, "Mesh values: ply (properties) or csv")
+          ->check(CLI::IsMember({"ply", "csv"}));
+      sub.add_option("--resolution", o->resolution, "Texels per side of every map (0: automatic from the face's size)")
+          ->check(CLI::Range(0, 16384));
+      sub.add_option("--max-resolution", o->maxResolution, "Automatic resolution: at most this many texels per side")
+          ->check(CLI::Range(1, 16384));
+      sub.add_option("--method", o->method, "Normalised importance from: paper (Eq. 3), exact (Theorem 2), intrinsic")
+          ->check(CLI::IsMember({"paper", "exact", "intrinsic"}));
+      sub.add_option("--rule", o->rule, "Mesh triangles: average (the paper's) or maximum of their edges")
+          ->check(CLI::IsMember({"average", "maximum"}));
+      sub.add_option("--percentile", o->percentile,
+                     "Normaliser: the area-weighted quantile of the raw values that becomes 1 (1: the maximum)")
+          ->check(CLI::Range(1e-9, 1.0));
+      addThreadsOption(sub, o->common);
+      sub.add_flag("--quiet", o->common.quiet, "No progress line (--maps)");
+      sub.footer(
+          "--cells keys: face, u0, u1, v0, v1, paper (Eq. 3 at the centre: (|N_u| du + |N_v| dv)/pi), exact (hull\n"
+          "perimeter of the corner normals / 2pi), intrinsic (sigma at the centre, expected silhouette length\n"
+          "per unit area), inside (fraction of the cell inside the face's trim); in_hemisphere: false when the\n"
+          "corner normals span more than a hemisphere (exact is then 1). Faces are numbered as in `silimp probe`.\n"
+          "Maps: EXR/TIFF channels paper, exact, intrinsic, mask; PNG Y (normalised) and A (mask); the top image\n"
+          "row is v = v1. Details: docs/importance.md.");
+      return [o] { return runImportance(*o); };
+    });
+
+}  // namespace
+}  // namespace silimp::cli
