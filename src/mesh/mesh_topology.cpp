@@ -224,6 +224,8 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       if (k0 >= nv) continue;
       const std::size_t k1 = std::min(nv, (b + 1) << L.shift);
       int e = bucketEdges[b], boundary = 0, nonManifold = 0;
+      const int bucketEnd = static_cast<int>(edgeBucket[b + 1]);
+      constexpr int kAhead = 16;
       for (std::size_t v = k0; v < k1; ++v) {
         const int end = vertexEdgeStart[v + 1];
         for (int s = vertexEdgeStart[v]; s < end;) {
@@ -232,20 +234,28 @@ MeshTopology buildTopology(const TriMesh& mesh) {
           topo.edges[e] = Eigen::Vector2i(static_cast<int>(v), static_cast<int>(half[s].other));
           topo.edgeFaceStart[e] = s;
           for (int j = s; j < r; ++j) {
+            if (j + kAhead < bucketEnd) {  // the scattered writes to come
+              __builtin_prefetch(triEdge + half[j + kAhead].he, 1);
+              __builtin_prefetch(nbr + half[j + kAhead].he, 1);
+            }
             topo.edgeFaces[j] = static_cast<int>(half[j].he / 3);
             triEdge[half[j].he] = e;
-            nbr[half[j].he] = -1;
           }
+          // Each half-edge's neighbour is written once (these writes are
+          // scattered, so they dominate on meshes without locality).
           if (r - s == 2) {
             nbr[half[s].he] = static_cast<int>(half[s + 1].he / 3);
             nbr[half[s + 1].he] = static_cast<int>(half[s].he / 3);
             topo.edgeKind[e] = EdgeKind::Manifold;
-          } else if (r - s == 1) {
-            topo.edgeKind[e] = EdgeKind::Boundary;
-            ++boundary;
           } else {
-            topo.edgeKind[e] = EdgeKind::NonManifold;
-            ++nonManifold;
+            for (int j = s; j < r; ++j) nbr[half[j].he] = -1;
+            if (r - s == 1) {
+              topo.edgeKind[e] = EdgeKind::Boundary;
+              ++boundary;
+            } else {
+              topo.edgeKind[e] = EdgeKind::NonManifold;
+              ++nonManifold;
+            }
           }
           ++e;
           s = r;
