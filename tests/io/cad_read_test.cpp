@@ -20,6 +20,7 @@
 #include <map>
 
 #include "cad_checks.hpp"
+#include "core/parallel.hpp"
 #include "io/cad/cad_document.hpp"
 #include "io/cad/cad_reader.hpp"
 #include "support/test_support.hpp"
@@ -285,6 +286,35 @@ std::string fileName(const ::testing::TestParamInfo<CadFile>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedFiles, CadRead, ::testing::ValuesIn(kFiles), fileName);
+
+}  // namespace
+}  // namespace silimp
+
+namespace silimp {
+namespace {
+
+// Faces are converted in parallel: one thread or two give the same model.
+TEST(CadReadThreads, SameModelOnOneAndTwoThreads) {
+  SILIMP_NEED_SHARED_DATA();
+  const std::string path = test::sharedData("cad/step/linkrods.step");
+  const occt::CadDocument doc = occt::readDocument(path);
+  const auto convert = [&](int threads) {
+    ThreadLimit limit(threads);
+    return occt::convertDocument(path, doc);
+  };
+  const CadModel a = convert(1), b = convert(2);
+  ASSERT_EQ(a.faces.size(), b.faces.size());
+  for (std::size_t i = 0; i < a.faces.size(); ++i) {
+    EXPECT_EQ(a.faces[i].nurbs()->homogeneousPoles(), b.faces[i].nurbs()->homogeneousPoles());
+    ASSERT_EQ(a.faces[i].trim->curveCount(), b.faces[i].trim->curveCount());
+    for (std::size_t l = 0; l < a.faces[i].trim->loops().size(); ++l)
+      EXPECT_EQ(a.faces[i].trim->loops()[l].polyline, b.faces[i].trim->loops()[l].polyline);
+    for (int c = 0; c < a.faces[i].trim->curveCount(); ++c) {
+      EXPECT_EQ(a.faces[i].trim->curveAt(c).neighborFace, b.faces[i].trim->curveAt(c).neighborFace);
+      EXPECT_EQ(a.faces[i].trim->curveAt(c).neighborCurve, b.faces[i].trim->curveAt(c).neighborCurve);
+    }
+  }
+}
 
 }  // namespace
 }  // namespace silimp

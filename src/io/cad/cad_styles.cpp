@@ -87,7 +87,9 @@ struct Collector {
       if (!outer.empty()) fill(s, outer.front());  // the instance
       fill(s, mine);
       for (std::size_t k = 1; k < outer.size(); ++k) fill(s, outer[k]);
-      if (!s.empty()) out.Bind(f.Moved(loc), s);
+      // A face met again (in another group) keeps what it got first.
+      const TopoDS_Shape key = f.Moved(loc);
+      if (!s.empty() && !out.IsBound(key)) out.Bind(key, s);
     }
   }
 };
