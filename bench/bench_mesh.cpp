@@ -42,6 +42,16 @@ void BM_TopologyBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_TopologyBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Only what Theorem 1 needs: the edge tables (no vertex -> triangles).
+void BM_TopologyEdgesOnly(benchmark::State& state) {
+  const TriMesh& m = bigMesh();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  TopologyOptions options;
+  options.vertexTriangles = false;
+  for (auto _ : state) benchmark::DoNotOptimize(buildTopology(m, options).edges.data());
+}
+BENCHMARK(BM_TopologyEdgesOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // The same triangles with their vertices renumbered at random: no memory
 // locality left (the worst case for the scattered writes).
 void BM_TopologyBuildShuffled(benchmark::State& state) {

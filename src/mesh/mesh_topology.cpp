@@ -91,7 +91,7 @@ void bucketPrefix(const Layout& l, std::vector<u32>& cursor, std::vector<std::si
 
 }  // namespace
 
-MeshTopology buildTopology(const TriMesh& mesh) {
+MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) {
   MeshTopology topo;
   const std::size_t nt = mesh.triangles.size();
   const std::size_t nv = mesh.positions.size();
@@ -101,14 +101,15 @@ MeshTopology buildTopology(const TriMesh& mesh) {
   const Eigen::Vector3i* tri = mesh.triangles.data();
   const Layout L = layoutFor(nv, nt);
   const u32 lowMask = (u32(1) << L.shift) - 1;
+  const bool corners = options.vertexTriangles;
 
   // 1. Histograms of half-edges (by smaller vertex) and corners (by vertex)
   //    per chunk and bucket; invalid triangles are only flagged here.
-  std::vector<u32> edgeCursor(L.chunks * L.buckets, 0), cornerCursor(L.chunks * L.buckets, 0);
+  std::vector<u32> edgeCursor(L.chunks * L.buckets, 0), cornerCursor(corners ? L.chunks * L.buckets : 0, 0);
   std::atomic<bool> invalid{false};
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
     u32* eh = edgeCursor.data() + (t0 / kTriangleGrain) * L.buckets;
-    u32* ch = cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets;
+    u32* ch = corners ? cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets : nullptr;
     bool bad = false;
     for (std::size_t t = t0; t < t1; ++t) {
       // Negative indices wrap to huge unsigned values and fail the range test.
@@ -120,25 +121,27 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       ++eh[std::min(a, b) >> L.shift];
       ++eh[std::min(b, c) >> L.shift];
       ++eh[std::min(c, a) >> L.shift];
-      ++ch[a >> L.shift];
-      ++ch[b >> L.shift];
-      ++ch[c >> L.shift];
+      if (corners) {
+        ++ch[a >> L.shift];
+        ++ch[b >> L.shift];
+        ++ch[c >> L.shift];
+      }
     }
     if (bad) invalid = true;
   });
   if (invalid) validateMesh(mesh);  // throws, naming the first bad triangle
   std::vector<std::size_t> edgeBucket, cornerBucket;
   bucketPrefix(L, edgeCursor, edgeBucket);
-  bucketPrefix(L, cornerCursor, cornerBucket);
+  if (corners) bucketPrefix(L, cornerCursor, cornerBucket);
 
   // 2. Scatter into bucket order (stable: chunk order, then index order).
   auto half = scratchArray<HalfEdge>(nh);
   auto halfLow = scratchArray<u16>(nh);
-  auto cornerTri = scratchArray<u32>(nh);
-  auto cornerLow = scratchArray<u16>(nh);
+  auto cornerTri = scratchArray<u32>(corners ? nh : 0);
+  auto cornerLow = scratchArray<u16>(corners ? nh : 0);
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
     u32* eat = edgeCursor.data() + (t0 / kTriangleGrain) * L.buckets;
-    u32* cat = cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets;
+    u32* cat = corners ? cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets : nullptr;
     for (std::size_t t = t0; t < t1; ++t) {
       const u32 v[3] = {u32(tri[t][0]), u32(tri[t][1]), u32(tri[t][2])};
       for (int k = 0; k < 3; ++k) {
@@ -147,9 +150,11 @@ MeshTopology buildTopology(const TriMesh& mesh) {
         const u32 pe = eat[lo >> L.shift]++;
         half[pe] = HalfEdge{std::max(a, b), static_cast<u32>(3 * t + k)};
         halfLow[pe] = static_cast<u16>(lo & lowMask);
-        const u32 pc = cat[a >> L.shift]++;
-        cornerTri[pc] = static_cast<u32>(t);
-        cornerLow[pc] = static_cast<u16>(a & lowMask);
+        if (corners) {
+          const u32 pc = cat[a >> L.shift]++;
+          cornerTri[pc] = static_cast<u32>(t);
+          cornerLow[pc] = static_cast<u16>(a & lowMask);
+        }
       }
     }
   });
@@ -157,8 +162,10 @@ MeshTopology buildTopology(const TriMesh& mesh) {
   // 3. Per bucket: counting sort by key. Corners land in their final place;
   //    half-edges are sorted in place, then by the other vertex, and the
   //    unique edges of the bucket counted.
-  topo.vertexTriangleStart.resize(nv + 1);
-  topo.vertexTriangles.resize(nh);
+  if (corners) {
+    topo.vertexTriangleStart.resize(nv + 1);
+    topo.vertexTriangles.resize(nh);
+  }
   auto vertexEdgeStart = scratchArray<int>(nv + 1);  // first half-edge of each smaller vertex
   std::vector<int> bucketEdges(L.buckets + 1, 0);
   parallelFor(L.buckets, 1, [&](std::size_t b0, std::size_t b1) {
@@ -169,17 +176,20 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       if (k0 >= nv) continue;
       const std::size_t keys = std::min<std::size_t>(std::size_t(1) << L.shift, nv - k0);
 
-      std::fill(count.begin(), count.begin() + keys, 0u);
-      for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j) ++count[cornerLow[j]];
-      u32 pos = static_cast<u32>(cornerBucket[b]);
-      for (std::size_t k = 0; k < keys; ++k) {
-        topo.vertexTriangleStart[k0 + k] = static_cast<int>(pos);
-        const u32 n = count[k];
-        count[k] = pos;
-        pos += n;
+      u32 pos = 0;
+      if (corners) {
+        std::fill(count.begin(), count.begin() + keys, 0u);
+        for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j) ++count[cornerLow[j]];
+        pos = static_cast<u32>(cornerBucket[b]);
+        for (std::size_t k = 0; k < keys; ++k) {
+          topo.vertexTriangleStart[k0 + k] = static_cast<int>(pos);
+          const u32 n = count[k];
+          count[k] = pos;
+          pos += n;
+        }
+        for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j)
+          topo.vertexTriangles[count[cornerLow[j]]++] = static_cast<int>(cornerTri[j]);
       }
-      for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j)
-        topo.vertexTriangles[count[cornerLow[j]]++] = static_cast<int>(cornerTri[j]);
 
       const std::size_t e0 = edgeBucket[b], e1 = edgeBucket[b + 1];
       local.assign(half.get() + e0, half.get() + e1);
@@ -203,7 +213,7 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       bucketEdges[b + 1] = edges;
     }
   });
-  topo.vertexTriangleStart[nv] = static_cast<int>(nh);
+  if (corners) topo.vertexTriangleStart[nv] = static_cast<int>(nh);
   vertexEdgeStart[nv] = static_cast<int>(nh);
   for (std::size_t b = 0; b < L.buckets; ++b) bucketEdges[b + 1] += bucketEdges[b];
   const int ne = bucketEdges[L.buckets];

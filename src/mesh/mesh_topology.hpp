@@ -49,10 +49,17 @@ struct MeshTopology {
   bool closedManifold() const { return boundaryEdgeCount == 0 && nonManifoldEdgeCount == 0; }
 };
 
+struct TopologyOptions {
+  // Build vertexTriangleStart / vertexTriangles (about a third of the work).
+  // Without them they stay empty and trianglesAround() must not be called;
+  // Theorem 1 on edges needs only the edge tables.
+  bool vertexTriangles = true;
+};
+
 // Builds the adjacency with two stable counting sorts (half-edges by their
 // smaller vertex, corners by vertex), parallel over fixed index chunks.
 // Linear in the mesh size; no hashing. Throws InputError when the mesh fails
 // validateMesh's index checks (out of range or repeated within a triangle).
-MeshTopology buildTopology(const TriMesh& mesh);
+MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options = {});
 
 }  // namespace silimp

@@ -135,6 +135,24 @@ TEST(Topology, SameResultOnOneAndTwoThreads) {
   EXPECT_EQ(one.vertexTriangles, two.vertexTriangles);
 }
 
+TEST(Topology, EdgeTablesAloneMatchTheFullBuild) {
+  const TriMesh mesh = test::randomSoup(12, 20000, 50000);
+  const MeshTopology full = buildTopology(mesh);
+  TopologyOptions edgesOnly;
+  edgesOnly.vertexTriangles = false;
+  const MeshTopology part = buildTopology(mesh, edgesOnly);
+  EXPECT_EQ(part.edges, full.edges);
+  EXPECT_EQ(part.edgeFaceStart, full.edgeFaceStart);
+  EXPECT_EQ(part.edgeFaces, full.edgeFaces);
+  EXPECT_EQ(part.edgeKind, full.edgeKind);
+  EXPECT_EQ(part.triangleEdges, full.triangleEdges);
+  EXPECT_EQ(part.neighbors, full.neighbors);
+  EXPECT_EQ(part.boundaryEdgeCount, full.boundaryEdgeCount);
+  EXPECT_EQ(part.nonManifoldEdgeCount, full.nonManifoldEdgeCount);
+  EXPECT_TRUE(part.vertexTriangles.empty());
+  EXPECT_TRUE(part.vertexTriangleStart.empty());
+}
+
 TEST(Topology, EmptyMeshHasNoEdges) {
   TriMesh mesh;
   mesh.positions = {{0, 0, 0}};
