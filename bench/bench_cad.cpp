@@ -49,23 +49,14 @@ void occtReadTransfer(const std::string& path, bool step) {
   XCAFApp_Application::GetApplication()->NewDocument("MDTV-XCAF", doc);
   if (step) {
     STEPCAFControl_Reader r;
-    r.SetColorMode(true);
-    r.SetNameMode(true);
-    r.SetLayerMode(false);
-    r.SetPropsMode(false);
-    r.SetSHUOMode(false);
-    r.SetGDTMode(false);
-    r.SetMatMode(false);
-    r.SetViewMode(false);
+    occt::configureReader(r, true);
     if (r.ReadFile(path.c_str()) != IFSelect_RetDone) throw std::runtime_error(path + ": unreadable");
     const occt::LengthUnit u = occt::stepFileUnit(Handle(StepData_StepModel)::DownCast(r.Reader().WS()->Model()));
     XCAFDoc_DocumentTool::SetLengthUnit(doc, u.millimetres, UnitsMethods_LengthUnit_Millimeter);
     r.Transfer(doc);
   } else {
     IGESCAFControl_Reader r;
-    r.SetColorMode(true);
-    r.SetNameMode(true);
-    r.SetLayerMode(false);
+    occt::configureReader(r, true);
     if (r.ReadFile(path.c_str()) != IFSelect_RetDone) throw std::runtime_error(path + ": unreadable");
     const occt::LengthUnit u = occt::igesFileUnit(Handle(IGESData_IGESModel)::DownCast(r.Model()));
     XCAFDoc_DocumentTool::SetLengthUnit(doc, u.millimetres, UnitsMethods_LengthUnit_Millimeter);

@@ -4,6 +4,8 @@
 // hold OCCT's own result beside ours. Paper §2.2 input.
 #pragma once
 
+#include <IGESCAFControl_Reader.hxx>
+#include <STEPCAFControl_Reader.hxx>
 #include <TopoDS_Shape.hxx>
 
 #include <string>
@@ -34,6 +36,11 @@ struct CadDocument {
 // of a damaged file, reads it again without them (and warns). Throws
 // InputError "<file>: <problem>".
 CadDocument readDocument(const std::string& path);
+
+// The XDE reader settings readDocument uses: names and colours when
+// `attributes`, nothing else (layers, properties, GD&T, views, materials).
+void configureReader(STEPCAFControl_Reader& r, bool attributes);
+void configureReader(IGESCAFControl_Reader& r, bool attributes);
 
 // Converts every face (in parallel; the result does not depend on the
 // thread count). Faces that fail are skipped with a warning; a repeated

@@ -60,14 +60,7 @@ const char* statusText(IFSelect_ReturnStatus s) {
 
 void readStep(const std::string& path, Document& d, CadDocument& out, bool attributes) {
   STEPCAFControl_Reader r;
-  r.SetColorMode(attributes);
-  r.SetNameMode(attributes);
-  r.SetLayerMode(false);
-  r.SetPropsMode(false);
-  r.SetSHUOMode(false);
-  r.SetGDTMode(false);
-  r.SetMatMode(false);
-  r.SetViewMode(false);
+  configureReader(r, attributes);
   const IFSelect_ReturnStatus st = r.ReadFile(path.c_str());
   if (st != IFSelect_RetDone) throw InputError(std::string("STEP file ") + statusText(st));
   if (r.NbRootsForTransfer() == 0) throw InputError("no shapes in the STEP file");
@@ -79,9 +72,7 @@ void readStep(const std::string& path, Document& d, CadDocument& out, bool attri
 
 void readIges(const std::string& path, Document& d, CadDocument& out, bool attributes) {
   IGESCAFControl_Reader r;
-  r.SetColorMode(attributes);
-  r.SetNameMode(attributes);
-  r.SetLayerMode(false);
+  configureReader(r, attributes);
   const IFSelect_ReturnStatus st = r.ReadFile(path.c_str());
   if (st != IFSelect_RetDone) throw InputError(std::string("IGES file ") + statusText(st));
   const Handle(IGESData_IGESModel) model = Handle(IGESData_IGESModel)::DownCast(r.Model());
@@ -126,6 +117,27 @@ void linkNeighbours(std::vector<Face>& faces, const std::vector<std::vector<Topo
     faces[f].trim = std::make_shared<Trim>(std::move(trim));
   }
 }
+
+}  // namespace
+
+void configureReader(STEPCAFControl_Reader& r, bool attributes) {
+  r.SetColorMode(attributes);
+  r.SetNameMode(attributes);
+  r.SetLayerMode(false);
+  r.SetPropsMode(false);
+  r.SetSHUOMode(false);
+  r.SetGDTMode(false);
+  r.SetMatMode(false);
+  r.SetViewMode(false);
+}
+
+void configureReader(IGESCAFControl_Reader& r, bool attributes) {
+  r.SetColorMode(attributes);
+  r.SetNameMode(attributes);
+  r.SetLayerMode(false);
+}
+
+namespace {
 
 // One attempt at reading the file into `out`.
 void readInto(const std::string& path, CadDocument& out, bool attributes) {
