@@ -22,7 +22,7 @@ silimp_library(silimp_scene scene silimp_mesh)
 silimp_library(silimp_io io silimp_scene assimp::assimp nlohmann_json::nlohmann_json)
 silimp_library(silimp_importance importance silimp_scene)
 silimp_library(silimp_strokes strokes silimp_importance)
-silimp_library(silimp_render render silimp_strokes PkgConfig::CAIRO)
+silimp_library(silimp_render render silimp_strokes PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 
 # OpenCASCADE readers and writers: compiled once into a static library for
 # tests and tools, and into a module that `silimp` opens only when it reads

@@ -1,0 +1,99 @@
+#include "render/cairo_output.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "render/svg_writer.hpp"
+
+namespace silimp {
+namespace {
+
+void draw(cairo_t* cr, const Drawing& d) {
+  cairo_set_source_rgb(cr, d.background.r, d.background.g, d.background.b);
+  cairo_paint(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  for (const DrawGroup& g : d.groups) {
+    cairo_set_source_rgb(cr, g.color.r, g.color.g, g.color.b);
+    if (g.dash.empty()) cairo_set_dash(cr, nullptr, 0, 0.0);
+    else cairo_set_dash(cr, g.dash.data(), static_cast<int>(g.dash.size()), 0.0);
+    for (const DrawPath& p : g.paths) {
+      if (p.points.size() < 2) continue;
+      cairo_new_path(cr);
+      cairo_move_to(cr, p.points[0].x(), p.points[0].y());
+      for (std::size_t i = 1; i < p.points.size(); ++i) cairo_line_to(cr, p.points[i].x(), p.points[i].y());
+      if (g.filled) {
+        cairo_close_path(cr);
+        cairo_fill(cr);
+      } else {
+        cairo_set_line_width(cr, p.width > 0.0 ? p.width : g.width);
+        cairo_stroke(cr);
+      }
+    }
+  }
+}
+
+void check(cairo_status_t st, const std::string& path) {
+  if (st != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write picture (" + cairo_status_to_string(st) + ")");
+}
+
+}  // namespace
+
+PictureFormat pictureFormatOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".svg") return PictureFormat::Svg;
+  if (ext == ".pdf") return PictureFormat::Pdf;
+  if (ext == ".png") return PictureFormat::Png;
+  throw InputError(path + ": unknown picture format (expected .svg, .pdf or .png)");
+}
+
+void writePdf(const Drawing& d, const std::string& path) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), std::max(1, d.width), std::max(1, d.height));
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+    cairo_t* cr = cairo_create(s);
+    draw(cr, d);
+    cairo_show_page(cr);
+    const cairo_status_t drawn = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    const cairo_status_t finished = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    check(drawn, path);
+    check(finished, path);
+  });
+}
+
+void writePng(const Drawing& d, const std::string& path) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, std::max(1, d.width), std::max(1, d.height));
+    cairo_t* cr = cairo_create(s);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+    draw(cr, d);
+    const cairo_status_t drawn = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    const cairo_status_t written = drawn == CAIRO_STATUS_SUCCESS ? cairo_surface_write_to_png(s, tmp.c_str()) : drawn;
+    cairo_surface_destroy(s);
+    check(written, path);
+  });
+}
+
+void writeDrawing(const Drawing& d, const std::string& path) {
+  switch (pictureFormatOf(path)) {
+    case PictureFormat::Svg: writeSvg(d, path); break;
+    case PictureFormat::Pdf: writePdf(d, path); break;
+    case PictureFormat::Png: writePng(d, path); break;
+  }
+}
+
+}  // namespace silimp

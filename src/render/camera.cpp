@@ -1,0 +1,140 @@
+#include "render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace silimp {
+namespace {
+
+Vec3 unitOrThrow(const Vec3& v, const char* what) {
+  const double n = v.norm();
+  if (!(n > 0.0) || !std::isfinite(n)) throw InputError(std::string("camera: ") + what + " must be a non-zero vector");
+  return v / n;
+}
+
+}  // namespace
+
+Vec3 defaultViewDirection() { return -Vec3(0.6, -1.0, 0.75).normalized(); }
+
+Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int width, int height) {
+  if (width < 1 || height < 1) throw InputError("camera: picture size must be at least 1x1 pixels");
+  if (!(spec.margin >= 0.0 && spec.margin < 0.5)) throw InputError("camera: margin must be in [0, 0.5)");
+  if (extent.empty()) throw InputError("camera: the scene has no geometry to frame");
+  Box3 box;
+  for (const Vec3& p : extent) box.add(p);
+  if (!std::isfinite(box.diagonal())) throw InputError("camera: the scene's extent is not finite");
+  const double diag = std::max(box.diagonal(), 1e-9 * std::max(1.0, box.hi.cwiseAbs().maxCoeff()));
+  const Vec3 centre = box.center();
+
+  Camera c;
+  c.projection_ = spec.projection;
+  c.width_ = width;
+  c.height_ = height;
+  c.fovDegrees_ = spec.fovDegrees;
+
+  // Viewing axis.
+  Vec3 forward;
+  if (spec.eye && spec.target) {
+    forward = unitOrThrow(*spec.target - *spec.eye, "target - eye");
+  } else if (spec.direction) {
+    forward = unitOrThrow(*spec.direction, "view direction");
+  } else if (spec.eye) {
+    forward = unitOrThrow(centre - *spec.eye, "scene centre - eye");
+  } else {
+    forward = defaultViewDirection();
+  }
+  Vec3 upHint = spec.up ? unitOrThrow(*spec.up, "up") : Vec3(Vec3::UnitZ());
+  if (!spec.up && std::abs(forward.dot(upHint)) > 0.999) upHint = Vec3::UnitY();
+  const Vec3 right = forward.cross(upHint);
+  if (right.norm() < 1e-9) throw InputError("camera: the up vector is parallel to the view direction");
+  c.forward_ = forward;
+  c.right_ = right.normalized();
+  c.up_ = c.right_.cross(forward).normalized();
+
+  const double m = 1.0 - 2.0 * spec.margin;
+  if (spec.projection == Projection::Orthographic) {
+    c.target_ = spec.target ? *spec.target : centre;
+    double zmin = HUGE_VAL;
+    double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
+    for (const Vec3& p : extent) {
+      const Vec3 q = p - c.target_;
+      zmin = std::min(zmin, q.dot(forward));
+      const double x = q.dot(c.right_), y = q.dot(c.up_);
+      xlo = std::min(xlo, x);
+      xhi = std::max(xhi, x);
+      ylo = std::min(ylo, y);
+      yhi = std::max(yhi, y);
+    }
+    if (spec.target) {  // keep the given target at the centre
+      xhi = std::max(std::abs(xlo), std::abs(xhi));
+      xlo = -xhi;
+      yhi = std::max(std::abs(ylo), std::abs(yhi));
+      ylo = -yhi;
+    }
+    // The eye plane lies in front of everything (depths stay positive).
+    c.eye_ = spec.eye ? *spec.eye : Vec3(c.target_ + forward * (zmin - 0.1 * diag));
+    const Vec3 t = c.target_ - c.eye_;
+    c.ox_ = t.dot(c.right_) + 0.5 * (xlo + xhi);
+    c.oy_ = t.dot(c.up_) + 0.5 * (ylo + yhi);
+    double s = std::max((xhi - xlo) / (width * m), (yhi - ylo) / (height * m));
+    if (!(s > 0.0)) s = diag / std::max(width, height);
+    c.orthoScale_ = s;
+  } else {
+    if (!(spec.fovDegrees > 0.0 && spec.fovDegrees < 179.0))
+      throw InputError("camera: field of view must be in (0, 179) degrees");
+    const double tanV = std::tan(0.5 * spec.fovDegrees * M_PI / 180.0);
+    const double tanH = tanV * width / height;
+    c.focal_ = 0.5 * height / tanV;
+    c.cx_ = 0.5 * width;
+    c.cy_ = 0.5 * height;
+    if (spec.eye) {
+      c.eye_ = *spec.eye;
+      c.target_ = spec.target ? *spec.target : Vec3(c.eye_ + forward * std::max((centre - c.eye_).dot(forward), 1e-9));
+    } else {
+      c.target_ = spec.target ? *spec.target : centre;
+      // Back away until every point is inside the frame less the margin.
+      double dist = 0.0;
+      for (const Vec3& p : extent) {
+        const Vec3 q = p - c.target_;
+        const double zc = q.dot(forward);
+        dist = std::max({dist, std::abs(q.dot(c.right_)) / (tanH * m) - zc, std::abs(q.dot(c.up_)) / (tanV * m) - zc,
+                         0.05 * diag - zc});
+      }
+      c.eye_ = c.target_ - forward * dist;
+    }
+    c.near_ = 1e-4 * diag;
+  }
+  return c;
+}
+
+ScreenPoint Camera::project(const Vec3& p) const {
+  const Vec3 q = p - eye_;
+  const double z = q.dot(forward_);
+  if (projection_ == Projection::Orthographic)
+    return {(q.dot(right_) - ox_) / orthoScale_ + 0.5 * width_, 0.5 * height_ - (q.dot(up_) - oy_) / orthoScale_, z};
+  const double zz = std::max(z, near_);
+  return {cx_ + focal_ * q.dot(right_) / zz, cy_ - focal_ * q.dot(up_) / zz, z};
+}
+
+double Camera::pixelSize(double depth) const {
+  return projection_ == Projection::Orthographic ? orthoScale_ : std::max(depth, near_) / focal_;
+}
+
+Vec3 Camera::toViewer(const Vec3& p) const {
+  if (projection_ == Projection::Orthographic) return -forward_;
+  const Vec3 d = eye_ - p;
+  const double n = d.norm();
+  return n > 0.0 ? Vec3(d / n) : Vec3(-forward_);
+}
+
+ViewSpec Camera::view() const {
+  ViewSpec v;
+  v.projection = projection_;
+  v.direction = forward_;
+  v.eye = eye_;
+  return v;
+}
+
+}  // namespace silimp

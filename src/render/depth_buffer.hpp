@@ -1,0 +1,80 @@
+// A software depth and primitive-id buffer of the opaque tessellated scene,
+// at a multiple of the output resolution: the Z-buffer that hides strokes
+// (paper §4; transparent objects are left out of it, Fig. 12). Plumbing.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/scene_tessellation.hpp"
+
+namespace silimp {
+
+class DepthBuffer {
+ public:
+  // Rasterises every opaque part seen through `camera` into a buffer of
+  // (scale * width) x (scale * height) pixels; pixel (x, y) covers buffer
+  // coordinates [x, x+1) x [y, y+1), i.e. output pixels divided by `scale`.
+  // Perspective triangles are clipped at the camera's near depth. Triangles
+  // that a trim loop crosses are tested per pixel at the (perspective-
+  // correct) interpolated (u,v). Parallel over bands of rows; each pixel
+  // keeps the nearest fragment (ties: lower primitive index), so the result
+  // does not depend on the thread count.
+  DepthBuffer(const SceneTessellation& scene, const Camera& camera, int scale);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int scale() const { return scale_; }
+  const Camera& camera() const { return camera_; }
+
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  // Depth at the pixel's centre (+inf where nothing was drawn).
+  float depth(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
+  // The primitive drawn at the pixel, -1 for background.
+  int primitive(int x, int y) const { return prim_[static_cast<std::size_t>(y) * width_ + x]; }
+
+  // What a primitive is: which tessellated part (index into the
+  // SceneTessellation's parts) and which of its triangles.
+  int primitiveCount() const { return static_cast<int>(tris_.size()); }
+  int partOf(int prim) const { return triPart_[prim]; }
+  // The scene object and face (-1: its mesh) a part comes from.
+  int partObject(int part) const { return partObject_[part]; }
+  int partFace(int part) const { return partFace_[part]; }
+  // Whether the primitive's outward side faces the viewer.
+  bool frontFacing(int prim) const { return front_[prim] != 0; }
+  int sourceTriangle(int prim) const { return triSource_[prim]; }
+  // Depth of the primitive's plane at buffer coordinates (bx, by), and the
+  // magnitude of its depth gradient (world depth per buffer pixel).
+  double planeDepth(int prim, double bx, double by) const;
+  double depthSlope(int prim) const { return slope_[prim]; }
+  // (u,v) on the primitive's face at buffer coordinates (bx, by).
+  Vec2 planeUV(int prim, double bx, double by) const;
+  // Barycentric weights of (bx, by) in the primitive's screen triangle.
+  Vec3 barycentric(int prim, double bx, double by) const;
+  // Screen position of a primitive's corner k (buffer pixels, depth).
+  const Vec3& corner(int prim, int k) const { return verts_[tris_[prim][k]]; }
+
+  static constexpr float kEmpty = std::numeric_limits<float>::infinity();
+
+ private:
+  void rasterize(const SceneTessellation& scene);
+
+  Camera camera_;
+  int scale_ = 1, width_ = 0, height_ = 0;
+  std::vector<float> depth_;
+  std::vector<std::int32_t> prim_;
+  // Projected geometry: vertices (x, y in buffer pixels; depth) and their
+  // (u,v); triangles with their part, source triangle and depth slope.
+  std::vector<Vec3> verts_;
+  std::vector<Vec2> uv_;
+  std::vector<Eigen::Vector3i> tris_;
+  std::vector<int> triPart_, triSource_;
+  std::vector<std::uint8_t> triTrim_, front_;
+  std::vector<int> partObject_, partFace_;
+  std::vector<double> slope_;
+  std::vector<const Trim*> partTrim_;
+};
+
+}  // namespace silimp

@@ -1,0 +1,50 @@
+#include "render/lines_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+
+namespace silimp {
+namespace {
+
+nlohmann::json vec3(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces) {
+  using nlohmann::json;
+  const ViewSpec view = camera.view();
+  json j;
+  j["view"] = {{"projection", view.projection == Projection::Orthographic ? "orthographic" : "perspective"},
+               {"direction", vec3(view.direction)},
+               {"eye", vec3(view.eye)}};
+  json list = json::array();
+  for (const StrokePiece& piece : pieces) {
+    if (!piece.visible || piece.stroke < 0 || piece.stroke >= static_cast<int>(strokes.size())) continue;
+    const Stroke& s = strokes[piece.stroke];
+    json e;
+    e["type"] = std::string(strokeKindName(s.kind));
+    e["object"] = s.object;
+    const bool onSurface = s.face >= 0;
+    if (onSurface) e["face"] = s.face;
+    json p3 = json::array(), uv = json::array(), p2 = json::array();
+    for (std::size_t i = 0; i < piece.points.size(); ++i) {
+      p3.push_back(vec3(piece.points[i].p));
+      if (onSurface) uv.push_back(json::array({piece.points[i].uv.x(), piece.points[i].uv.y()}));
+      p2.push_back(json::array({piece.screen[i].x, piece.screen[i].y}));
+    }
+    e["points3d"] = std::move(p3);
+    if (onSurface) e["uv"] = std::move(uv);
+    e["points2d"] = std::move(p2);
+    list.push_back(std::move(e));
+  }
+  j["strokes"] = std::move(list);
+  return j.dump() + "\n";
+}
+
+void writeLinesJson(const std::string& path, const Camera& camera, const std::vector<Stroke>& strokes,
+                    const std::vector<StrokePiece>& pieces) {
+  writeFileAtomically(path, linesJson(camera, strokes, pieces));
+}
+
+}  // namespace silimp

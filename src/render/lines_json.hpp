@@ -1,0 +1,27 @@
+// The final visible strokes as JSON, for tools and tests that check the
+// drawing against the geometry (paper §3 strokes after §4 visibility). Plumbing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/camera.hpp"
+#include "render/visibility.hpp"
+#include "strokes/stroke.hpp"
+
+namespace silimp {
+
+// {"view": {"projection": "orthographic"|"perspective", "direction": [x,y,z],
+//   "eye": [x,y,z]},
+//  "strokes": [{"type": kind name, "object": index, "face": index,
+//   "points3d": [[x,y,z]...], "uv": [[u,v]...], "points2d": [[x,y]...]}]}
+// One entry per visible piece, in the pieces' order; "face" and "uv" only
+// for strokes on surfaces; points2d in output pixels (y down). Hidden
+// pieces are left out.
+std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces);
+
+// Writes linesJson(...) atomically.
+void writeLinesJson(const std::string& path, const Camera& camera, const std::vector<Stroke>& strokes,
+                    const std::vector<StrokePiece>& pieces);
+
+}  // namespace silimp

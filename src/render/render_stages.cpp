@@ -1,0 +1,78 @@
+// prepareView and renderStrokes (render_scene.hpp). renderScene, which also
+// calls the importance and stroke stages, lives in render_scene.cpp so that
+// programs drawing their own strokes need not link those stages.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "render/render_scene.hpp"
+
+namespace silimp {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Finest world size of an output pixel over the points (perspective: at the
+// nearest of them in front of the eye).
+double finestPixel(const Camera& cam, const std::vector<Vec3>& pts) {
+  if (cam.projection() == Projection::Orthographic) return cam.orthoScale();
+  double zmin = HUGE_VAL;
+  for (const Vec3& p : pts) {
+    const double z = cam.depthOf(p);
+    if (z >= cam.nearDepth()) zmin = std::min(zmin, z);
+  }
+  return std::isfinite(zmin) ? cam.pixelSize(zmin) : cam.pixelSize(cam.nearDepth());
+}
+
+}  // namespace
+
+SceneView prepareView(const Scene& scene, const RenderOptions& options) {
+  if (!(options.tessellationPixels > 0.0)) throw InputError("render: tessellation tolerance must be positive");
+  if (!(options.sampleSpacing > 0.0 && options.sampleSpacing <= 4.0))
+    throw InputError("render: sample spacing must be in (0, 4] buffer pixels");
+  const double diag = scene.bounds().diagonal();
+  if (!(diag > 0.0) || !std::isfinite(diag)) throw InputError("render: the scene has no geometry to draw");
+  auto t0 = std::chrono::steady_clock::now();
+  // Coarse pass for framing: vertices lie on the surfaces, so the frame is
+  // right up to the coarse chord error; the fine pass corrects it.
+  const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
+  std::vector<Vec3> pts = coarse.vertices();
+  Camera cam = Camera::frame(scene.camera, pts, scene.width, scene.height);
+  const double tol = std::max(options.tessellationPixels * finestPixel(cam, pts), 1e-6 * diag);
+  SceneView v;
+  v.tessellation = tessellateScene(scene, tol);
+  pts = v.tessellation.vertices();
+  v.camera = Camera::frame(scene.camera, pts, scene.width, scene.height);
+  v.msTessellate = msSince(t0);
+  t0 = std::chrono::steady_clock::now();
+  v.buffer = std::make_shared<const DepthBuffer>(v.tessellation, v.camera, options.bufferScale);
+  v.msDepth = msSince(t0);
+  return v;
+}
+
+RenderResult renderStrokes(const Scene& scene, const SceneView& view, std::vector<Stroke> strokes,
+                           const RenderOptions& options) {
+  RenderResult r;
+  r.camera = view.camera;
+  r.triangles = view.tessellation.triangleCount();
+  r.ms.tessellate = view.msTessellate;
+  r.ms.depth = view.msDepth;
+  auto t0 = std::chrono::steady_clock::now();
+  VisibilityOptions vo;
+  vo.spacing = options.sampleSpacing;
+  vo.tessTolerance = view.tessellation.tolerance;
+  vo.keepHidden = scene.style.hidden == HiddenStyle::Dashed;
+  r.pieces = splitByVisibility(strokes, scene, *view.buffer, vo);
+  r.ms.visibility = msSince(t0);
+  if (options.progress) options.progress("style", 0.95);
+  t0 = std::chrono::steady_clock::now();
+  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene.style), scene.width, scene.height);
+  r.ms.style = msSince(t0);
+  r.strokes = std::move(strokes);
+  return r;
+}
+
+}  // namespace silimp

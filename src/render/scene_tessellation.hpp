@@ -1,0 +1,46 @@
+// Every face of a scene as triangles (nurbs/tessellate.hpp), plus the
+// scene's meshes: what the depth buffer and the importance picture
+// rasterise (paper §4: the Z-buffer of Fig. 12). Plumbing.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "nurbs/tessellate.hpp"
+#include "scene/scene.hpp"
+
+namespace silimp {
+
+// One rasterisable piece: a tessellated face or an object's mesh.
+struct TessellatedPart {
+  int object = -1;
+  int face = -1;  // index into the object's faces; -1: the object's mesh
+  bool transparent = false;
+  bool reversed = false;  // faces: outward is -S_u x S_v, so triangles (counter-clockwise in (u,v)) face inwards
+  std::shared_ptr<const Trim> trim;                // faces: their trim (may be null)
+  std::shared_ptr<const FaceTessellation> surface;  // faces
+  std::shared_ptr<const TriMesh> mesh;              // meshes
+
+  std::span<const Vec3> positions() const;
+  std::span<const Eigen::Vector3i> triangles() const;
+  // Faces: whether pixels of triangle t need a trim test.
+  bool crossesTrim(int t) const { return surface && surface->crossesTrim[t]; }
+  // Faces: (u,v) of vertex i; meshes: zero.
+  Vec2 uv(int i) const { return surface ? surface->uv[i] : Vec2(Vec2::Zero()); }
+};
+
+struct SceneTessellation {
+  double tolerance = 0.0;  // the chord tolerance the faces were made with
+  std::vector<TessellatedPart> parts;  // object-major: faces in order, then the mesh
+  int triangleCount() const;
+  // Every vertex of every part (for framing the camera).
+  std::vector<Vec3> vertices() const;
+};
+
+// Tessellates every face of the scene (in parallel, over faces; the result
+// does not depend on the thread count) with the given 3-D tolerance.
+// Transparent objects are included (flagged) so framing sees them.
+SceneTessellation tessellateScene(const Scene& scene, double tolerance, int maxCellsPerSide = 1024);
+
+}  // namespace silimp

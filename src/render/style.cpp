@@ -1,0 +1,161 @@
+#include "render/style.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace silimp {
+namespace {
+
+// Drawing order: hatching below, outlines on top.
+constexpr StrokeKind kOrder[kStrokeKindCount] = {StrokeKind::Orthocline, StrokeKind::Isoparametric,
+                                                 StrokeKind::Curvature,  StrokeKind::Isocline,
+                                                 StrokeKind::Crease,     StrokeKind::Boundary,
+                                                 StrokeKind::Silhouette};
+
+bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == StrokeKind::Curvature; }
+
+// Filled outline of a variable-width polyline: (x, y, half-width) points,
+// offset both ways along the mitred normals, joined at the ends.
+std::vector<Vec2> outline(const std::vector<Vec3>& c) {
+  const int n = static_cast<int>(c.size());
+  std::vector<Vec2> left(n), right(n);
+  auto dir = [&](int a, int b) {
+    const Vec2 d = c[b].head<2>() - c[a].head<2>();
+    const double len = d.norm();
+    return len > 1e-12 ? Vec2(d / len) : Vec2(Vec2::Zero());
+  };
+  for (int i = 0; i < n; ++i) {
+    const Vec2 dp = i > 0 ? dir(i - 1, i) : dir(0, 1);
+    const Vec2 dn = i + 1 < n ? dir(i, i + 1) : dir(n - 2, n - 1);
+    Vec2 t = dp + dn;
+    if (t.norm() < 1e-9) t = dp.norm() > 0 ? dp : dn;
+    t.normalize();
+    const Vec2 nrm(-t.y(), t.x());
+    const Vec2 segN(-dp.y(), dp.x());
+    const double cosHalf = std::abs(nrm.dot(segN));
+    const double miter = 1.0 / std::max(0.5, cosHalf > 0 ? cosHalf : 1.0);
+    const double r = c[i].z() * miter;
+    left[i] = c[i].head<2>() + r * nrm;
+    right[i] = c[i].head<2>() - r * nrm;
+  }
+  std::vector<Vec2> out(left);
+  out.insert(out.end(), right.rbegin(), right.rend());
+  return out;
+}
+
+}  // namespace
+
+StrokeStyle strokeStyleFor(const Style& s) {
+  StrokeStyle st;
+  const double L = s.lineWidth, S = s.silhouetteWidth;
+  auto set = [&](StrokeKind k, Rgb c, double w, double floor, bool variable, bool dash) {
+    st.kinds[static_cast<int>(k)] = KindStyle{c, w, floor, variable, dash};
+  };
+  set(StrokeKind::Silhouette, {0.0, 0.0, 0.0}, S, 1.0, false, true);
+  set(StrokeKind::Boundary, {0.05, 0.05, 0.05}, std::max(L, 0.6 * S), 1.0, false, true);
+  set(StrokeKind::Crease, {0.1, 0.1, 0.1}, L, 1.0, false, true);
+  set(StrokeKind::Isocline, {0.08, 0.08, 0.1}, L, 0.25, true, false);
+  set(StrokeKind::Orthocline, {0.2, 0.2, 0.2}, 0.8 * L, 0.15, true, false);
+  set(StrokeKind::Curvature, {0.12, 0.12, 0.12}, L, 0.25, true, false);
+  set(StrokeKind::Isoparametric, {0.3, 0.3, 0.3}, 0.6 * L, 0.5, true, false);
+  st.hidden = s.hidden;
+  st.threshold = s.threshold;
+  return st;
+}
+
+double penWidth(const StrokeStyle& style, StrokeKind k, const StrokeVertex& v, double arc) {
+  const KindStyle& ks = style.of(k);
+  if (!ks.variable) return ks.width;
+  if (importanceKind(k) && v.importance < style.threshold) return 0.0;
+  const double level = std::clamp(static_cast<double>(k == StrokeKind::Orthocline ? v.tone : v.importance), 0.0, 1.0);
+  double w = ks.width * (ks.floor + (1.0 - ks.floor) * level);
+  if (style.taper > 0.0) {
+    const double e = std::min(arc, 1.0 - arc) / style.taper;
+    if (e < 1.0) w *= std::max(0.0, e) * std::max(0.0, e) * (3.0 - 2.0 * std::max(0.0, e));
+  }
+  return std::isfinite(w) ? w : 0.0;
+}
+
+Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<Stroke>& strokes,
+                    const StrokeStyle& style, int width, int height) {
+  Drawing d;
+  d.width = width;
+  d.height = height;
+  const bool dashed = style.hidden == HiddenStyle::Dashed;
+  // Group index per kind, visible and hidden.
+  int visibleGroup[kStrokeKindCount], hiddenGroup[kStrokeKindCount];
+  std::fill(std::begin(hiddenGroup), std::end(hiddenGroup), -1);
+  if (dashed)
+    for (StrokeKind k : kOrder) {
+      const KindStyle& ks = style.of(k);
+      if (!ks.dashHidden) continue;
+      DrawGroup g;
+      g.id = "hidden-" + std::string(strokeKindName(k));
+      g.color = style.hiddenColor;
+      g.width = std::max(0.5, ks.width * style.hiddenWidth);
+      g.dash = style.hiddenDash;
+      hiddenGroup[static_cast<int>(k)] = static_cast<int>(d.groups.size());
+      d.groups.push_back(std::move(g));
+    }
+  for (StrokeKind k : kOrder) {
+    const KindStyle& ks = style.of(k);
+    DrawGroup g;
+    g.id = std::string(strokeKindName(k));
+    g.filled = ks.variable;
+    g.color = ks.color;
+    g.width = ks.width;
+    visibleGroup[static_cast<int>(k)] = static_cast<int>(d.groups.size());
+    d.groups.push_back(std::move(g));
+  }
+
+  for (const StrokePiece& piece : pieces) {
+    if (piece.stroke < 0 || piece.stroke >= static_cast<int>(strokes.size())) continue;
+    const StrokeKind k = strokes[piece.stroke].kind;
+    const KindStyle& ks = style.of(k);
+    const int n = static_cast<int>(piece.points.size());
+    if (!piece.visible) {
+      const int gi = hiddenGroup[static_cast<int>(k)];
+      if (gi < 0) continue;
+      std::vector<Vec2> pts;
+      for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
+      pts = simplifyPolyline<2>(pts, style.simplify);
+      if (pts.size() >= 2) d.groups[gi].paths.push_back({std::move(pts), 0.0});
+      continue;
+    }
+    DrawGroup& g = d.groups[visibleGroup[static_cast<int>(k)]];
+    if (!ks.variable) {
+      if (!(ks.width >= style.minWidth)) continue;
+      std::vector<Vec2> pts;
+      for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
+      pts = simplifyPolyline<2>(pts, style.simplify);
+      if (pts.size() >= 2) g.paths.push_back({std::move(pts), 0.0});
+      continue;
+    }
+    // Variable width: runs where the pen is wide enough, each a filled outline.
+    std::vector<Vec3> run;
+    auto flush = [&] {
+      if (run.size() >= 2) {
+        std::vector<Vec3> c = simplifyPolyline<3>(run, style.simplify);
+        double len = 0.0;
+        for (std::size_t i = 1; i < c.size(); ++i) len += (c[i].head<2>() - c[i - 1].head<2>()).norm();
+        if (len > 0.25) g.paths.push_back({outline(c), 0.0});
+      }
+      run.clear();
+    };
+    for (int i = 0; i < n; ++i) {
+      const double w = penWidth(style, k, piece.points[i], piece.arc[i]);
+      const ScreenPoint& p = piece.screen[i];
+      if (w > 0.0 && std::isfinite(p.x) && std::isfinite(p.y)) {
+        if (!run.empty() && (run.back().head<2>() - Vec2(p.x, p.y)).norm() < 1e-6) continue;
+        run.emplace_back(p.x, p.y, 0.5 * std::max(w, style.minWidth));  // tapered tips end at the thinnest pen
+      } else {
+        flush();
+      }
+    }
+    flush();
+  }
+  return d;
+}
+
+}  // namespace silimp

@@ -1,0 +1,332 @@
+#include "render/visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/parallel.hpp"
+
+namespace silimp {
+namespace {
+
+struct Probe {
+  const DepthBuffer& buf;
+  double z;        // the point's depth
+  double pix;      // world size of a buffer pixel at that depth
+  double tolZ;     // depth difference always accepted (rounding)
+  double tolPerp;  // distance from the buffer's surface within which the point lies on it
+  int object, face;
+  int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
+
+  // True when the buffer at buffer coordinates (bx, by) holds a surface
+  // nearer than the point, which the point does not lie on: the pixel's
+  // primitive (its plane, at the exact position; if the primitive does not
+  // cover that position, only when the plane is not steep), or a primitive
+  // of a neighbouring pixel that covers the exact position (sub-pixel
+  // accuracy at outlines).
+  bool occluded(double bx, double by) const {
+    const int x = static_cast<int>(std::floor(bx)), y = static_cast<int>(std::floor(by));
+    if (!buf.inside(x, y)) return false;
+    const int centre = buf.primitive(x, y);
+    // A steep primitive's plane is no guide to depth beyond its edges (its
+    // facing still is).
+    if (centre >= 0 &&
+        occludedBy(centre, bx, by, buf.depth(x, y), covers(centre, bx, by) || buf.depthSlope(centre) < 4.0 * pix))
+      return true;
+    int seen[9], nseen = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!buf.inside(x + dx, y + dy)) continue;
+        const int prim = buf.primitive(x + dx, y + dy);
+        if (prim < 0 || prim == centre || std::find(seen, seen + nseen, prim) != seen + nseen) continue;
+        seen[nseen++] = prim;
+        if (covers(prim, bx, by) && occludedBy(prim, bx, by, -HUGE_VAL, true)) return true;
+      }
+    return false;
+  }
+
+  // The pixel at (bx, by) shows the point's own surface facing the other
+  // way, nearer than the point.
+  bool foldInFront(double bx, double by) const {
+    const int x = static_cast<int>(std::floor(bx)), y = static_cast<int>(std::floor(by));
+    if (!buf.inside(x, y)) return false;
+    const int prim = buf.primitive(x, y);
+    if (prim < 0) return false;
+    const int part = buf.partOf(prim);
+    return buf.partObject(part) == object && buf.partFace(part) == face &&
+           (buf.frontFacing(prim) ? 1 : -1) != facing && buf.planeDepth(prim, bx, by) < z - tolZ;
+  }
+
+  bool covers(int prim, double bx, double by) const {
+    const Vec3 b = buf.barycentric(prim, bx, by);
+    return b.minCoeff() >= -1e-9;
+  }
+
+  // Whether primitive `prim` hides the point at (bx, by); `pixelDepth` is
+  // the buffer's depth at the pixel centre when prim is that pixel's. If
+  // its plane's depth is not `reliable` there, only a fold of the own
+  // surface counts.
+  bool occludedBy(int prim, double bx, double by, double pixelDepth, bool reliable) const {
+    const double zb = std::max(pixelDepth, buf.planeDepth(prim, bx, by));
+    const double dz = z - zb;
+    if (!(dz > tolZ)) return false;
+    // The own surface, the other sheet of a fold: whatever the distance.
+    const int part = buf.partOf(prim);
+    if (facing != 0 && buf.partObject(part) == object && buf.partFace(part) == face &&
+        (buf.frontFacing(prim) ? 1 : -1) != facing)
+      return true;
+    if (!reliable) return false;
+    // Distance from the point to the primitive's plane: the depth gap times
+    // the cosine of the plane's tilt. A point of the buffer's own surface
+    // lies within the tessellation tolerance of it even where the surface
+    // is grazing (and the depth gap large); a point behind a grazing sheet
+    // is a few times its distance on screen from the outline away.
+    const double slope = buf.depthSlope(prim) / pix;
+    return dz / std::sqrt(1.0 + slope * slope) > tolPerp;
+  }
+};
+
+}  // namespace
+
+bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample, double tessTolerance) {
+  const Vec3 &p = sample.p, &n = sample.n;
+  const StrokeKind kind = sample.kind;
+  const Camera& cam = buffer.camera();
+  const ScreenPoint sp = cam.project(p);
+  if (cam.projection() == Projection::Perspective && !(sp.depth >= cam.nearDepth())) return false;
+  const double s = buffer.scale();
+  const double bx = sp.x * s, by = sp.y * s;
+  const int ix = static_cast<int>(std::floor(bx)), iy = static_cast<int>(std::floor(by));
+  if (!buffer.inside(ix, iy)) return true;
+  const double pix = cam.pixelSize(sp.depth) / s;  // world size of a buffer pixel here
+
+  const double cosView = n.dot(cam.toViewer(p));
+  // Facing rules only for smooth faces (whose tessellation is off the
+  // surface by up to its tolerance); mesh strokes lie on the very triangles
+  // rasterised, and their interpolated normals need not match those.
+  const int facing = kind == StrokeKind::Silhouette || sample.face < 0 ? 0 : (cosView > 0.0 ? 1 : -1);
+  const double tolPerp = (sample.face >= 0 ? 1.5 * tessTolerance : 0.0) + 0.05 * pix;
+  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), tolPerp, sample.object, sample.face,
+                    facing};
+  // The image of the normal: outward across the outline at a fold.
+  Vec2 out = Vec2::Zero();
+  if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
+    const ScreenPoint q = cam.project(p + n * (pix * 4.0));
+    out = Vec2((q.x - sp.x) * s, (q.y - sp.y) * s);
+    const double len = out.norm();
+    out = len > 1e-9 ? Vec2(out / len) : Vec2(Vec2::Zero());
+  }
+  if (!probe.occluded(bx, by)) {
+    // A back-facing point near a fold of its own surface is behind that
+    // fold's front sheet, which lies just inward on screen; within the
+    // tessellation's error of the outline the point's own pixel may miss it.
+    if (facing < 0 && out.squaredNorm() > 0.0)
+      for (double k : {1.0, 2.0})
+        if (probe.foldInFront(bx - k * out.x(), by - k * out.y())) return false;
+    return true;
+  }
+
+  if (kind == StrokeKind::Silhouette) {
+    // Outward across the outline.
+    if (out.squaredNorm() > 0.0)
+      for (double k : {0.75, 1.5})
+        if (!probe.occluded(bx + k * out.x(), by + k * out.y())) return true;
+  } else if (kind == StrokeKind::Boundary || kind == StrokeKind::Crease) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((dx || dy) && !probe.occluded(bx + dx, by + dy)) return true;
+  }
+  return false;
+}
+
+namespace {
+
+// A position along a stroke: vertex index plus fraction of the next segment.
+struct StrokeParam {
+  int i = 0;
+  double t = 0.0;
+  double g() const { return i + t; }
+};
+
+StrokeParam paramAt(double g, int last) {
+  int i = std::clamp(static_cast<int>(std::floor(g)), 0, std::max(0, last - 1));
+  return {i, std::clamp(g - i, 0.0, 1.0)};
+}
+
+class Splitter {
+ public:
+  Splitter(const Stroke& stroke, int index, const Scene& scene, const DepthBuffer& buf, const VisibilityOptions& o)
+      : st_(stroke), index_(index), buf_(buf), o_(o) {
+    if (st_.face >= 0 && st_.object >= 0 && st_.object < static_cast<int>(scene.objects.size()) &&
+        st_.face < static_cast<int>(scene.objects[st_.object].faces.size())) {
+      const auto& surf = scene.objects[st_.object].faces[st_.face].surface;
+      if (surf) {
+        const Domain d = surf->domain();
+        wrapU_ = surf->periodicU() ? d.width() : 0.0;
+        wrapV_ = surf->periodicV() ? d.height() : 0.0;
+        u0_ = d.u0;
+        v0_ = d.v0;
+      }
+    }
+    const auto& P = st_.points;
+    arc_.assign(P.size(), 0.0);
+    for (std::size_t k = 1; k < P.size(); ++k) arc_[k] = arc_[k - 1] + (P[k].p - P[k - 1].p).norm();
+    total_ = arc_.empty() ? 0.0 : arc_.back();
+  }
+
+  void run(std::vector<StrokePiece>& out) {
+    const auto& P = st_.points;
+    const int n = static_cast<int>(P.size());
+    if (n == 0) return;
+    const Camera& cam = buf_.camera();
+    const double s = buf_.scale();
+    // Samples along the stroke, spaced on screen.
+    std::vector<double> gs;
+    std::vector<ScreenPoint> sp(n);
+    for (int k = 0; k < n; ++k) sp[k] = cam.project(P[k].p);
+    gs.push_back(0.0);
+    for (int k = 0; k + 1 < n; ++k) {
+      double len = std::hypot(sp[k + 1].x - sp[k].x, sp[k + 1].y - sp[k].y) * s;
+      if (!std::isfinite(len)) len = 0.0;
+      const int sub = std::clamp(static_cast<int>(std::ceil(len / o_.spacing)), 1, 1 << 16);
+      for (int q = 1; q <= sub; ++q) gs.push_back(k + double(q) / sub);
+    }
+    std::vector<char> vis(gs.size());
+    for (std::size_t k = 0; k < gs.size(); ++k) vis[k] = test(gs[k]);
+    smooth(vis);
+    // Runs of equal state; each change located by bisection between samples.
+    std::size_t a = 0;
+    double gStart = 0.0;
+    while (a < gs.size()) {
+      std::size_t b = a;
+      while (b + 1 < gs.size() && vis[b + 1] == vis[a]) ++b;
+      double gEnd = gs[b];
+      if (b + 1 < gs.size()) {
+        double lo = gs[b], hi = gs[b + 1];
+        for (int r = 0; r < o_.refineSteps; ++r) {
+          const double mid = 0.5 * (lo + hi);
+          (test(mid) == vis[a] ? lo : hi) = mid;
+        }
+        gEnd = 0.5 * (lo + hi);
+      }
+      if (vis[a] || o_.keepHidden) emit(gStart, gEnd, vis[a] != 0, out);
+      gStart = gEnd;
+      a = b + 1;
+    }
+  }
+
+ private:
+  bool test(double g) const {
+    const StrokeVertex v = at(g);
+    return sampleVisible(buf_, {v.p, v.n, st_.kind, st_.object, st_.face}, o_.tessTolerance);
+  }
+
+  // Interior runs shorter than minRunSamples take their neighbours' state.
+  void smooth(std::vector<char>& vis) const {
+    const std::size_t n = vis.size();
+    std::size_t a = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> flips;
+    while (a < n) {
+      std::size_t b = a;
+      while (b + 1 < n && vis[b + 1] == vis[a]) ++b;
+      if (a > 0 && b + 1 < n && static_cast<int>(b - a + 1) < o_.minRunSamples) flips.emplace_back(a, b);
+      a = b + 1;
+    }
+    for (auto [lo, hi] : flips)
+      for (std::size_t k = lo; k <= hi; ++k) vis[k] = !vis[k];
+  }
+
+  static double unwrap(double a, double b, double period) {
+    if (period > 0.0 && std::abs(b - a) > 0.5 * period) return b + (b < a ? period : -period);
+    return b;
+  }
+  // Back into [lo, lo + period) after interpolating across a seam.
+  static double rewrap(double x, double lo, double period) {
+    if (!(period > 0.0)) return x;
+    if (x >= lo + period) return x - period;
+    if (x < lo) return x + period;
+    return x;
+  }
+
+  StrokeVertex at(double g) const {
+    const auto& P = st_.points;
+    const int last = static_cast<int>(P.size()) - 1;
+    if (last <= 0) return P[0];
+    const StrokeParam q = paramAt(g, last);
+    const StrokeVertex &a = P[q.i], &b = P[q.i + 1];
+    if (q.t <= 0.0) return a;
+    if (q.t >= 1.0) return b;
+    StrokeVertex v = a;
+    const double t = q.t;
+    v.p = a.p + t * (b.p - a.p);
+    const Vec3 nn = a.n + t * (b.n - a.n);
+    v.n = nn.norm() > 1e-12 ? Vec3(nn.normalized()) : a.n;
+    if (a.triangle >= 0 || b.triangle >= 0) {  // meshes: barycentric (u,v) of the nearer vertex's triangle
+      const StrokeVertex& near = t < 0.5 ? a : b;
+      v.triangle = near.triangle;
+      v.uv = near.uv;
+    } else {
+      const double bu = unwrap(a.uv.x(), b.uv.x(), wrapU_), bv = unwrap(a.uv.y(), b.uv.y(), wrapV_);
+      v.uv = Vec2(rewrap(a.uv.x() + t * (bu - a.uv.x()), u0_, wrapU_), rewrap(a.uv.y() + t * (bv - a.uv.y()), v0_, wrapV_));
+    }
+    v.importance = static_cast<float>(a.importance + t * (b.importance - a.importance));
+    v.tone = static_cast<float>(a.tone + t * (b.tone - a.tone));
+    return v;
+  }
+
+  double arcAt(double g) const {
+    const int last = static_cast<int>(arc_.size()) - 1;
+    if (last <= 0 || !(total_ > 0.0)) return 0.0;
+    const StrokeParam q = paramAt(g, last);
+    return (arc_[q.i] + q.t * (arc_[q.i + 1] - arc_[q.i])) / total_;
+  }
+
+  void emit(double g0, double g1, bool visible, std::vector<StrokePiece>& out) const {
+    StrokePiece piece;
+    piece.stroke = index_;
+    piece.visible = visible;
+    auto push = [&](double g) {
+      const StrokeVertex v = at(g);
+      if (!piece.points.empty() && (piece.points.back().p - v.p).squaredNorm() <= 1e-24 * (1.0 + v.p.squaredNorm()))
+        return;
+      piece.points.push_back(v);
+      piece.arc.push_back(arcAt(g));
+    };
+    push(g0);
+    for (int k = static_cast<int>(std::floor(g0)) + 1; k < g1; ++k) push(k);
+    push(g1);
+    if (piece.points.size() < 2) return;
+    piece.screen.reserve(piece.points.size());
+    for (const StrokeVertex& v : piece.points) piece.screen.push_back(buf_.camera().project(v.p));
+    out.push_back(std::move(piece));
+  }
+
+  const Stroke& st_;
+  int index_;
+  const DepthBuffer& buf_;
+  const VisibilityOptions& o_;
+  double wrapU_ = 0.0, wrapV_ = 0.0, u0_ = 0.0, v0_ = 0.0;
+  std::vector<double> arc_;
+  double total_ = 0.0;
+};
+
+}  // namespace
+
+std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
+                                           const DepthBuffer& buffer, const VisibilityOptions& options) {
+  std::vector<std::vector<StrokePiece>> per(strokes.size());
+  parallelFor(strokes.size(), 16, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      if (strokes[i].points.size() < 2) continue;
+      Splitter(strokes[i], static_cast<int>(i), scene, buffer, options).run(per[i]);
+    }
+  });
+  std::vector<StrokePiece> out;
+  std::size_t total = 0;
+  for (const auto& v : per) total += v.size();
+  out.reserve(total);
+  for (auto& v : per)
+    for (auto& p : v) out.push_back(std::move(p));
+  return out;
+}
+
+}  // namespace silimp

@@ -1,0 +1,60 @@
+// Hidden-line removal: strokes sampled densely on screen, each sample tested
+// against the depth buffer, strokes split where visibility changes (paper §4:
+// strokes drawn through a Z-buffer; glassware hides nothing, Fig. 12).
+#pragma once
+
+#include <vector>
+
+#include "render/depth_buffer.hpp"
+#include "scene/scene.hpp"
+#include "strokes/stroke.hpp"
+
+namespace silimp {
+
+struct VisibilityOptions {
+  double spacing = 0.5;        // sample spacing along strokes, in buffer pixels
+  double tessTolerance = 0.0;  // chord tolerance (world) the buffer's faces were tessellated with
+  bool keepHidden = false;     // also return the hidden pieces (for the dashed style)
+  int minRunSamples = 2;       // shorter interior runs of one state are taken as noise and flipped
+  int refineSteps = 4;         // bisection steps locating each change of visibility
+};
+
+// A maximal part of one stroke with one visibility state.
+struct StrokePiece {
+  int stroke = -1;  // index into the input strokes
+  bool visible = true;
+  std::vector<StrokeVertex> points;
+  std::vector<ScreenPoint> screen;  // output pixels and depth, per point
+  std::vector<double> arc;          // position along the whole stroke by 3-D length, in [0, 1]
+};
+
+// A point of a stroke to test: position, outward normal, the stroke's kind
+// and the object and face (-1: the object's mesh) it lies on.
+struct StrokeSample {
+  Vec3 p = Vec3::Zero(), n = Vec3::UnitZ();
+  StrokeKind kind = StrokeKind::Isocline;
+  int object = -1, face = -1;
+};
+
+// Whether a stroke point is seen. The depth of whatever the buffer holds at
+// the point's pixel is taken at the point's exact sub-pixel position (the
+// primitive's plane). The point is hidden when that is nearer and the point
+// does not lie on that plane (distance over the tessellation tolerance:
+// this holds where the surface is grazing too), or when the primitive is
+// of the point's own surface but faces the other way (the point is on the
+// far sheet behind a fold). Silhouettes are also tried 1 and 2 buffer pixels
+// outward across the outline (along the normal's image), boundaries and
+// creases at the 8 neighbouring pixels: those lines lie where the buffer's
+// own surface is grazing or ends, so a point is seen if the buffer just
+// beside it shows nothing nearer. Points behind a perspective camera's near
+// depth are hidden; points off the picture are visible (the writers clip).
+bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample, double tessTolerance);
+
+// Splits every stroke into visible (and, with keepHidden, hidden) pieces.
+// Parallel over strokes; the order of the result (by stroke, then along it)
+// does not depend on the thread count. `scene` gives the faces' domains
+// (interpolating (u,v) across periodic seams).
+std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
+                                           const DepthBuffer& buffer, const VisibilityOptions& options);
+
+}  // namespace silimp
