@@ -34,7 +34,7 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
   f.domain = job.domain;
   f.periodicU = s.periodicU() && job.domain.u0 <= sd.u0 && job.domain.u1 >= sd.u1;
   f.periodicV = s.periodicV() && job.domain.v0 <= sd.v0 && job.domain.v1 >= sd.v1;
-  const std::size_t n = static_cast<std::size_t>(job.width) * static_cast<std::size_t>(job.height);
+  const std::size_t n = static_cast<std::size_t>(std::max(job.width, 0)) * static_cast<std::size_t>(std::max(job.height, 0));
   f.value.assign(n, 0.0f);
   f.coverage.assign(n, 0.0f);
   f.area.assign(n, 0.0f);
@@ -43,78 +43,91 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
   if (channels & kMapIntrinsic) f.intrinsic.assign(n, 0.0f);
 }
 
+// Per-thread scratch, kept between tasks (fresh memory costs page faults).
+struct Scratch {
+  std::vector<double> us, vs, cu, cv;
+  std::vector<SurfaceDerivs> d, cd;
+  std::vector<Vec3> corner;
+  std::vector<int> lo, hi;
+};
+
 // One chunk of rows of one face. Returns the number of wide texels.
 int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trimSamples, int r0, int r1,
             FaceImportance& f) {
+  thread_local Scratch S;
   const ParametricSurface& s = *job.face->surface;
   const Trim* trim = job.face->trim && !job.face->trim->empty() ? job.face->trim.get() : nullptr;
   const Domain& D = job.domain;
-  const int W = job.width, H = job.height;
+  const int W = job.width, H = job.height, rows = r1 - r0;
   const double du = D.width() / W, dv = D.height() / H;
+  const bool wantPaper = (channels & kMapPaper) || method == SurfaceMethod::Paper;
   const bool wantExact = (channels & kMapExact) || method == SurfaceMethod::Exact;
+  const bool wantSigma = (channels & kMapIntrinsic) || method == SurfaceMethod::Intrinsic;
 
   // Coverage of every row, and the columns that need evaluating.
-  std::vector<int> lo(r1 - r0, W), hi(r1 - r0, -1);
+  S.lo.assign(rows, W);
+  S.hi.assign(rows, -1);
   int colLo = W, colHi = -1;
   for (int r = r0; r < r1; ++r) {
     float* cov = f.coverage.data() + static_cast<std::size_t>(r) * W;
     if (trim) {
-      rowCoverage(*trim, D, W, cornerAt(D.v0, D.v1, r, H), cornerAt(D.v0, D.v1, r + 1, H), trimSamples, {cov, std::size_t(W)});
+      rowCoverage(*trim, D, W, cornerAt(D.v0, D.v1, r, H), cornerAt(D.v0, D.v1, r + 1, H), trimSamples,
+                  {cov, std::size_t(W)});
     } else {
       std::fill(cov, cov + W, 1.0f);
     }
     int a = 0, b = W - 1;
     while (a < W && cov[a] <= 0.0f) ++a;
     while (b >= a && cov[b] <= 0.0f) --b;
-    lo[r - r0] = a;
-    hi[r - r0] = b;
+    S.lo[r - r0] = a;
+    S.hi[r - r0] = b;
     if (a <= b) colLo = std::min(colLo, a), colHi = std::max(colHi, b);
   }
   if (colLo > colHi) return 0;
+  const int cols = colHi - colLo + 1;
 
   // Corner normals of the rows [r0, r1] and columns [colLo, colHi + 1].
-  const int cw = colHi - colLo + 2;
-  std::vector<Vec3> corner;
+  const int cw = cols + 1;
   if (wantExact) {
-    std::vector<double> cu(cw), cv(r1 - r0 + 1);
-    for (int c = 0; c < cw; ++c) cu[c] = cornerAt(D.u0, D.u1, colLo + c, W);
-    for (int r = r0; r <= r1; ++r) cv[r - r0] = cornerAt(D.v0, D.v1, r, H);
-    std::vector<SurfaceDerivs> d(cu.size() * cv.size());
-    s.derivsGrid(cu, cv, d, 1);
-    corner.resize(d.size());
-    for (std::size_t j = 0; j < cv.size(); ++j)
-      for (int c = 0; c < cw; ++c) corner[j * cw + c] = s.frameAt(cu[c], cv[j], d[j * cw + c]).n;
+    S.cu.resize(cw);
+    S.cv.resize(rows + 1);
+    for (int c = 0; c < cw; ++c) S.cu[c] = cornerAt(D.u0, D.u1, colLo + c, W);
+    for (int r = r0; r <= r1; ++r) S.cv[r - r0] = cornerAt(D.v0, D.v1, r, H);
+    S.cd.resize(S.cu.size() * S.cv.size());
+    s.derivsGrid(S.cu, S.cv, S.cd, 1);
+    S.corner.resize(S.cd.size());
+    for (std::size_t j = 0; j < S.cv.size(); ++j)
+      for (int c = 0; c < cw; ++c) S.corner[j * cw + c] = s.frameAt(S.cu[c], S.cv[j], S.cd[j * cw + c]).n;
   }
 
-  std::vector<double> us(colHi - colLo + 1);
-  std::vector<SurfaceDerivs> d(us.size());
+  // Centres of the whole rectangle in one call (the u basis is computed once).
+  S.us.resize(cols);
+  S.vs.resize(rows);
+  for (int c = 0; c < cols; ++c) S.us[c] = D.u0 + (colLo + c + 0.5) * du;
+  for (int r = 0; r < rows; ++r) S.vs[r] = D.v0 + (r0 + r + 0.5) * dv;
+  S.d.resize(static_cast<std::size_t>(cols) * rows);
+  s.derivsGrid(S.us, S.vs, S.d, 2);
+
   int wide = 0;
   for (int r = r0; r < r1; ++r) {
-    const int a = lo[r - r0], b = hi[r - r0];
-    if (a > b) continue;
-    const double v = D.v0 + (r + 0.5) * dv;
-    const std::size_t n = static_cast<std::size_t>(b - a + 1);
-    for (int c = a; c <= b; ++c) us[c - a] = D.u0 + (c + 0.5) * du;
-    const double vs[1] = {v};
-    s.derivsGrid({us.data(), n}, vs, {d.data(), n}, 2);
-    for (int c = a; c <= b; ++c) {
+    const double v = S.vs[r - r0];
+    for (int c = S.lo[r - r0]; c <= S.hi[r - r0]; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * W + c;
       if (f.coverage[i] <= 0.0f) continue;
-      const double u = us[c - a];
-      const SurfaceDerivs& dd = d[c - a];
+      const double u = S.us[c - colLo];
+      const SurfaceDerivs& dd = S.d[static_cast<std::size_t>(r - r0) * cols + (c - colLo)];
       const NormalFrame fr = s.frameAt(u, v, dd);
       f.area[i] = static_cast<float>(fr.area * du * dv);
       float paper = 0.0f, exact = 0.0f, sigma = 0.0f;
-      if ((channels & kMapPaper) || method == SurfaceMethod::Paper) paper = static_cast<float>(paperCellProbability(fr, du, dv));
+      if (wantPaper) paper = static_cast<float>(paperCellProbability(fr, du, dv));
       if (wantExact) {
         const std::size_t j = static_cast<std::size_t>(r - r0) * cw + (c - colLo);
-        const std::array<Vec3, 4> n4 = {corner[j], corner[j + 1], corner[j + cw + 1], corner[j + cw]};
+        const std::array<Vec3, 4> n4 = {S.corner[j], S.corner[j + 1], S.corner[j + cw + 1], S.corner[j + cw]};
         bool in = true;
         exact = static_cast<float>(exactCellProbability(n4, &in));
         wide += !in;
       }
-      if ((channels & kMapIntrinsic) || method == SurfaceMethod::Intrinsic)
-        sigma = static_cast<float>(intrinsicDensity(fr.degenerate ? s.curvatureAt(u, v) : curvature(dd, fr.n)));
+      if (wantSigma) sigma = static_cast<float>(intrinsicDensity(fr.degenerate ? s.curvatureAt(u, v) : curvature(dd, fr.n)));
       if (!f.paper.empty()) f.paper[i] = paper;
       if (!f.exact.empty()) f.exact[i] = exact;
       if (!f.intrinsic.empty()) f.intrinsic[i] = sigma;
@@ -122,6 +135,17 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
     }
   }
   return wide;
+}
+
+// Values this far below the largest count as none (planes give rounding noise).
+constexpr double kNegligible = 1e-9;
+
+double largest(std::span<const std::span<const float>> values) {
+  double m = 0.0;
+  for (const auto& v : values)
+    for (float x : v)
+      if (std::isfinite(x)) m = std::max(m, double(x));
+  return m;
 }
 
 }  // namespace
@@ -201,9 +225,13 @@ void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double
 
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out) {
+  // Allocated face by face in parallel: the first touch of fresh memory
+  // (page faults) is a large part of the cost.
+  parallelFor(jobs.size(), 1, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) resizeOutputs(jobs[k], channels, out[k]);
+  });
   std::vector<Task> tasks;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    resizeOutputs(jobs[k], channels, out[k]);
     if (jobs[k].width <= 0 || jobs[k].height <= 0) continue;
     const int rows = std::max(1, kTexelsPerTask / jobs[k].width);
     for (int r = 0; r < jobs[k].height; r += rows) tasks.push_back({k, r, std::min(jobs[k].height, r + rows)});
@@ -218,73 +246,56 @@ void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMet
   for (std::size_t t = 0; t < tasks.size(); ++t) out[tasks[t].job].wideTexels += wide[t];
 }
 
-namespace {
-
-// Values this far below the largest count as none (planes give rounding noise).
-constexpr double kNegligible = 1e-9;
-
-double largest(std::span<const std::span<const float>> values) {
-  double m = 0.0;
-  for (const auto& v : values)
-    for (float x : v)
-      if (std::isfinite(x)) m = std::max(m, double(x));
-  return m;
-}
-
-// Weights of the area quantile: area where the value is not negligible.
-void bearingArea(std::span<const float> value, std::span<const float> area, std::span<const float> coverage,
-                 double floor, std::vector<float>& out) {
-  out.resize(value.size());
-  for (std::size_t i = 0; i < value.size(); ++i)
-    out[i] = value[i] > floor ? area[i] * (coverage.empty() ? 1.0f : coverage[i]) : 0.0f;
-}
-
-}  // namespace
-
-double faceNormalizer(std::span<const FaceImportance* const> faces, double q) {
+double normalizeFaces(std::span<FaceImportance* const> faces, double q) {
   std::vector<std::span<const float>> v(faces.size()), w(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) v[k] = faces[k]->value;
   const double floor = kNegligible * largest(v);
-  std::vector<std::vector<float>> weight(faces.size());
+  // The quantile's weights go where the seed weights will: the importance-
+  // bearing area of each texel.
   parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k) bearingArea(faces[k]->value, faces[k]->area, faces[k]->coverage, floor, weight[k]);
+    for (std::size_t k = k0; k < k1; ++k) {
+      FaceImportance& f = *faces[k];
+      f.seedWeight.resize(f.value.size());
+      for (std::size_t i = 0; i < f.value.size(); ++i)
+        f.seedWeight[i] = f.value[i] > floor ? f.area[i] * f.coverage[i] : 0.0f;
+    }
   });
-  for (std::size_t k = 0; k < faces.size(); ++k) w[k] = weight[k];
-  return weightedQuantile(v, w, q);
-}
-
-double meshNormalizer(std::span<const MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes,
-                      double q) {
-  std::vector<std::span<const float>> v(meshes.size()), w(meshes.size());
-  for (std::size_t k = 0; k < meshes.size(); ++k) v[k] = meshes[k]->triangle;
-  const double floor = kNegligible * largest(v);
-  std::vector<std::vector<float>> area(meshes.size()), weight(meshes.size());
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    const TriMesh& M = *triMeshes[k];
-    area[k].resize(M.triangles.size());
-    parallelFor(M.triangles.size(), std::size_t(1) << 15, [&](std::size_t t0, std::size_t t1) {
-      for (std::size_t t = t0; t < t1; ++t) area[k][t] = static_cast<float>(triangleArea(M, t));
-    });
-    bearingArea(v[k], area[k], {}, floor, weight[k]);
-    w[k] = weight[k];
-  }
-  return weightedQuantile(v, w, q);
-}
-
-void normalizeFaces(std::span<FaceImportance* const> faces, double normalizer) {
+  for (std::size_t k = 0; k < faces.size(); ++k) w[k] = faces[k]->seedWeight;
+  const double normalizer = weightedQuantile(v, w, q);
   const float inv = normalizer > 0.0 ? static_cast<float>(1.0 / normalizer) : 0.0f;
   parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
     for (std::size_t k = k0; k < k1; ++k) {
       FaceImportance& f = *faces[k];
       const std::size_t n = f.value.size();
       f.normalized.resize(n);
-      f.seedWeight.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
         f.normalized[i] = f.coverage[i] > 0.0f ? std::clamp(f.value[i] * inv, 0.0f, 1.0f) : 0.0f;
         f.seedWeight[i] = f.normalized[i] * f.area[i] * f.coverage[i];
       }
     }
   });
+  return normalizer;
+}
+
+double normalizeMeshes(std::span<MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes, double q) {
+  std::vector<std::span<const float>> v(meshes.size()), w(meshes.size());
+  for (std::size_t k = 0; k < meshes.size(); ++k) v[k] = meshes[k]->triangle;
+  const double floor = kNegligible * largest(v);
+  // Weights: triangle areas where the value is not negligible (held in
+  // triangleNormalized until normalizeMesh overwrites it).
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    const TriMesh& M = *triMeshes[k];
+    MeshImportance& m = *meshes[k];
+    m.triangleNormalized.resize(m.triangle.size());
+    parallelFor(M.triangles.size(), std::size_t(1) << 15, [&](std::size_t t0, std::size_t t1) {
+      for (std::size_t t = t0; t < t1; ++t)
+        m.triangleNormalized[t] = m.triangle[t] > floor ? static_cast<float>(triangleArea(M, t)) : 0.0f;
+    });
+    w[k] = m.triangleNormalized;
+  }
+  const double normalizer = weightedQuantile(v, w, q);
+  for (std::size_t k = 0; k < meshes.size(); ++k) normalizeMesh(*meshes[k], *triMeshes[k], normalizer);
+  return normalizer;
 }
 
 double expectedSilhouetteLength(const FaceImportance& f) {

@@ -53,18 +53,17 @@ void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMet
 void rowCoverage(const Trim& trim, const Domain& domain, int width, double v0, double v1, int samples,
                  std::span<float> out);
 
-// The scene normaliser: the q-quantile of the raw values weighted by the
-// area they cover (texel area x coverage), over the importance-bearing
-// area only (values above 1e-9 of the largest), so that planes do not pull
-// it to 0 and isolated spikes (poles, apexes) do not set the scale: 1 - q of
-// that area saturates at normalised 1. q = 1: the largest value.
-double faceNormalizer(std::span<const FaceImportance* const> faces, double q);
-// The same over mesh triangles (weighted by triangle area).
-double meshNormalizer(std::span<const MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes,
-                      double q);
-
-// normalized = min(1, value / normalizer); seedWeight = normalized x area x coverage.
-void normalizeFaces(std::span<FaceImportance* const> faces, double normalizer);
+// Scene normalisation (docs/importance.md): the normaliser is the
+// q-quantile of the raw values weighted by the area they cover (texel area x
+// coverage), over the importance-bearing area only (values above 1e-9 of the
+// largest), so that planes do not pull it to 0 and isolated spikes (poles,
+// apexes) do not set the scale: 1 - q of that area saturates. q = 1: the
+// largest value. Fills normalized = min(1, value / normaliser) and
+// seedWeight = normalized x area x coverage; returns the normaliser.
+double normalizeFaces(std::span<FaceImportance* const> faces, double q);
+// The same over mesh triangles (weighted by triangle area), then
+// normalizeMesh on each; returns the normaliser.
+double normalizeMeshes(std::span<MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes, double q);
 
 // Expected silhouette length of the face's trimmed part over random views,
 // sum of sigma x area x coverage (MATH.md §3; needs the intrinsic channel).

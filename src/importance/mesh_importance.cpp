@@ -61,35 +61,47 @@ double fanProbability(std::span<const Vec3> normals, const Vec3& edgeDirection) 
 
 void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<const Vec3> fn, std::span<float> out,
                     std::span<std::uint8_t> informative) {
-  const Vec3* P = mesh.positions.data();
-  parallelFor(static_cast<std::size_t>(topo.edgeCount()), kGrain, [&](std::size_t e0, std::size_t e1) {
-    for (std::size_t e = e0; e < e1; ++e) {
-      const std::span<const int> f = topo.facesOf(static_cast<int>(e));
-      float value = 0.0f;
-      std::uint8_t info = 0;
-      if (f.size() == 2) {
-        const Vec3& a = fn[f[0]];
-        const Vec3& b = fn[f[1]];
-        if (a.squaredNorm() > 0.0 && b.squaredNorm() > 0.0) {
-          value = static_cast<float>(dihedralProbability(a, b));
-          info = 1;
-        }
-      } else if (f.size() > 2) {
-        FanScratch<Vec3> scratch(f.size());
-        Vec3* n = scratch.data();
-        int valid = 0;
-        for (std::size_t i = 0; i < f.size(); ++i) {
-          n[i] = fn[f[i]];
-          valid += n[i].squaredNorm() > 0.0;
-        }
-        if (valid >= 2) {
-          const Eigen::Vector2i& ab = topo.edges[e];
-          value = static_cast<float>(fanProbability({n, f.size()}, P[ab[1]] - P[ab[0]]));
-          info = 1;
-        }
+  // Manifold edges from the triangles' side: triangle t handles its edges
+  // towards higher-numbered neighbours, so each edge is written once, and
+  // consecutive triangles (near each other in most meshes) read nearby
+  // normals instead of the scattered pairs an edge-order loop would gather.
+  const std::size_t nt = mesh.triangles.size();
+  parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
+    for (std::size_t t = t0; t < t1; ++t) {
+      const Vec3& a = fn[t];
+      const bool aValid = a.squaredNorm() > 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const int n = topo.neighbors[t][k];
+        if (n < static_cast<int>(t)) continue;  // boundary, non-manifold (-1) or the neighbour's job
+        const Vec3& b = fn[n];
+        const bool valid = aValid && b.squaredNorm() > 0.0;
+        const int e = topo.triangleEdges[t][k];
+        out[e] = valid ? static_cast<float>(dihedralProbability(a, b)) : 0.0f;
+        informative[e] = valid;
       }
-      out[e] = value;
-      informative[e] = info;
+    }
+  });
+  // The rest: boundary edges (nothing to measure) and non-manifold fans.
+  const Vec3* P = mesh.positions.data();
+  parallelFor(static_cast<std::size_t>(topo.edgeCount()), 4 * kGrain, [&](std::size_t e0, std::size_t e1) {
+    for (std::size_t e = e0; e < e1; ++e) {
+      if (topo.edgeKind[e] == EdgeKind::Manifold) continue;
+      out[e] = 0.0f;
+      informative[e] = 0;
+      if (topo.edgeKind[e] != EdgeKind::NonManifold) continue;
+      const std::span<const int> f = topo.facesOf(static_cast<int>(e));
+      FanScratch<Vec3> scratch(f.size());
+      Vec3* n = scratch.data();
+      int valid = 0;
+      for (std::size_t i = 0; i < f.size(); ++i) {
+        n[i] = fn[f[i]];
+        valid += n[i].squaredNorm() > 0.0;
+      }
+      if (valid >= 2) {
+        const Eigen::Vector2i& ab = topo.edges[e];
+        out[e] = static_cast<float>(fanProbability({n, f.size()}, P[ab[1]] - P[ab[0]]));
+        informative[e] = 1;
+      }
     }
   });
 }

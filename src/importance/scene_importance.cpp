@@ -84,7 +84,7 @@ SceneImportance computeImportance(const Scene& scene, const ImportanceOptions& o
   computeFaceMaps(jobs, channels, options.method, options.trimSamples, maps);
   for (std::size_t j = 0; j < jobs.size(); ++j) out.objects[where[j].first].faces[where[j].second] = std::move(maps[j]);
 
-  std::vector<const MeshImportance*> meshes;
+  std::vector<MeshImportance*> meshes;
   std::vector<const TriMesh*> triMeshes;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& obj = scene.objects[o];
@@ -97,11 +97,8 @@ SceneImportance computeImportance(const Scene& scene, const ImportanceOptions& o
   std::vector<FaceImportance*> faces;
   for (ObjectImportance& oi : out.objects)
     for (FaceImportance& f : oi.faces) faces.push_back(&f);
-  out.surfaceNormalizer = faceNormalizer({faces.data(), faces.size()}, options.normalizePercentile);
-  out.meshNormalizer = meshNormalizer(meshes, triMeshes, options.normalizePercentile);
-  normalizeFaces(faces, out.surfaceNormalizer);
-  for (std::size_t o = 0; o < scene.objects.size(); ++o)
-    if (out.objects[o].mesh) normalizeMesh(*out.objects[o].mesh, *scene.objects[o].mesh, out.meshNormalizer);
+  out.surfaceNormalizer = normalizeFaces(faces, options.normalizePercentile);
+  out.meshNormalizer = normalizeMeshes(meshes, triMeshes, options.normalizePercentile);
   return out;
 }
 

@@ -28,6 +28,22 @@ int edgeIndex(const MeshImportance& mi, int a, int b) {
   return -1;
 }
 
+TEST(MeshImportance, SmallAngleSeriesMatchesAtan2) {
+  // angleBetween takes a series below t = 0.1; both sides of the switch.
+  Rng rng(41);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 a = rng.direction() * rng.uniform(0.1, 10.0);
+    const double t = std::exp(rng.uniform(std::log(1e-9), std::log(0.3)));
+    Vec3 w = rng.direction();
+    w = (w - w.dot(a.normalized()) * a.normalized()).normalized();
+    const Vec3 b = (std::cos(t) * a.normalized() + std::sin(t) * w) * rng.uniform(0.1, 10.0);
+    const double want = std::atan2(a.cross(b).norm(), a.dot(b)) / M_PI;
+    // Beyond the series' 1e-13, only the cross product's rounding (~1e-16
+    // absolute, contracted differently in different places) separates them.
+    EXPECT_NEAR(dihedralProbability(a, b), want, 1e-13 * want + 1e-15);
+  }
+}
+
 TEST(MeshImportance, RegularTetrahedron) {
   const TriMesh m = meshOf({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
   const MeshImportance mi = meshImportance(m);
