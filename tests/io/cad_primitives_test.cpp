@@ -5,6 +5,10 @@
 // BRepGProp.
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <Geom2d_Curve.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
@@ -15,7 +19,12 @@
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
+#include <GeomConvert.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Precision.hxx>
 #include <Geom_Ellipse.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
@@ -35,6 +44,8 @@ struct Primitive {
   const char* name;
   std::function<TopoDS_Shape()> make;
   bool solid;  // closed: the enclosed volume is checked too
+  // The same geometry for BRepGProp when `make`'s is hard on it.
+  std::function<TopoDS_Shape()> reference = {};
 };
 
 TopoDS_Shape revolvedBSpline() {
@@ -72,7 +83,37 @@ TopoDS_Shape movedSphere() {
   return BRepPrimAPI_MakeSphere(1.5, -0.5, 1.2, 5.0).Shape().Moved(TopLoc_Location(m * t));
 }
 
+// A periodic B-spline cylinder face, with its pcurves one period past the
+// surface's own parameter range when `shifted` (files do this): the trim is
+// brought back. (BRepGProp's area of the shifted face is 0.2 % off: the
+// unshifted face is the reference.)
+TopoDS_Shape periodicFace(bool shifted) {
+  const Handle(Geom_Surface) cyl = new Geom_RectangularTrimmedSurface(
+      new Geom_CylindricalSurface(gp_Ax3(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 1.5), 0.0, 2.0, Standard_False);
+  const Handle(Geom_BSplineSurface) bs = GeomConvert::SurfaceToBSplineSurface(cyl);
+  if (!bs->IsUPeriodic()) bs->SetUPeriodic();
+  double u0, u1, v0, v1;
+  bs->Bounds(u0, u1, v0, v1);
+  const double period = u1 - u0;
+  const TopoDS_Face f =
+      BRepBuilderAPI_MakeFace(bs, u0 + 0.3 * period, u0 + 0.8 * period, v0, v1, Precision::Confusion()).Face();
+  if (!shifted) return f;
+  // MakeFace keeps the pcurves within one period: move them a period on.
+  BRep_Builder b;
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    double first, last;
+    const Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(e, f, first, last);
+    b.UpdateEdge(e, Handle(Geom2d_Curve)::DownCast(c->Translated(gp_Vec2d(period, 0.0))), f, BRep_Tool::Tolerance(e));
+  }
+  double a0, a1, c0, c1;
+  BRepTools::UVBounds(f, a0, a1, c0, c1);
+  EXPECT_GT(a0, u1);
+  return f;
+}
+
 const Primitive kPrimitives[] = {
+    {"shifted_periodic_bspline", [] { return periodicFace(true); }, false, [] { return periodicFace(false); }},
     {"sphere", [] { return BRepPrimAPI_MakeSphere(2.0).Shape(); }, true},
     {"sphere_part", [] { return BRepPrimAPI_MakeSphere(1.0, -M_PI / 4, M_PI / 3, 1.5 * M_PI).Shape(); }, true},
     {"cone_apex", [] { return BRepPrimAPI_MakeCone(1.0, 0.0, 2.0).Shape(); }, true},
@@ -88,11 +129,17 @@ const Primitive kPrimitives[] = {
 
 class CadPrimitive : public ::testing::TestWithParam<Primitive> {};
 
-void checkShape(const TopoDS_Shape& shape, const CadModel& m, bool solid, const std::string& what) {
+void checkShape(const TopoDS_Shape& shape, const CadModel& m, const Primitive& prim, const std::string& what) {
+  const bool solid = prim.solid;
   std::vector<TopoDS_Face> faces;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) faces.push_back(TopoDS::Face(ex.Current()));
   ASSERT_EQ(m.faces.size(), faces.size()) << what;
   for (const Face& f : m.faces) {
+    // Trims within the surface's domain (periodic ones brought into it).
+    const Domain d = f.surface->domain(), x = f.trim->extent();
+    const double su = 1e-7 * d.width(), sv = 1e-7 * d.height();
+    EXPECT_TRUE(x.u0 >= d.u0 - su && x.u1 <= d.u1 + su && x.v0 >= d.v0 - sv && x.v1 <= d.v1 + sv)
+        << what << " face " << f.sourceIndex;
     const TopoDS_Face conv = test::occtConverted(faces[f.sourceIndex]);
     const test::EvalError e = test::compareEvaluation(conv, f, test::faceDiagonal(f), 9);
     EXPECT_LE(e.point, 1e-9) << what << " face " << f.sourceIndex;
@@ -104,7 +151,7 @@ void checkShape(const TopoDS_Shape& shape, const CadModel& m, bool solid, const 
     EXPECT_GT(r.checked, 300) << what << " face " << f.sourceIndex;
   }
   GProp_GProps area;
-  BRepGProp::SurfaceProperties(shape, area, 1e-7);
+  BRepGProp::SurfaceProperties(prim.reference ? prim.reference() : shape, area, 1e-7);
   const test::Integrals ours = test::integrate(m.faces);
   EXPECT_NEAR(ours.area, area.Mass(), 1e-3 * area.Mass()) << what;
   if (solid) {
@@ -122,7 +169,7 @@ TEST_P(CadPrimitive, ConvertsWithoutNurbsConvert) {
     EXPECT_NE(c.route, occt::SurfaceRoute::NurbsConvert) << GetParam().name;
     EXPECT_TRUE(c.warning.empty()) << c.warning;
   }
-  checkShape(doc.shape, occt::convertDocument(GetParam().name, doc), GetParam().solid, "mapped");
+  checkShape(doc.shape, occt::convertDocument(GetParam().name, doc), GetParam(), "mapped");
 }
 
 TEST_P(CadPrimitive, NurbsConvertRouteAgrees) {
@@ -130,7 +177,7 @@ TEST_P(CadPrimitive, NurbsConvertRouteAgrees) {
   doc.shape = GetParam().make();
   occt::ConvertOptions o;
   o.alwaysNurbsConvert = true;
-  checkShape(doc.shape, occt::convertDocument(GetParam().name, doc, o), GetParam().solid, "NurbsConvert");
+  checkShape(doc.shape, occt::convertDocument(GetParam().name, doc, o), GetParam(), "NurbsConvert");
 }
 
 TEST_P(CadPrimitive, SeamsAndPolesAreMarked) {
