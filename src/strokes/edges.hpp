@@ -1,0 +1,50 @@
+// View-independent feature lines: face boundaries that no other face shares
+// and creases, where adjacent faces meet at an angle (paper §3: lines drawn
+// besides importance strokes; Theorem 1's dihedral angle on meshes).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "nurbs/face.hpp"
+#include "strokes/mesh_data.hpp"
+#include "strokes/stroke.hpp"
+
+namespace silimp {
+
+struct EdgeOptions {
+  bool boundaries = true, creases = true;
+  double creaseAngleDegrees = 30.0;
+  double chordTol = 1e-4;  // 3-D chord tolerance of the polylines
+};
+
+struct FaceEdgeLine {
+  StrokeKind kind = StrokeKind::Boundary;  // Boundary or Crease
+  int face = -1;
+  std::vector<StrokeVertex> points;  // p, outward n and uv on `face`
+};
+
+// Boundaries and creases of one object's faces. The edges of a face are its
+// trim curves (without seams and degenerate ones), or, untrimmed, the sides
+// of its domain that are not periodic seams and do not collapse to a point
+// (poles). Each edge is sampled to the chord tolerance; each segment between
+// samples is shared when its midpoint lies on another face's edge: the
+// declared neighbour (TrimCurve::neighborFace/neighborCurve), or, for edges
+// without one, any other such edge of the object within 2 chordTol + 1e-6
+// of the object's size (+ the trim tolerance) running parallel to it (so
+// untrimmed patch sets like Newell's teapot find their neighbours; edges
+// that only touch at a corner do not count). Runs of unshared segments are
+// boundaries; runs of shared ones where the angle between the two faces'
+// outward normals at the midpoint exceeds creaseAngleDegrees are creases,
+// reported once (by the lower (face, edge) of the pair).
+std::vector<FaceEdgeLine> surfaceEdgeLines(std::span<const Face> faces, const EdgeOptions& options);
+
+// Mesh boundary edges (one triangle), chained through shared vertices.
+std::vector<std::vector<StrokeVertex>> meshBoundaries(const MeshData& m, std::span<const float> vertexImportance = {});
+
+// Mesh creases: manifold edges whose triangles' normals differ by more than
+// the angle, and non-manifold edges (no single dihedral angle: drawn), chained.
+std::vector<std::vector<StrokeVertex>> meshCreases(const MeshData& m, double angleDegrees,
+                                                   std::span<const float> vertexImportance = {});
+
+}  // namespace silimp

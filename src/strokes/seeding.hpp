@@ -1,0 +1,68 @@
+// Seed points for strokes (paper §3, Algorithm 1): n seeds scattered over the
+// scene with density proportional to a weight (silhouette importance, or
+// shading tone) times area, deterministic for a seed value.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "mesh/trimesh.hpp"
+#include "nurbs/face.hpp"
+#include "scene/scene.hpp"
+
+namespace silimp {
+
+// Where seeds may go and how densely: one face's texel grid over its
+// parameter domain, or one mesh's triangles.
+struct SeedTarget {
+  int object = -1;
+  int face = -1;                  // -1: the object's mesh
+  const Face* surface = nullptr;  // surfaces: trims and evaluation
+  int width = 0, height = 0;      // surfaces: texel grid, laid out as FaceImportance
+  Domain domain;
+  const TriMesh* mesh = nullptr;  // meshes
+  // Per texel (row-major, row r at v0 + (r + 0.5) dv) or per triangle:
+  std::span<const float> weight;   // seed mass: density x 3-D area (0 outside the trim)
+  std::span<const float> density;  // density per unit area, for the threshold (may be empty)
+  float threshold = 0.0f;          // entries with density < threshold get no seeds
+};
+
+struct Seed {
+  int object = -1;
+  int face = -1;      // surfaces
+  int triangle = -1;  // meshes
+  Vec2 uv = Vec2::Zero();  // (u, v), or barycentric (b1, b2): p = (1-b1-b2) V0 + b1 V1 + b2 V2
+  Vec3 p = Vec3::Zero();
+};
+
+// Splits n into counts proportional to weights with stochastic rounding that
+// keeps the total exactly n (systematic sampling: one uniform offset, then
+// count_i = floor(C_i + x) - floor(C_{i-1} + x) over the scaled cumulative
+// sums C_i), so each count is the floor or the ceiling of its expectation.
+// Negative and non-finite weights count as 0; all-zero weights give zeros.
+std::vector<int> allocateSeeds(std::span<const double> weights, int n, std::uint64_t seed, std::uint64_t stream);
+
+// Point i of the (0,2)-sequence (van der Corput, Sobol' dimension 2) with a
+// random digital shift (XOR with `shift`): any 2^m consecutive points from
+// index 0 put one point in every elementary interval of area 2^-m.
+Vec2 shiftedSobol2(std::uint32_t i, std::uint32_t shiftX, std::uint32_t shiftY);
+
+// n seeds over all targets: split by total weight (allocateSeeds), then placed
+// inside each target by `placement`: Random (i.i.d. from the density; on
+// meshes the paper's P = V1 + a V12 + b V13, reflected when a + b > 1),
+// Stratified (a shifted (0,2)-sequence warped through the density: no two
+// seeds share a stratum), BlueNoise (weighted sample elimination, Yuksel
+// 2015, from 4x candidates, in 3-D, with radii from the local expected
+// seed density weight / area, so density steps are kept approximately).
+// Surface seeds lie inside the trim. Deterministic for (seed, purpose):
+// every target draws from its own stream keyed by (purpose, object, face).
+// The result is ordered by target, then by draw.
+std::vector<Seed> placeSeeds(std::span<const SeedTarget> targets, int n, SeedPlacement placement,
+                             std::uint64_t seed, std::uint64_t purpose);
+
+// The stream id of a (purpose, object, face) triple (face -1 for meshes).
+std::uint64_t seedStream(std::uint64_t purpose, int object, int face);
+
+}  // namespace silimp

@@ -1,0 +1,190 @@
+#include "strokes/surface_tracer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace silimp {
+namespace {
+
+class Tracer {
+ public:
+  Tracer(const Face& face, const DirectionField& field, const TraceOptions& o)
+      : face_(face), s_(*face.surface), field_(field), o_(o), dom_(s_.domain()),
+        pu_(s_.periodicU()), pv_(s_.periodicV()) {}
+
+  TracedStroke run(const Vec2& seedUv) {
+    TracedStroke out;
+    if (!inside(seedUv)) return out;
+    const Vec2 uv0 = wrap(seedUv);
+    const SurfacePoint sp0 = s_.evaluate(uv0.x(), uv0.y());
+    const std::optional<Vec2> dir0 = fieldDirection(field_, sp0);
+    if (!dir0) return out;
+    f0_ = inclination(sp0, field_.d).f;
+    std::vector<StrokeVertex> back, fwd;
+    march(uv0, sp0, -*dir0, back);
+    march(uv0, sp0, *dir0, fwd);
+    out.points.assign(back.rbegin(), back.rend());
+    out.seedIndex = static_cast<int>(out.points.size());
+    out.points.push_back(vertex(uv0, sp0));
+    out.points.insert(out.points.end(), fwd.begin(), fwd.end());
+    return out;
+  }
+
+ private:
+  bool projects() const { return field_.kind == FieldKind::Isocline; }
+
+  double wrap1(double x, double a, double w) const {
+    double r = std::fmod(x - a, w);
+    if (r < 0.0) r += w;
+    return a + r;
+  }
+  Vec2 wrap(const Vec2& uv) const {
+    return {pu_ ? wrap1(uv.x(), dom_.u0, dom_.width()) : uv.x(), pv_ ? wrap1(uv.y(), dom_.v0, dom_.height()) : uv.y()};
+  }
+  // Wrapped across seams and clamped to the domain: where to evaluate.
+  Vec2 evalPoint(const Vec2& uv) const { return dom_.clamp(wrap(uv)); }
+  bool inside(const Vec2& uv) const {
+    if (!pu_ && !(uv.x() >= dom_.u0 && uv.x() <= dom_.u1)) return false;
+    if (!pv_ && !(uv.y() >= dom_.v0 && uv.y() <= dom_.v1)) return false;
+    const Vec2 w = wrap(uv);
+    return face_.inside(w.x(), w.y());
+  }
+
+  StrokeVertex vertex(const Vec2& uv, const SurfacePoint& sp) const {
+    StrokeVertex v;
+    v.p = sp.d.p;
+    v.n = face_.outward(sp.f.n);
+    v.uv = uv;
+    v.importance = o_.importance ? o_.importance->sample(uv.x(), uv.y()) : 0.0f;
+    return v;
+  }
+
+  // Newton steps onto f = f0 (isoclines); uv stays unwrapped-continuous.
+  bool project(Vec2& uv, SurfacePoint& sp) const {
+    for (int it = 0; it < 6; ++it) {
+      const Inclination f = inclination(sp, field_.d);
+      if (std::abs(f.f - f0_) <= 1e-12) return true;
+      const std::optional<Vec2> delta = levelCorrection(sp.d, f, f0_);
+      if (!delta) return false;
+      uv += *delta;
+      const Vec2 e = evalPoint(uv);
+      sp = s_.evaluate(e.x(), e.y());
+    }
+    return std::abs(inclination(sp, field_.d).f - f0_) <= 1e-9;
+  }
+
+  // Direction at sp, oriented along the 3-D tangent t.
+  std::optional<Vec2> direction(const SurfacePoint& sp, const Vec3& t) const {
+    std::optional<Vec2> k = fieldDirection(field_, sp);
+    if (k && tangentOf(sp.d, *k).dot(t) < 0.0) *k = -*k;
+    return k;
+  }
+
+  // The last point of the chord a -> b (a inside, b not) still on the face,
+  // pulled onto the level set for isoclines; false if none is found.
+  bool boundaryPoint(const Vec2& a, const Vec2& b, const Vec3& pa, Vec2& uv, SurfacePoint& sp) const {
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 48; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (inside(a + mid * (b - a)) ? lo : hi) = mid;
+    }
+    if (!projects()) {
+      uv = a + lo * (b - a);
+      const Vec2 e = evalPoint(uv);
+      sp = s_.evaluate(e.x(), e.y());
+      return lo > 0.0;
+    }
+    // The pull moves a point about the chord's sagitta off the chord: step
+    // back along it until the pulled point is on the face.
+    const double chord = std::max((s_.point(evalPoint(b).x(), evalPoint(b).y()) - pa).norm(), 1e-300);
+    double back = 0.0;
+    const double unit = 2.0 * o_.chordTol / chord;
+    for (int k = 0; k < 8; ++k) {
+      const double t = lo - back;
+      if (!(t > 0.0)) break;
+      uv = a + t * (b - a);
+      const Vec2 e = evalPoint(uv);
+      sp = s_.evaluate(e.x(), e.y());
+      if (project(uv, sp) && inside(uv)) return true;
+      back = back == 0.0 ? unit : 2.0 * back;
+    }
+    return false;
+  }
+
+  void march(Vec2 uv, SurfacePoint sp, Vec2 dir, std::vector<StrokeVertex>& out) const {
+    const double L = 0.5 * o_.length;
+    const double maxStep = o_.maxStep > 0.0 ? o_.maxStep : o_.length / 4.0;
+    const double tol = o_.chordTol;
+    const double hmin = 1e-9 * std::max(o_.length, 1e-300);
+    double remaining = L;
+    double h = std::min(maxStep, 0.25 * L);
+    Vec3 T = tangentOf(sp.d, dir);
+    for (int step = 0; step < o_.maxSteps && remaining > 1e-9 * L; ++step) {
+      const double hh = std::min(h, remaining);
+      if (hh < hmin) return;
+      // Heun predictor-corrector in (u, v), lengths in 3-D.
+      const Vec2 uv1 = uv + hh * dir;
+      const Vec2 e1 = evalPoint(uv1);
+      const SurfacePoint sp1 = s_.evaluate(e1.x(), e1.y());
+      const std::optional<Vec2> k2 = direction(sp1, T);
+      if (!k2) {
+        h = 0.5 * hh;  // a singular point ahead: creep up to it
+        continue;
+      }
+      // The 3-D tangents' turn over the step (the surface's own bending
+      // included: S_u, S_v taken at each end) bounds the chord's sagitta.
+      const double err = 0.125 * hh * (tangentOf(sp1.d, *k2) - T).norm();
+      if (err > tol) {
+        h = hh * std::max(0.2, 0.9 * std::sqrt(tol / err));
+        continue;
+      }
+      Vec2 uv2 = uv + 0.5 * hh * (dir + *k2);
+      const Vec2 e2 = evalPoint(uv2);
+      SurfacePoint sp2 = s_.evaluate(e2.x(), e2.y());
+      bool ok = !projects() || project(uv2, sp2);
+      if (!ok) return;  // the level set degenerates here
+      if (!inside(uv2)) {
+        Vec2 ub;
+        SurfacePoint sb;
+        if (boundaryPoint(uv, uv2, sp.d.p, ub, sb) && keep(ub)) out.push_back(vertex(wrap(ub), sb));
+        return;
+      }
+      if (!keep(uv2)) return;
+      const double moved = (sp2.d.p - sp.d.p).norm();
+      out.push_back(vertex(wrap(uv2), sp2));
+      remaining -= moved;
+      const Vec3 Tprev = tangentOf(sp2.d, *k2);
+      const std::optional<Vec2> next = direction(sp2, Tprev);
+      if (!next) return;
+      uv = wrap(uv2);
+      sp = sp2;
+      dir = *next;
+      T = tangentOf(sp.d, dir);
+      h = std::min(maxStep, hh * std::min(2.0, 0.9 * std::sqrt(tol / std::max(err, 1e-300))));
+    }
+  }
+
+  // The importance threshold test.
+  bool keep(const Vec2& uv) const {
+    if (!o_.importance || o_.threshold < 0.0) return true;
+    const Vec2 w = wrap(uv);
+    return o_.importance->sample(w.x(), w.y()) >= o_.threshold;
+  }
+
+  const Face& face_;
+  const ParametricSurface& s_;
+  DirectionField field_;
+  const TraceOptions& o_;
+  Domain dom_;
+  bool pu_, pv_;
+  double f0_ = 0.0;
+};
+
+}  // namespace
+
+TracedStroke traceOnSurface(const Face& face, const Vec2& seedUv, const DirectionField& field,
+                            const TraceOptions& options) {
+  return Tracer(face, field, options).run(seedUv);
+}
+
+}  // namespace silimp
