@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
                "silhouette importance (Elber & Cohen). Exit status: 0 success, 1 failure, 2 bad input."};
   app.set_version_flag("--version", std::string("silimp ") + SILIMP_VERSION);
   app.require_subcommand(1);
+  // Bad command lines get the same one-line treatment as bad files.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("silimp: ") + e.what() + " (see --help)\n"; });
   std::function<int()> action;
   for (auto& [order, e] : cli::registry()) {
     CLI::App* sub = app.add_subcommand(e.name, e.description);

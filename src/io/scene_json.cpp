@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/load.hpp"
 #include "io/surface_json.hpp"
+#include "io/units.hpp"
 #include "scene/transform.hpp"
 
 namespace silimp {
@@ -200,7 +201,7 @@ void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
 }
 
 SceneObject parseObject(const json& j, const std::string& where, const std::filesystem::path& base,
-                        std::map<std::string, SceneObject>& cache) {
+                        std::map<std::string, SceneObject>& cache, double sceneMeters) {
   if (!j.is_object()) fail(where, "expected an object");
   checkKeys(j, where, {"name", "file", "surface", "surfaces", "subdivision", "select", "transform", "transparent", "importance"});
   SceneObject obj;
@@ -237,6 +238,10 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
   if (obj.name.empty()) obj.name = where;
   if (j.contains("transparent")) obj.transparent = boolean(j.at("transparent"), where + ".transparent");
   if (j.contains("importance")) obj.importance = boolean(j.at("importance"), where + ".importance");
+  // Objects from files in another length unit are scaled into the scene's,
+  // before their own transform (which is written in scene units).
+  if (sceneMeters > 0.0 && obj.metersPerUnit > 0.0 && std::abs(obj.metersPerUnit / sceneMeters - 1.0) > 1e-12)
+    transformObject(obj, Eigen::Affine3d(Eigen::Scaling(obj.metersPerUnit / sceneMeters)));
   if (j.contains("transform")) transformObject(obj, parseTransform(j.at("transform"), where + ".transform"));
   return obj;
 }
@@ -261,13 +266,17 @@ Scene parseScene(const std::string& text, const std::string& path) {
     Scene scene;
     scene.path = path;
     const auto base = std::filesystem::path(path).parent_path();
-    if (j.contains("unit")) scene.unit = string(j.at("unit"), "unit");
+    if (j.contains("unit")) {
+      scene.unit = string(j.at("unit"), "unit");
+      if (metersPerUnit(scene.unit) == 0.0) fail("unit", "unknown unit \"" + scene.unit + "\" (mm, cm, m, in, ft, ...)");
+    }
     if (!j.contains("objects") || !j.at("objects").is_array() || j.at("objects").empty())
       fail("objects", "expected a non-empty array");
     std::map<std::string, SceneObject> cache;
     const json& objs = j.at("objects");
     for (std::size_t i = 0; i < objs.size(); ++i)
-      scene.objects.push_back(parseObject(objs[i], "objects[" + std::to_string(i) + "]", base, cache));
+      scene.objects.push_back(
+          parseObject(objs[i], "objects[" + std::to_string(i) + "]", base, cache, metersPerUnit(scene.unit)));
     if (j.contains("camera")) parseCamera(j.at("camera"), scene.camera, "camera");
     if (j.contains("lights")) {
       const json& L = j.at("lights");

@@ -22,6 +22,7 @@ struct SceneObject {
   bool transparent = false;       // drawn, but hides nothing (glassware, paper Fig. 12)
   bool importance = true;         // false: no importance/shading strokes, only lines
   std::vector<std::string> warnings;  // what loading skipped, and why
+  double metersPerUnit = 0.0;     // length unit of the source file (0: not stated)
   Box3 bounds() const;
 };
 

@@ -1,7 +1,13 @@
 #include "support/test_support.hpp"
 
 #include <cstdlib>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 namespace silimp::test {
 
@@ -22,6 +28,65 @@ std::string sourcePath(const std::string& relative) {
 
 std::string binaryPath(const std::string& relative) {
   return (std::filesystem::path(SILIMP_BINARY_DIR) / relative).string();
+}
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q(1, '\'');
+  for (char c : s) {
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
+  }
+  q.push_back('\'');
+  return q;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+RunResult runSilimp(const std::vector<std::string>& args) {
+  TempDir tmp;
+  std::string cmd = quote(binaryPath("bin/silimp"));
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
+  cmd += " >";
+  cmd += quote(tmp.file("out"));
+  cmd += " 2>";
+  cmd += quote(tmp.file("err"));
+  const int raw = std::system(cmd.c_str());
+  RunResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.out = slurp(tmp.file("out"));
+  r.err = slurp(tmp.file("err"));
+  return r;
+}
+
+TempDir::TempDir() {
+  std::string tmpl = (std::filesystem::temp_directory_path() / "silimp-test-XXXXXX").string();
+  if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
+  path_ = tmpl;
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+  const std::string p = file(name);
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
 }
 
 }  // namespace silimp::test

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace silimp::test {
 
@@ -17,6 +18,30 @@ bool sharedDataRequired();
 // Path of a file in the source tree / build tree.
 std::string sourcePath(const std::string& relative);
 std::string binaryPath(const std::string& relative);
+
+// Result of running a program.
+struct RunResult {
+  int status = -1;  // exit status (128 + signal when killed)
+  std::string out, err;
+};
+// Runs build/bin/silimp with the given arguments (each shell-quoted here).
+RunResult runSilimp(const std::vector<std::string>& args);
+
+// A fresh temporary folder removed when the object goes away.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  // Writes text to file(name) and returns that path.
+  std::string write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::string path_;
+};
 
 }  // namespace silimp::test
 

@@ -1,0 +1,151 @@
+#include "io/load.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/cad_model.hpp"
+#include "io/cad_sniff.hpp"
+#include "io/mesh_reader.hpp"
+#include "io/scene_json.hpp"
+#include "io/surface_json.hpp"
+#include "io/teapot_reader.hpp"
+#include "io/units.hpp"
+#include "mesh/subdivision.hpp"
+
+namespace silimp {
+namespace {
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Newell's format: a line with one integer (the patch count), then lines
+// of 16 comma-separated integers.
+bool looksLikeTeapot(const std::string& head) {
+  std::istringstream in(head);
+  std::string first, second;
+  while (std::getline(in, first) && first.find_first_not_of(" \t\r") == std::string::npos) {
+  }
+  while (std::getline(in, second) && second.find_first_not_of(" \t\r") == std::string::npos) {
+  }
+  const auto isInt = [](const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
+    if (b == std::string::npos) return false;
+    for (auto i = b; i <= e; ++i)
+      if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
+    return true;
+  };
+  if (!isInt(first)) return false;
+  int commas = 0;
+  for (char c : second) {
+    if (c == ',') ++commas;
+    else if (!std::isdigit(static_cast<unsigned char>(c)) && !std::isspace(static_cast<unsigned char>(c))) return false;
+  }
+  return commas == 15;
+}
+
+std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+}  // namespace
+
+const char* fileKindName(FileKind k) {
+  switch (k) {
+    case FileKind::Step: return "STEP";
+    case FileKind::Iges: return "IGES";
+    case FileKind::SurfaceJson: return "surface JSON";
+    case FileKind::SceneJson: return "scene JSON";
+    case FileKind::Teapot: return "Bezier teapot";
+    case FileKind::Mesh: return "mesh";
+    case FileKind::Unknown: break;
+  }
+  return "unknown";
+}
+
+FileKind detectFileKind(const std::string& path) {
+  const std::string head = fileHead(path);
+  if (looksLikeStep(head)) return FileKind::Step;
+  if (looksLikeIges(head)) return FileKind::Iges;
+  const auto first = head.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && head[first] == '{') {
+    // JSON: a scene has "objects" at the top level, a surface file "faces".
+    try {
+      const auto j = nlohmann::json::parse(readAll(path));
+      if (j.is_object() && j.contains("objects")) return FileKind::SceneJson;
+      return FileKind::SurfaceJson;
+    } catch (const nlohmann::json::exception&) {
+      return looksLikeSceneJson(head) ? FileKind::SceneJson : FileKind::SurfaceJson;  // the parser names the error
+    }
+  }
+  if (looksLikeTeapot(head)) return FileKind::Teapot;
+  if (looksLikeMesh(path, head)) return FileKind::Mesh;
+  if (cadKind(path, head) == CadKind::Step) return FileKind::Step;  // damaged, but named so: precise errors
+  if (cadKind(path, head) == CadKind::Iges) return FileKind::Iges;
+  return FileKind::Unknown;
+}
+
+SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
+  SceneObject obj;
+  obj.source = path;
+  obj.name = stem(path);
+  const FileKind kind = detectFileKind(path);
+  if (options.subdivision != Subdivision::None && kind != FileKind::Mesh)
+    throw InputError(path + ": subdivision needs a mesh file (OBJ, PLY, STL, OFF) as its control mesh");
+  switch (kind) {
+    case FileKind::Step:
+    case FileKind::Iges: {
+      CadModel m = loadCad(path);
+      obj.faces = std::move(m.faces);
+      obj.warnings = std::move(m.warnings);
+      obj.metersPerUnit = m.metersPerUnit;
+      break;
+    }
+    case FileKind::SurfaceJson: {
+      SurfaceFile f = readSurfaceFile(path);
+      obj.faces = std::move(f.faces);
+      obj.metersPerUnit = metersPerUnit(f.unit);
+      break;
+    }
+    case FileKind::Teapot:
+      obj.faces = readTeapot(path);
+      break;
+    case FileKind::Mesh:
+      if (options.subdivision == Subdivision::None) {
+        obj.mesh = std::make_shared<TriMesh>(readMesh(path, &obj.warnings));
+      } else {
+        SubdivisionOptions so;
+        so.scheme = options.subdivision == Subdivision::Loop ? SubdivisionScheme::Loop : SubdivisionScheme::CatmullClark;
+        try {
+          obj.faces = SubdivisionSurface(readPolygonMesh(path, &obj.warnings), so).faces();
+        } catch (const InputError& e) {
+          rethrowWithFile(path, e);
+        }
+      }
+      break;
+    case FileKind::SceneJson:
+      throw InputError(path + ": is a scene file; give it where a scene is expected (e.g. silimp render)");
+    case FileKind::Unknown:
+      throw InputError(path + ": not a recognised format (STEP, IGES, surface or scene JSON, OBJ, PLY, STL, OFF, "
+                       "teapot)");
+  }
+  return obj;
+}
+
+Scene loadScene(const std::string& path) {
+  if (detectFileKind(path) == FileKind::SceneJson) return readSceneFile(path);
+  Scene scene;
+  scene.path = path;
+  scene.objects.push_back(loadGeometry(path));
+  if (const char* u = unitName(scene.objects[0].metersPerUnit)) scene.unit = u;
+  return scene;
+}
+
+}  // namespace silimp

@@ -1,0 +1,151 @@
+// The program as a user meets it: version, help, probe against closed forms,
+// info, and bad input answered with one line and exit status 2.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include "support/test_support.hpp"
+
+namespace silimp::test {
+namespace {
+
+using nlohmann::json;
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, VersionAndHelp) {
+  const RunResult v = runSilimp({"--version"});
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("silimp ", 0), 0u) << v.out;
+  const RunResult h = runSilimp({"--help"});
+  EXPECT_EQ(h.status, 0);
+  for (const char* cmd : {"info", "probe"}) {
+    EXPECT_NE(h.out.find(cmd), std::string::npos) << cmd;
+    const RunResult c = runSilimp({cmd, "--help"});
+    EXPECT_EQ(c.status, 0) << cmd;
+    EXPECT_NE(c.out.find("FILE"), std::string::npos) << cmd;
+  }
+}
+
+// S(u, v) = (u, v, u v): the bilinear patch through (0,0,0), (1,0,0), (0,1,0), (1,1,1).
+const char* kPatch = R"({"faces": [{"degree": [1, 1], "knots": [[0, 0, 1, 1], [0, 0, 1, 1]],
+  "poles": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]}, {"type": "sphere", "radius": 2}]})";
+
+TEST(Cli, ProbeMatchesClosedFormsOfTheSaddlePatch) {
+  TempDir t;
+  const auto surf = t.write("patch.json", kPatch);
+  const auto pts = t.write("pts.txt", "# face u v\n0 0.25 0.5\n\n0 1 0   # corner\n");
+  const RunResult r = runSilimp({"probe", surf, "--points", pts});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const json j = json::parse(line);
+    const double u = j["u"], v = j["v"];
+    const double W2 = 1 + u * u + v * v, W = std::sqrt(W2);
+    EXPECT_EQ(j["face"], 0);
+    EXPECT_NEAR(j["p"][2].get<double>(), u * v, 1e-15);
+    EXPECT_NEAR(j["su"][2].get<double>(), v, 1e-15);
+    EXPECT_NEAR(j["sv"][2].get<double>(), u, 1e-15);
+    EXPECT_NEAR(j["suv"][2].get<double>(), 1.0, 1e-15);
+    EXPECT_NEAR(j["suu"][2].get<double>(), 0.0, 1e-15);
+    // n = (-v, -u, 1) / W for z = x y.
+    EXPECT_NEAR(j["n"][0].get<double>(), -v / W, 1e-15);
+    EXPECT_NEAR(j["n"][1].get<double>(), -u / W, 1e-15);
+    EXPECT_NEAR(j["n"][2].get<double>(), 1 / W, 1e-15);
+    // K = -1 / W^4, H = -u v / W^3, k1,2 = H +- sqrt(H^2 - K).
+    const double K = -1 / (W2 * W2), H = -u * v / (W2 * W);
+    const double k1 = H + std::sqrt(H * H - K), k2 = H - std::sqrt(H * H - K);
+    EXPECT_NEAR(j["k1"].get<double>(), k1, 1e-13);
+    EXPECT_NEAR(j["k2"].get<double>(), k2, 1e-13);
+    // N_u = dN/du in closed form: d/du of (-v, -u, 1)/W.
+    const double dW = u / W;
+    EXPECT_NEAR(j["nu"][0].get<double>(), v * dW / W2, 1e-14);
+    EXPECT_NEAR(j["nu"][1].get<double>(), -1 / W + u * dW / W2, 1e-14);
+    EXPECT_NEAR(j["nu"][2].get<double>(), -dW / W2, 1e-14);
+    ++n;
+  }
+  EXPECT_EQ(n, 2);
+}
+
+TEST(Cli, ProbeFlagsThePolesOfASphere) {
+  TempDir t;
+  const auto surf = t.write("s.json", kPatch);
+  // The built-in sphere's latitude runs over [-pi/2, pi/2]: v = pi/2 is the north pole.
+  const auto pts = t.write("pts.txt", "1 1.0 1.5707963267948966\n");
+  const RunResult r = runSilimp({"probe", surf, "--points", pts});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j.value("degenerate", false));
+  EXPECT_NEAR(j["p"][2].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(std::abs(j["n"][2].get<double>()), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(j["k1"].get<double>()), 0.5, 1e-6);
+  EXPECT_NEAR(std::abs(j["k2"].get<double>()), 0.5, 1e-6);
+}
+
+TEST(Cli, InfoJsonCountsFaces) {
+  TempDir t;
+  const auto surf = t.write("patch.json", kPatch);
+  const RunResult r = runSilimp({"info", surf, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["faces"], 2);
+  EXPECT_EQ(j["surfaces"][1]["rational"], true);
+  EXPECT_EQ(j["surfaces"][0]["degree"], json::array({1, 1}));
+}
+
+struct Bad {
+  const char* name;
+  std::vector<std::string> args;  // "@x" is replaced by the temp file x
+  const char* expect;
+};
+
+class CliBadInput : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(CliBadInput, OneLineAndStatusTwo) {
+  TempDir t;
+  t.write("patch.json", kPatch);
+  t.write("garbage.bin", std::string("\x01\x02\x03 not a model \xff", 18));
+  t.write("broken.json", "{\"faces\": [");
+  t.write("pts.txt", "0 0.5 0.5\n");
+  t.write("badface.txt", "7 0.5 0.5\n");
+  t.write("outside.txt", "0 2 0.5\n");
+  t.write("words.txt", "zero one two\n");
+  std::vector<std::string> args;
+  for (std::string a : GetParam().args) args.push_back(a[0] == '@' ? t.file(a.substr(1)) : a);
+  const RunResult r = runSilimp(args);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, CliBadInput,
+    ::testing::Values(Bad{"missing", {"info", "@nothing.step"}, "nothing.step"},
+                      Bad{"garbage", {"info", "@garbage.bin"}, "garbage.bin"},
+                      Bad{"brokenjson", {"info", "@broken.json"}, "invalid JSON"},
+                      Bad{"badface", {"probe", "@patch.json", "--points", "@badface.txt"}, "badface.txt:1"},
+                      Bad{"outside", {"probe", "@patch.json", "--points", "@outside.txt"}, "outside"},
+                      Bad{"words", {"probe", "@patch.json", "--points", "@words.txt"}, "words.txt:1"},
+                      Bad{"nopoints", {"probe", "@patch.json", "--points", "@none.txt"}, "none.txt"},
+                      Bad{"unknownoption", {"info", "@patch.json", "--frobnicate"}, "frobnicate"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, InfoOnSharedCadFiles) {
+  SILIMP_NEED_SHARED_DATA();
+  const RunResult r = runSilimp({"info", sharedData("cad/step/linkrods.step"), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["faces"], 37);
+}
+
+}  // namespace
+}  // namespace silimp::test

@@ -1,0 +1,132 @@
+// Scene files: objects, transforms, selections, camera, lights, style and
+// output are read as written; mistakes are refused with the key named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/scene_json.hpp"
+
+namespace silimp {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneJson : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("silimp-scene-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    write("two.surfaces.json",
+          R"({"faces": [{"name": "ball", "type": "sphere", "radius": 1},
+                        {"name": "pipe", "type": "cylinder", "radius": 0.5, "height": 3}]})");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  Scene parse(const std::string& text) { return parseScene(text, (dir_ / "scene.json").string()); }
+  std::string errorOf(const std::string& text) {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(SceneJson, FilesAreResolvedBesideTheSceneAndSelected) {
+  const Scene s = parse(R"({"objects": [
+      {"name": "a", "file": "two.surfaces.json", "select": ["pi*"]},
+      {"name": "b", "file": "two.surfaces.json", "select": [0], "transparent": true, "importance": false}]})");
+  ASSERT_EQ(s.objects.size(), 2u);
+  ASSERT_EQ(s.objects[0].faces.size(), 1u);
+  EXPECT_EQ(s.objects[0].faces[0].name, "pipe");
+  EXPECT_EQ(s.objects[1].faces[0].name, "ball");
+  EXPECT_TRUE(s.objects[1].transparent);
+  EXPECT_FALSE(s.objects[1].importance);
+  EXPECT_FALSE(s.objects[0].transparent);
+  EXPECT_EQ(s.faceCount(), 2);
+}
+
+TEST_F(SceneJson, TransformsMoveGeometryAndMirrorsFlipOrientation) {
+  const Scene s = parse(R"({"objects": [
+      {"surface": {"type": "sphere", "radius": 1}, "transform": {"scale": 2, "translate": [10, 0, 0]}},
+      {"surface": {"type": "sphere", "radius": 1}, "transform": {"scale": [-1, 1, 1]}}]})");
+  const auto& moved = *s.objects[0].faces[0].surface;
+  const Domain d = moved.domain();
+  const Vec3 p = moved.point(d.center().x(), d.center().y() + 0.3);
+  EXPECT_NEAR((p - Vec3(10, 0, 0)).norm(), 2.0, 1e-12);
+  EXPECT_FALSE(s.objects[0].faces[0].reversed);
+  EXPECT_TRUE(s.objects[1].faces[0].reversed);
+  // Outward stays outward after the mirror.
+  const Face& m = s.objects[1].faces[0];
+  const SurfacePoint sp = m.surface->evaluate(d.center().x(), d.center().y() + 0.3);
+  EXPECT_GT(m.outward(sp.f.n).dot(sp.d.p), 0.0);
+}
+
+TEST_F(SceneJson, CameraLightsStyleOutput) {
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}}],
+      "camera": {"projection": "perspective", "eye": [0, -10, 5], "target": [0, 0, 0], "fov": 30},
+      "lights": [{"direction": [0, 0, 2], "intensity": 0.5}, {"direction": [1, 0, 0]}],
+      "style": {"isoclines": 10, "orthoclines": 0, "threshold": 0.25, "placement": "blue-noise",
+                "hidden": "dashed", "seed": 7, "silhouettes": false},
+      "output": {"width": 320, "height": 200}})");
+  EXPECT_EQ(s.camera.projection, Projection::Perspective);
+  ASSERT_TRUE(s.camera.eye);
+  EXPECT_EQ(*s.camera.eye, Vec3(0, -10, 5));
+  EXPECT_DOUBLE_EQ(s.camera.fovDegrees, 30.0);
+  ASSERT_EQ(s.lights.size(), 2u);
+  EXPECT_NEAR((s.lights[0].direction - Vec3::UnitZ()).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(s.lights[0].intensity, 0.5);
+  EXPECT_EQ(s.style.isoclines, 10);
+  EXPECT_EQ(s.style.orthoclines, 0);
+  EXPECT_DOUBLE_EQ(s.style.threshold, 0.25);
+  EXPECT_EQ(s.style.placement, SeedPlacement::BlueNoise);
+  EXPECT_EQ(s.style.hidden, HiddenStyle::Dashed);
+  EXPECT_EQ(s.style.seed, 7u);
+  EXPECT_FALSE(s.style.silhouettes);
+  EXPECT_EQ(s.width, 320);
+  EXPECT_EQ(s.height, 200);
+}
+
+struct Bad {
+  const char* name;
+  const char* text;
+  const char* expect;
+};
+
+class SceneJsonErrors : public SceneJson, public ::testing::WithParamInterface<Bad> {};
+
+TEST_P(SceneJsonErrors, NameTheKey) {
+  const std::string msg = errorOf(GetParam().text);
+  EXPECT_NE(msg.find("scene.json"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(GetParam().expect), std::string::npos) << msg;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, SceneJsonErrors,
+    ::testing::Values(
+        Bad{"syntax", R"({"objects": [})", "invalid JSON"},
+        Bad{"noobjects", R"({"camera": {}})", "objects"},
+        Bad{"typo", R"({"objects": [{"surface": {"type": "torus"}}], "stlye": {}})", "unknown key \"stlye\""},
+        Bad{"twosources", R"({"objects": [{"file": "a", "surface": {"type": "torus"}}]})", "exactly one"},
+        Bad{"missingfile", R"({"objects": [{"file": "nowhere.step"}]})", "nowhere.step"},
+        Bad{"selectnone", R"({"objects": [{"file": "two.surfaces.json", "select": [9]}]})", "selects no face"},
+        Bad{"zerodir", R"({"objects": [{"surface": {"type": "torus"}}], "camera": {"direction": [0, 0, 0]}})",
+            "camera.direction"},
+        Bad{"fov", R"({"objects": [{"surface": {"type": "torus"}}], "camera": {"fov": 200}})", "camera.fov"},
+        Bad{"threshold", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"threshold": 2}})",
+            "style.threshold"},
+        Bad{"placement", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"placement": "grid"}})",
+            "style.placement"},
+        Bad{"size", R"({"objects": [{"surface": {"type": "torus"}}], "output": {"width": 100000}})", "output.width"},
+        Bad{"singular", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"scale": 0}}]})", "scale"},
+        Bad{"affine", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"matrix":
+            [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}}]})", "affine"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace silimp
