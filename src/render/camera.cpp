@@ -18,6 +18,18 @@ Vec3 unitOrThrow(const Vec3& v, const char* what) {
 
 Vec3 defaultViewDirection() { return -Vec3(0.6, -1.0, 0.75).normalized(); }
 
+CameraSpec cameraSpecFor(const Scene& scene) {
+  CameraSpec c = scene.camera;
+  bool meshesOnly = !scene.objects.empty();
+  for (const SceneObject& o : scene.objects) meshesOnly = meshesOnly && o.faces.empty() && o.mesh;
+  if (!meshesOnly || c.up) return c;
+  c.up = Vec3::UnitY();
+  if (!c.direction && !c.eye) c.direction = -Vec3(0.6, 0.75, 1.0).normalized();
+  const Vec3 d = c.eye && c.target ? Vec3(*c.target - *c.eye) : c.direction ? *c.direction : Vec3(Vec3::Zero());
+  if (d.norm() > 0 && std::abs(d.normalized().dot(Vec3::UnitY())) > 0.999) c.up = Vec3::UnitZ();
+  return c;
+}
+
 Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int width, int height) {
   if (width < 1 || height < 1) throw InputError("camera: picture size must be at least 1x1 pixels");
   if (!(spec.margin >= 0.0 && spec.margin < 0.5)) throw InputError("camera: margin must be in [0, 0.5)");
@@ -116,6 +128,13 @@ ScreenPoint Camera::project(const Vec3& p) const {
     return {(q.dot(right_) - ox_) / orthoScale_ + 0.5 * width_, 0.5 * height_ - (q.dot(up_) - oy_) / orthoScale_, z};
   const double zz = std::max(z, near_);
   return {cx_ + focal_ * q.dot(right_) / zz, cy_ - focal_ * q.dot(up_) / zz, z};
+}
+
+Vec3 Camera::unproject(double x, double y, double depth) const {
+  if (projection_ == Projection::Orthographic)
+    return eye_ + right_ * ((x - 0.5 * width_) * orthoScale_ + ox_) + up_ * ((0.5 * height_ - y) * orthoScale_ + oy_) +
+           forward_ * depth;
+  return eye_ + right_ * ((x - cx_) / focal_ * depth) + up_ * ((cy_ - y) / focal_ * depth) + forward_ * depth;
 }
 
 double Camera::pixelSize(double depth) const {

@@ -49,6 +49,8 @@ class Camera {
   double nearDepth() const { return near_; }
 
   ScreenPoint project(const Vec3& p) const;
+  // The point at output pixel (x, y) and the given depth (inverse of project).
+  Vec3 unproject(double x, double y, double depth) const;
   // Depth of p (without projecting).
   double depthOf(const Vec3& p) const { return (p - eye_).dot(forward_); }
   // World size of one output pixel at a given depth.
@@ -73,7 +75,13 @@ class Camera {
 };
 
 // The default view direction (from the viewer into the scene): from
-// above-front-right, looking down about 35 degrees.
+// above-front-right, looking down about 35 degrees, for +z up.
 Vec3 defaultViewDirection();
+
+// The scene's camera with its up axis settled: scenes made of meshes only
+// are taken as +y up (the OBJ/PLY convention: bunny, armadillo, cow), the
+// rest as +z up (CAD); an unset view direction is then the 3/4 view from
+// above-front for that up axis. Set fields are kept.
+CameraSpec cameraSpecFor(const Scene& scene);
 
 }  // namespace silimp

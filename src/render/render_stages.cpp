@@ -40,12 +40,13 @@ SceneView prepareView(const Scene& scene, const RenderOptions& options) {
   // right up to the coarse chord error; the fine pass corrects it.
   const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
   std::vector<Vec3> pts = coarse.vertices();
-  Camera cam = Camera::frame(scene.camera, pts, scene.width, scene.height);
+  const CameraSpec spec = cameraSpecFor(scene);
+  Camera cam = Camera::frame(spec, pts, scene.width, scene.height);
   const double tol = std::max(options.tessellationPixels * finestPixel(cam, pts), 1e-6 * diag);
   SceneView v;
   v.tessellation = tessellateScene(scene, tol);
   pts = v.tessellation.vertices();
-  v.camera = Camera::frame(scene.camera, pts, scene.width, scene.height);
+  v.camera = Camera::frame(spec, pts, scene.width, scene.height);
   v.msTessellate = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   v.buffer = std::make_shared<const DepthBuffer>(v.tessellation, v.camera, options.bufferScale);
