@@ -129,7 +129,9 @@ void printTable(const CompareResult& r, bool monteCarlo, std::ostream& os) {
          << fmt("%6.2f", l.cells->meanZ);
     os << "\n";
   }
-  if (!r.levels.empty() && r.levels.back().diagonalShare > 0.05)
+  if (!r.levels.empty() && r.levels.back().flat)
+    os << "  note: flat (mean analytic triangle value below 1e-9): nothing to compare, errors shown as 0.\n";
+  else if (!r.levels.empty() && r.levels.back().diagonalShare > 0.05)
     os << "  note: the cells' diagonals carry " << fmt("%.0f", 100 * r.levels.back().diagonalShare)
        << "% of Theorem 1's total: the grid does not follow conjugate directions (S_uv . N != 0), so the\n"
           "  tessellated importance depends on the triangulation and need not converge (docs/importance.md).\n";

@@ -1,6 +1,7 @@
 // `silimp importance FILE`: silhouette importance (paper §2) of given cells
 // (--cells, one JSON object per line), as map files per face and value files
-// per mesh (--maps DIR, paper §3's importance texture), or as a summary.
+// per mesh (--maps DIR, paper §3's importance texture), as the colour-coded
+// picture of Fig. 5 (-o), or as a summary.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "importance/surface_importance.hpp"
 #include "io/image_file.hpp"
 #include "io/load.hpp"
+#include "render/importance_view.hpp"
 
 namespace silimp::cli {
 namespace {
@@ -26,9 +28,10 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct ImportanceCliOptions {
-  std::string file, cells, maps, format = "exr", meshFormat = "ply", method = "paper", rule = "average";
+  std::string file, cells, maps, picture, format = "exr", meshFormat = "ply", method = "paper", rule = "average";
   bool json = false;
   int resolution = 0, maxResolution = 512;
+  int width = 0, height = 0;  // picture size; 0: the scene's
   double percentile = 0.99;
   CommonOptions common;
 };
@@ -294,21 +297,37 @@ int runSummary(const ImportanceCliOptions& o) {
   return kExitOk;
 }
 
+// -o: the colour-coded picture of paper Fig. 5 (render/importance_view.hpp).
+int runPicture(const ImportanceCliOptions& o) {
+  const Scene scene = loadScene(o.file);
+  const SceneImportance si = computeImportance(scene, importanceOptions(o));
+  renderImportancePicture(scene, si, o.picture, o.width > 0 ? o.width : scene.width,
+                          o.height > 0 ? o.height : scene.height);
+  return kExitOk;
+}
+
 int runImportance(const ImportanceCliOptions& o) {
   ThreadLimit limit(o.common.threads);
-  if (!o.cells.empty() && !o.maps.empty()) throw InputError("--cells and --maps: choose one");
+  if (int(!o.cells.empty()) + int(!o.maps.empty()) + int(!o.picture.empty()) > 1)
+    throw InputError("--cells, --maps and -o: choose one");
   if (!o.cells.empty()) return runCells(o);
   if (!o.maps.empty()) return runMaps(o);
+  if (!o.picture.empty()) return runPicture(o);
   return runSummary(o);
 }
 
 const CommandRegistration reg(
-    50, "importance", "Silhouette importance of cells (--cells), as map files (--maps), or a summary", [](CLI::App& sub) {
+    50, "importance", "Silhouette importance of cells (--cells), as map files (--maps), a picture (-o), or a summary",
+    [](CLI::App& sub) {
       auto o = std::make_shared<ImportanceCliOptions>();
       sub.add_option("FILE", o->file, "Surface, mesh or scene file")->required();
       sub.add_option("--cells", o->cells, "Text file with one \"face u0 u1 v0 v1\" per line ('#' comments)");
       sub.add_flag("--json", o->json, "One JSON object per cell (--cells) or a JSON summary");
       sub.add_option("--maps", o->maps, "Folder for one map per face, one value file per mesh, and importance.json");
+      sub.add_option("-o,--output", o->picture,
+                     "The colour-coded picture (paper Fig. 5: green, blue, red) from the scene's camera, .png/.pdf/.svg");
+      sub.add_option("--width", o->width, "Picture width in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
+      sub.add_option("--height", o->height, "Picture height in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
       sub.add_option("--format", o->format, "Map files: exr, tiff (float, named channels) or png (16-bit, normalised)")
           ->check(CLI::IsMember({"exr", "tiff", "png"}));
       sub.add_option("--mesh-format", o->meshFormat, "Mesh values: ply (properties) or csv")

@@ -18,6 +18,10 @@ namespace {
 
 constexpr std::size_t kGrain = 4096;
 
+// Mean analytic triangle values below this (edges turning by less than
+// ~3e-9 rad) are a flat surface: errors relative to them mean nothing.
+constexpr double kFlat = 1e-9;
+
 // Signed step between two cell indices, the short way round a joined seam.
 int cellStep(int from, int to, int n, bool wrap) {
   int d = to - from;
@@ -168,10 +172,12 @@ CompareLevel compareLevel(const ParametricSurface& s, int n, const CompareOption
   std::size_t counted = 0;
   for (std::size_t t = 0; t < nt; ++t)
     if (used[t]) meanAnalytic += ta[t], ++counted;
-  if (counted == 0 || !(meanAnalytic > 0.0)) {
-    level.meanError = level.maxError = 0.0;  // a flat surface: both sides are 0
+  if (counted) meanAnalytic /= static_cast<double>(counted);
+  if (!(meanAnalytic > kFlat)) {
+    // Flat (to rounding): there is nothing to be relative to, and what the
+    // mesh shows is rounding noise of the flat normals.
+    level.flat = true;
   } else {
-    meanAnalytic /= static_cast<double>(counted);
     double sum = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
       if (!used[t]) continue;
@@ -204,7 +210,7 @@ CompareResult compareSurface(const std::string& name, const ParametricSurface& s
     CompareLevel level = compareLevel(s, n, o);
     if (!r.levels.empty()) {
       const CompareLevel& prev = r.levels.back();
-      if (prev.meanError > 0.0 && level.meanError > 0.0 && n != prev.n)
+      if (!prev.flat && !level.flat && prev.meanError > 0.0 && level.meanError > 0.0 && n != prev.n)
         level.order = std::log(prev.meanError / level.meanError) / std::log(double(n) / prev.n);
     }
     r.levels.push_back(level);

@@ -42,6 +42,7 @@ struct CompareLevel {
   int n = 0;
   std::size_t triangles = 0;
   double meanError = 0.0, maxError = 0.0;  // per triangle, relative to the mean analytic triangle value
+  bool flat = false;  // mean analytic value below 1e-9: a plane; errors are reported as 0
   std::optional<double> order;             // log(previous mean / mean) / log(n / previous n)
   double ms = 0.0;                         // tessellation, Theorem 1 and the analytic side
   // Share of the mesh's total Theorem 1 value carried by the diagonals

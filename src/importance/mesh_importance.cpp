@@ -40,8 +40,6 @@ void faceNormals(const TriMesh& mesh, std::span<Vec3> out) {
   });
 }
 
-double dihedralProbability(const Vec3& n1, const Vec3& n2) { return angleBetween(n1, n2) / M_PI; }
-
 double fanProbability(std::span<const Vec3> normals, const Vec3& edgeDirection) {
   const Vec3 e = edgeDirection.normalized();
   const Vec3 e1 = anyOrthogonal(e), e2 = e.cross(e1);

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "importance/scene_importance.hpp"
+#include "importance/spherical.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "mesh/trimesh.hpp"
 
@@ -23,7 +24,7 @@ inline double triangleArea(const TriMesh& m, std::size_t t) {
 
 // Theorem 1: alpha / pi, alpha the angle between two outward face normals
 // of any (non-zero) length, in the robust form atan2(|n1 x n2|, n1.n2).
-double dihedralProbability(const Vec3& n1, const Vec3& n2);
+inline double dihedralProbability(const Vec3& n1, const Vec3& n2) { return angleBetween(n1, n2) / M_PI; }
 
 // An edge shared by k >= 2 faces. Every face contains the edge, so every
 // normal lies in the plane orthogonal to it; a random V enters only through

@@ -63,6 +63,23 @@ TEST(Compare, NonConjugateGridsAreFlaggedByTheirDiagonals) {
   EXPECT_LT(std::abs(*r.levels.back().order), 0.3);
 }
 
+TEST(Compare, PlanesAreFlatNotInfinitelyWrong) {
+  // A tilted plane as a bilinear patch: both sides are rounding noise.
+  std::vector<Vec3> poles;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) poles.emplace_back(3.0 * i, 2.0 * j, 0.3 * 3.0 * i + 0.2 * 2.0 * j + 7.0);
+  const NurbsSurface s(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, poles);
+  CompareOptions o;
+  o.levels = {8, 16};
+  const CompareResult r = compareSurface("plane", s, o);
+  for (const CompareLevel& l : r.levels) {
+    EXPECT_TRUE(l.flat);
+    EXPECT_EQ(l.meanError, 0.0);
+    EXPECT_EQ(l.maxError, 0.0);
+    EXPECT_FALSE(l.order);
+  }
+}
+
 TEST(Compare, MonteCarloAgreesWithBothTheorems) {
   CompareOptions o;
   o.levels = {12};
