@@ -5,6 +5,7 @@
 #include <BRep_Tool.hxx>
 #include <Geom2dConvert.hxx>
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom2d_Line.hxx>
 #include <Geom2d_TrimmedCurve.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_DataMapOfShapeShape.hxx>
@@ -89,7 +90,7 @@ struct MappedSampler {
     const Vec2 d = pm - foot;
     const SurfaceDerivs sd = s.derivs(pm.x(), pm.y(), 1);
     const double off3d = (sd.su * d.x() + sd.sv * d.y()).norm();
-    if (depth < 10 && (off3d > 0.25 * tol3d || d.norm() > tolUV)) {
+    if (depth < 10 && (off3d > 0.5 * tol3d || d.norm() > tolUV)) {
       refine(t0, p0, tm, pm, depth + 1);
       refine(tm, pm, t1, p1, depth + 1);
     } else {
@@ -100,6 +101,15 @@ struct MappedSampler {
 
   NurbsCurve2 run(double f, double l) {
     if (emptyRange(f, l)) return constantCurve(at(f));
+    // An isoline stays one (the map acts on u and v apart): its ends
+    // give it exactly.
+    Handle(Geom2d_Curve) b = c;
+    while (auto t = Handle(Geom2d_TrimmedCurve)::DownCast(b)) b = t->BasisCurve();
+    if (auto line = Handle(Geom2d_Line)::DownCast(b)) {
+      const gp_Dir2d dir = line->Direction();
+      if (std::abs(dir.X()) < 1e-14 || std::abs(dir.Y()) < 1e-14)
+        return NurbsCurve2(1, {f, f, l, l}, {at(f), at(l)});
+    }
     const std::vector<double> start = startParameters(c, f, l);
     ts.push_back(start[0]);
     ps.push_back(at(start[0]));

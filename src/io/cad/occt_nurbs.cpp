@@ -67,24 +67,30 @@ NurbsSurface toNative(const Handle(Geom_BSplineSurface)& in) {
   return out;
 }
 
-NurbsCurve2 toNative(const Handle(Geom2d_BSplineCurve)& in) {
-  Handle(Geom2d_BSplineCurve) c = in;
+// 2-D and 3-D curves alike (Geom2d_BSplineCurve, Geom_BSplineCurve).
+template <int D, typename Curve>
+NurbsCurve<D> curveToNative(const Handle(Curve)& in) {
+  Handle(Curve) c = in;
   if (c->IsPeriodic()) {
-    c = Handle(Geom2d_BSplineCurve)::DownCast(in->Copy());
+    c = Handle(Curve)::DownCast(in->Copy());
     c->SetNotPeriodic();
   }
   const int n = c->NbPoles();
   TColStd_Array1OfReal k(1, n + c->Degree() + 1);
   c->KnotSequence(k);
-  std::vector<Eigen::Vector3d> h(n);
+  std::vector<typename NurbsCurve<D>::HPoint> h(n);
   const bool rational = c->IsRational();
   for (int i = 1; i <= n; ++i) {
-    const gp_Pnt2d p = c->Pole(i);
+    const auto p = c->Pole(i);
     const double w = rational ? c->Weight(i) : 1.0;
-    h[i - 1] = Eigen::Vector3d(w * p.X(), w * p.Y(), w);
+    for (int d = 0; d < D; ++d) h[i - 1][d] = w * p.Coord(d + 1);
+    h[i - 1][D] = w;
   }
-  return NurbsCurve2::fromHomogeneous(c->Degree(), flat(k), std::move(h));
+  return NurbsCurve<D>::fromHomogeneous(c->Degree(), flat(k), std::move(h));
 }
+
+NurbsCurve2 toNative(const Handle(Geom2d_BSplineCurve)& c) { return curveToNative<2>(c); }
+NurbsCurve3 toNative(const Handle(Geom_BSplineCurve)& c) { return curveToNative<3>(c); }
 
 Handle(Geom_BSplineSurface) toOcct(const NurbsSurface& s) {
   const int nu = s.nU(), nv = s.nV();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Geom2d_BSplineCurve.hxx>
+#include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
 
 #include "nurbs/curve.hpp"
@@ -17,6 +18,7 @@ namespace silimp::occt {
 // type cannot hold (degree > 15).
 NurbsSurface toNative(const Handle(Geom_BSplineSurface)& s);
 NurbsCurve2 toNative(const Handle(Geom2d_BSplineCurve)& c);
+NurbsCurve3 toNative(const Handle(Geom_BSplineCurve)& c);
 
 Handle(Geom_BSplineSurface) toOcct(const NurbsSurface& s);
 Handle(Geom2d_BSplineCurve) toOcct(const NurbsCurve2& c);

@@ -1,15 +1,18 @@
 #include "io/cad/param_map.hpp"
 
 #include <Bnd_Box.hxx>
+#include <Geom_BSplineCurve.hxx>
 #include <gp_Vec.hxx>
 
 #include <algorithm>
 #include <cmath>
 
+#include "io/cad/occt_nurbs.hpp"
+
 namespace silimp::occt {
 namespace {
 
-constexpr int kSamples = 17;   // per direction, for starting guesses
+constexpr int kSamples = 65;   // per direction, for starting guesses
 constexpr int kMaxNewton = 40;
 
 }  // namespace
@@ -23,29 +26,22 @@ double ParamMap::interpolate(const std::vector<double>& xs, const std::vector<do
 }
 
 double ParamMap::solve(bool alongU, double s, double guess) const {
-  const gp_Pnt p = alongU ? from_->Value(s, vMid_) : from_->Value(uMid_, s);
-  double t = guess;
-  gp_Pnt q;
-  gp_Vec du, dv;
+  const gp_Pnt pp = (alongU ? fromU_ : fromV_)->Value(s);
+  const Vec3 p(pp.X(), pp.Y(), pp.Z());
+  const NurbsCurve3& to = alongU ? toU_ : toV_;
+  double t = guess, residual = 1e300;
+  Vec3 d[2];
   for (int it = 0; it < kMaxNewton; ++it) {
-    if (alongU)
-      to_->D1(t, vMidT_, q, du, dv);
-    else
-      to_->D1(uMidT_, t, q, du, dv);
-    const gp_Vec d = alongU ? du : dv;
-    const gp_Vec r(p, q);
-    const double dd = d.SquareMagnitude();
+    to.derivs(t, 1, d);
+    const Vec3 r = d[0] - p;
+    residual = r.norm();
+    if (residual <= 1e-3 * tol_) break;  // converged (quadratically: one step from tol_)
+    const double dd = d[1].squaredNorm();
     if (!(dd > 0.0)) break;
     // Gauss-Newton on |to - p|^2: quadratic convergence, the residual is 0.
-    const double step = r.Dot(d) / dd;
-    t -= step;
-    if (std::abs(step) <= 1e-15 * (1.0 + std::abs(t))) break;
+    t -= r.dot(d[1]) / dd;
   }
-  if (alongU)
-    q = to_->Value(t, vMidT_);
-  else
-    q = to_->Value(uMidT_, t);
-  if (!(q.Distance(p) <= tol_) || !std::isfinite(t))
+  if (!(residual <= tol_) || !std::isfinite(t))
     throw ParamMapFailure("parameter " + std::to_string(s) + " has no image on the B-spline");
   return t;
 }
@@ -89,6 +85,17 @@ std::optional<ParamMap> ParamMap::build(const Handle(Geom_Surface)& from, const 
   if (!(to->Value(s, t).Distance(p) <= m.tol_)) return std::nullopt;
   m.uMidT_ = s;
   m.vMidT_ = t;
+  m.fromU_ = from->VIso(m.vMid_);
+  m.fromV_ = from->UIso(m.uMid_);
+  const auto isoU = Handle(Geom_BSplineCurve)::DownCast(to->VIso(t));
+  const auto isoV = Handle(Geom_BSplineCurve)::DownCast(to->UIso(s));
+  if (isoU.IsNull() || isoV.IsNull()) return std::nullopt;
+  try {
+    m.toU_ = toNative(isoU);
+    m.toV_ = toNative(isoV);
+  } catch (const std::exception&) {
+    return std::nullopt;  // beyond the native type (degree > 15)
+  }
 
   try {
     // Sampled maps, each solve starting from the previous one.

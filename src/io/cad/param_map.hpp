@@ -5,12 +5,15 @@
 #pragma once
 
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_Curve.hxx>
 #include <Geom_Surface.hxx>
 #include <gp_Pnt2d.hxx>
 
 #include <optional>
 #include <stdexcept>
 #include <vector>
+
+#include "nurbs/curve.hpp"
 
 namespace silimp::occt {
 
@@ -40,6 +43,10 @@ class ParamMap {
 
   Handle(Geom_Surface) from_;
   Handle(Geom_BSplineSurface) to_;
+  // The isolines the 1-D solves run on (curves: cheaper than surfaces;
+  // the B-spline's as native curves, cheaper than OCCT's to evaluate).
+  Handle(Geom_Curve) fromU_, fromV_;
+  NurbsCurve3 toU_, toV_;
   double uMid_ = 0, vMid_ = 0;    // the isolines of `from` used
   double uMidT_ = 0, vMidT_ = 0;  // their images
   double tol_ = 0;                // accepted 3-D residual
