@@ -114,15 +114,51 @@ void perPoint(benchmark::State& state, std::size_t points) {
 
 // ---- single points ----
 
-void BM_PointFull_Silimp(benchmark::State& state) {
+// eval(s, u, v) at each of the random points, its result kept.
+template <class Eval>
+void overPoints(benchmark::State& state, Eval&& eval) {
   const NurbsSurface& s = surface(static_cast<int>(state.range(0)));
   const std::vector<Vec2> pts = randomPoints(s);
   for (auto _ : state)
     for (const Vec2& p : pts) {
-      const SurfacePoint sp = s.evaluate(p.x(), p.y());
-      benchmark::DoNotOptimize(sp);
+      const auto r = eval(s, p.x(), p.y());
+      benchmark::DoNotOptimize(r);
     }
   perPoint(state, pts.size());
+}
+
+void BM_PointFull_Silimp(benchmark::State& state) {
+  overPoints(state, [](const NurbsSurface& s, double u, double v) { return s.evaluate(u, v); });
+}
+
+// The parts of a full evaluation: derivatives to second and first order
+// (no normal frame), and the position alone.
+template <int ORDER>
+void BM_PointDerivs_Silimp(benchmark::State& state) {
+  overPoints(state, [](const NurbsSurface& s, double u, double v) { return s.derivs(u, v, ORDER); });
+}
+
+void BM_PointPosition_Silimp(benchmark::State& state) {
+  overPoints(state, [](const NurbsSurface& s, double u, double v) { return s.point(u, v); });
+}
+
+// Full evaluations in a chain, each point a small step from the last one in
+// a direction taken from its normal, as a stroke tracer walks: the latency
+// of one evaluation rather than the throughput of independent ones.
+void BM_PointChain_Silimp(benchmark::State& state) {
+  const NurbsSurface& s = surface(static_cast<int>(state.range(0)));
+  const Domain d = s.domain();
+  const double h = 0.002 * std::max(d.width(), d.height());
+  Vec2 p = d.center();
+  for (auto _ : state)
+    for (int k = 0; k < kPoints; ++k) {
+      const SurfacePoint sp = s.evaluate(p.x(), p.y());
+      p += h * Vec2(0.8 + sp.f.n.x(), 0.6 + sp.f.n.y());
+      if (p.x() > d.u1) p.x() -= d.width();
+      if (p.y() > d.v1) p.y() -= d.height();
+    }
+  benchmark::DoNotOptimize(p);
+  perPoint(state, kPoints);
 }
 
 void BM_PointD2_OcctBSpline(benchmark::State& state) {
@@ -228,6 +264,10 @@ void cases(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_PointFull_Silimp)->Apply(cases);
+BENCHMARK(BM_PointDerivs_Silimp<2>)->Apply(cases);
+BENCHMARK(BM_PointDerivs_Silimp<1>)->Apply(cases);
+BENCHMARK(BM_PointPosition_Silimp)->Apply(cases);
+BENCHMARK(BM_PointChain_Silimp)->Apply(cases);
 BENCHMARK(BM_PointD2_OcctBSpline)->Apply(cases);
 BENCHMARK(BM_GridFull_Silimp)->Apply(cases);
 BENCHMARK(BM_GridFullStrips_Silimp)->Apply(cases);

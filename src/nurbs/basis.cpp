@@ -60,13 +60,30 @@ void basisKernel(const double* U, int p, int span, double t, int n, double* ders
   }
 }
 
+template <int ORDER>
+void basisFastAnyDegree(const double* U, int degree, int span, double t, double* v) {
+  constexpr int S = BasisDerivs::kStride;
+  switch (degree) {
+    case 1: return basisFast<1, ORDER>(U, 1, span, t, v, S);
+    case 2: return basisFast<2, ORDER>(U, 2, span, t, v, S);
+    case 3: return basisFast<3, ORDER>(U, 3, span, t, v, S);
+    case 4: return basisFast<4, ORDER>(U, 4, span, t, v, S);
+    case 5: return basisFast<5, ORDER>(U, 5, span, t, v, S);
+    default: return basisFast<0, ORDER>(U, degree, span, t, v, S);
+  }
+}
+
 }  // namespace
 
 void basisDerivs(const std::vector<double>& knots, int degree, int span, double t, int nDerivs, BasisDerivs& out) {
   out.span = span;
   out.degree = degree;
-  out.nDerivs = std::min(nDerivs, 2);
-  basisKernel(knots.data(), degree, span, t, out.nDerivs, out.v, BasisDerivs::kStride);
+  out.nDerivs = std::clamp(nDerivs, 0, 2);
+  switch (out.nDerivs) {
+    case 0: return basisFastAnyDegree<0>(knots.data(), degree, span, t, out.v);
+    case 1: return basisFastAnyDegree<1>(knots.data(), degree, span, t, out.v);
+    default: return basisFastAnyDegree<2>(knots.data(), degree, span, t, out.v);
+  }
 }
 
 void basisDerivsAny(const std::vector<double>& knots, int degree, int span, double t, int nDerivs, double* ders) {

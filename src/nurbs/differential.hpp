@@ -3,6 +3,7 @@
 // fundamental forms and principal curvatures (MATH.md §3, §5).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/vec.hpp"
@@ -49,13 +50,23 @@ inline NormalFrame normalFrame(const SurfaceDerivs& d) {
   const double ax = d.su.x(), ay = d.su.y(), az = d.su.z();
   const double bx = d.sv.x(), by = d.sv.y(), bz = d.sv.z();
   const double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
-  const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+  const double len2 = nx * nx + ny * ny + nz * nz;
+  const double len = std::sqrt(len2);
   f.area = len;
-  if (isDegenerate(len, std::sqrt(ax * ax + ay * ay + az * az), std::sqrt(bx * bx + by * by + bz * bz))) {
+  // isDegenerate(len, |S_u|, |S_v|) with max(|S_u|, |S_v|)^2 taken from
+  // the squared norms (two square roots fewer); also |n| < 1e-140, where
+  // 1/|n|^2 below would overflow (no real geometry comes near).
+  const double s2 = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
+  if (!(len > 1e-10 * s2) || !(s2 > 0.0) || !(len2 > 1e-280)) {
     f.degenerate = true;
     return f;
   }
-  const double Nx = nx / len, Ny = ny / len, Nz = nz / len;
+  // A single point's frame is one dependency chain: 1/|n|^2 is divided in
+  // parallel with the square root and 1/|n| = |n| / |n|^2 (one division,
+  // no quotient waits for the root), and N.n_u = (n.n_u) / |n| is folded in:
+  //   N_u = (n_u - (n.n_u) / |n|^2 n) / |n|.
+  const double il2 = 1.0 / len2;
+  const double il = len * il2;
   const double uux = d.suu.x(), uuy = d.suu.y(), uuz = d.suu.z();
   const double uvx = d.suv.x(), uvy = d.suv.y(), uvz = d.suv.z();
   const double vvx = d.svv.x(), vvy = d.svv.y(), vvz = d.svv.z();
@@ -66,10 +77,10 @@ inline NormalFrame normalFrame(const SurfaceDerivs& d) {
   const double pvx = (uvy * bz - uvz * by) + (ay * vvz - az * vvy);
   const double pvy = (uvz * bx - uvx * bz) + (az * vvx - ax * vvz);
   const double pvz = (uvx * by - uvy * bx) + (ax * vvy - ay * vvx);
-  const double du = Nx * pux + Ny * puy + Nz * puz, dv = Nx * pvx + Ny * pvy + Nz * pvz;
-  f.n = Vec3(Nx, Ny, Nz);
-  f.nu = Vec3((pux - du * Nx) / len, (puy - du * Ny) / len, (puz - du * Nz) / len);
-  f.nv = Vec3((pvx - dv * Nx) / len, (pvy - dv * Ny) / len, (pvz - dv * Nz) / len);
+  const double ku = (nx * pux + ny * puy + nz * puz) * il2, kv = (nx * pvx + ny * pvy + nz * pvz) * il2;
+  f.n = Vec3(nx * il, ny * il, nz * il);
+  f.nu = Vec3((pux - ku * nx) * il, (puy - ku * ny) * il, (puz - ku * nz) * il);
+  f.nv = Vec3((pvx - kv * nx) * il, (pvy - kv * ny) * il, (pvz - kv * nz) * il);
   return f;
 }
 

@@ -50,10 +50,32 @@ int findSpan(const std::vector<double>& knots, int degree, int poles, double t) 
     while (s > degree && knots[s] >= hi) --s;
     return s;
   }
-  // upper_bound over [t_p, t_n]: first knot > t, minus one.
-  const auto first = knots.begin() + degree;
-  const auto last = knots.begin() + poles + 1;
-  return static_cast<int>(std::upper_bound(first, last, t) - knots.begin()) - 1;
+  // The last s in [p, n) with t_s <= t (so t < t_{s+1}). Random queries
+  // make a branching search mispredict at every step (~40 ns on 50 spans),
+  // so: a guess from the parameter's position in the domain, exact for
+  // uniform knots and usually one step off otherwise, then a branch-free
+  // bisection when the guess misses. The guess is checked with branches on
+  // purpose: predicted, they let the evaluation run on with the span before
+  // the knots are loaded (a branch-free check would make it wait).
+  const double* U = knots.data();
+  const int spans = poles - degree;
+  // (The scale does not depend on t: its division is off the critical path.)
+  int s = degree + static_cast<int>((t - lo) * (spans / (hi - lo)));
+  s = std::min(std::max(s, degree), poles - 1);
+  if (U[s] <= t) {
+    if (t < U[s + 1]) return s;
+    if (s + 2 <= poles && t < U[s + 2]) return s + 1;
+  } else if (U[s - 1] <= t) {
+    return s - 1;
+  }
+  const double* base = U + degree;  // base[0] <= t < U[poles]
+  int len = spans + 1;
+  while (len > 1) {
+    const int half = len / 2;
+    base = base[half] <= t ? base + half : base;
+    len -= half;
+  }
+  return static_cast<int>(base - U);
 }
 
 int knotMultiplicity(const std::vector<double>& knots, double t) {

@@ -1,6 +1,8 @@
 #include "nurbs/surface.hpp"
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -88,32 +90,96 @@ NurbsSurface NurbsSurface::fromHomogeneous(int degreeU, int degreeV, std::vector
   return s;
 }
 
+namespace {
+
+// A^(k,l) = sum_i N_i^(k)(u) sum_j N_j^(l)(v) P_ij over the (pu+1) x (pv+1)
+// poles from (su - pu, sv - pv), the v sums per pole row first, with the
+// basis entries from bu(k, i) and bv(k, j); the sums run in gridRow's order
+// (so that grid and point agree to rounding). Accumulates in locals: the
+// output could alias the poles as far as the compiler knows.
+template <int PU, int PV, int ORDER, class BU, class BV>
+[[gnu::always_inline]] inline void contract(const Vec4* hp, int nv, int pu, int pv, int su, int sv, BU bu, BV bv,
+                                            HDerivs& out) {
+  if constexpr (PU > 0) pu = PU;
+  if constexpr (PV > 0) pv = PV;
+  Vec4 a00 = Vec4::Zero(), a10 = Vec4::Zero(), a01 = Vec4::Zero();
+  Vec4 a20 = Vec4::Zero(), a11 = Vec4::Zero(), a02 = Vec4::Zero();
+  for (int i = 0; i <= pu; ++i) {
+    const Vec4* row = hp + static_cast<std::size_t>(su - pu + i) * nv + (sv - pv);
+    Vec4 t0 = Vec4::Zero(), t1 = Vec4::Zero(), t2 = Vec4::Zero();
+    for (int j = 0; j <= pv; ++j) {
+      t0 += bv(0, j) * row[j];
+      if constexpr (ORDER >= 1) t1 += bv(1, j) * row[j];
+      if constexpr (ORDER >= 2) t2 += bv(2, j) * row[j];
+    }
+    a00 += bu(0, i) * t0;
+    if constexpr (ORDER >= 1) {
+      a10 += bu(1, i) * t0;
+      a01 += bu(0, i) * t1;
+    }
+    if constexpr (ORDER >= 2) {
+      a20 += bu(2, i) * t0;
+      a11 += bu(1, i) * t1;
+      a02 += bu(0, i) * t2;
+    }
+  }
+  out = HDerivs{a00, a10, a01, a20, a11, a02};
+}
+
+// One point for degrees known at compile time (PU, PV <= kFixedDegreeMax)
+// or at run time (0): both bases on the stack (in paired lanes when the
+// degrees agree), then the contraction. With ORDER (0..2) and the degrees
+// fixed everything unrolls and stays in registers.
+template <int PU, int PV, int ORDER>
+void contractAt(const Vec4* hp, int nv, const double* ku, const double* kv, int pudyn, int pvdyn, int su, int sv,
+                double u, double v, HDerivs& h) {
+  if constexpr (PU > 0 && PU == PV) {
+    constexpr int S = PU + 1;
+    Lanes2 d[3 * S];
+    basisFastPair<PU, ORDER>(ku, su, u, kv, sv, v, d);
+    contract<PU, PV, ORDER>(
+        hp, nv, PU, PV, su, sv, [&](int k, int i) { return d[k * S + i][0]; },
+        [&](int k, int j) { return d[k * S + j][1]; }, h);
+  } else {
+    constexpr int SU = (PU > 0 ? PU : kMaxDegree) + 1, SV = (PV > 0 ? PV : kMaxDegree) + 1;
+    double bu[3 * SU], bv[3 * SV];
+    basisFast<PU, ORDER>(ku, pudyn, su, u, bu, SU);
+    basisFast<PV, ORDER>(kv, pvdyn, sv, v, bv, SV);
+    contract<PU, PV, ORDER>(
+        hp, nv, pudyn, pvdyn, su, sv, [&](int k, int i) { return bu[k * SU + i]; },
+        [&](int k, int j) { return bv[k * SV + j]; }, h);
+  }
+}
+
+using ContractFn = void (*)(const Vec4*, int, const double*, const double*, int, int, int, int, double, double,
+                            HDerivs&);
+
+// contractAt for the degrees (pu, pv): fixed where both are small.
+template <int ORDER>
+ContractFn contractFor(int pu, int pv) {
+  constexpr int M = kFixedDegreeMax;
+  static constexpr auto table = [] {
+    std::array<ContractFn, M * M> t{};
+    [&]<int... I>(std::integer_sequence<int, I...>) {
+      ((t[I] = contractAt<I / M + 1, I % M + 1, ORDER>), ...);
+    }(std::make_integer_sequence<int, M * M>{});
+    return t;
+  }();
+  if (pu <= M && pv <= M) return table[(pu - 1) * M + (pv - 1)];
+  return contractAt<0, 0, ORDER>;
+}
+
+}  // namespace
+
 SurfaceDerivs NurbsSurface::derivs(double u, double v, int order) const {
   order = std::clamp(order, 1, 2);
   const Domain dom = domain();
   u = clampTo(u, dom.u0, dom.u1);
   v = clampTo(v, dom.v0, dom.v1);
-  BasisDerivs bu, bv;
-  basisDerivs(ku_, pu_, findSpan(ku_, pu_, nu_, u), u, order, bu);
-  basisDerivs(kv_, pv_, findSpan(kv_, pv_, nv_, v), v, order, bv);
-  HDerivs h{Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero()};
-  for (int i = 0; i <= pu_; ++i) {
-    const Vec4* row = &hp_[static_cast<std::size_t>(bu.span - pu_ + i) * nv_ + (bv.span - pv_)];
-    Vec4 t0 = Vec4::Zero(), t1 = Vec4::Zero(), t2 = Vec4::Zero();
-    for (int j = 0; j <= pv_; ++j) {
-      t0 += bv(0, j) * row[j];
-      t1 += bv(1, j) * row[j];
-      if (order >= 2) t2 += bv(2, j) * row[j];
-    }
-    h.a00 += bu(0, i) * t0;
-    h.a10 += bu(1, i) * t0;
-    h.a01 += bu(0, i) * t1;
-    if (order >= 2) {
-      h.a20 += bu(2, i) * t0;
-      h.a11 += bu(1, i) * t1;
-      h.a02 += bu(0, i) * t2;
-    }
-  }
+  const int su = findSpan(ku_, pu_, nu_, u), sv = findSpan(kv_, pv_, nv_, v);
+  HDerivs h;
+  (order >= 2 ? contractFor<2>(pu_, pv_) : contractFor<1>(pu_, pv_))(hp_.data(), nv_, ku_.data(), kv_.data(), pu_,
+                                                                       pv_, su, sv, u, v, h);
   SurfaceDerivs d;
   rationalize(h, order, rational_, d);
   return d;
@@ -123,17 +189,10 @@ Vec3 NurbsSurface::point(double u, double v) const {
   const Domain dom = domain();
   u = clampTo(u, dom.u0, dom.u1);
   v = clampTo(v, dom.v0, dom.v1);
-  BasisDerivs bu, bv;
-  basisDerivs(ku_, pu_, findSpan(ku_, pu_, nu_, u), u, 0, bu);
-  basisDerivs(kv_, pv_, findSpan(kv_, pv_, nv_, v), v, 0, bv);
-  Vec4 a = Vec4::Zero();
-  for (int i = 0; i <= pu_; ++i) {
-    const Vec4* row = &hp_[static_cast<std::size_t>(bu.span - pu_ + i) * nv_ + (bv.span - pv_)];
-    Vec4 t = Vec4::Zero();
-    for (int j = 0; j <= pv_; ++j) t += bv(0, j) * row[j];
-    a += bu(0, i) * t;
-  }
-  return a.head<3>() / a[3];
+  const int su = findSpan(ku_, pu_, nu_, u), sv = findSpan(kv_, pv_, nv_, v);
+  HDerivs h;
+  contractFor<0>(pu_, pv_)(hp_.data(), nv_, ku_.data(), kv_.data(), pu_, pv_, su, sv, u, v, h);
+  return h.a00.head<3>() / h.a00[3];
 }
 
 namespace {

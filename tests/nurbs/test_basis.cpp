@@ -95,11 +95,6 @@ TEST_P(BasisTest, PartitionOfUnityAndDerivativeSums) {
         }
         EXPECT_LE(std::abs(s), 1e-12 * std::max(mag, 1.0)) << "order " << k << " t=" << t;
       }
-      // The fast path (orders <= 2) agrees with the general one.
-      BasisDerivs b;
-      basisDerivs(U, p, span, t, 2, b);
-      for (int k = 0; k <= std::min(2, p); ++k)
-        for (int j = 0; j <= p; ++j) EXPECT_EQ(b(k, j), d[k * (p + 1) + j]);
     }
   }
 }
@@ -134,6 +129,116 @@ INSTANTIATE_TEST_SUITE_P(Knots, BasisTest,
                            return v;
                          }()),
                          caseName);
+
+// ---- the fast forms against Piegl & Tiller A2.3 (basisDerivsAny) ----
+
+// Largest |entry| of row k of a (p+1)-wide table: the scale of that order.
+double rowScale(const double* row, int p) {
+  double m = 0.0;
+  for (int j = 0; j <= p; ++j) m = std::max(m, std::abs(row[j]));
+  return m;
+}
+
+struct FastCase {
+  int degree;
+  test::KnotKind kind;
+};
+
+class FastBasisTest : public testing::TestWithParam<FastCase> {};
+
+// basisDerivs (degree-specialised up to kFixedDegreeMax, run-time degree
+// above) and the run-time-degree basisFast<0, ORDER> for every degree, on
+// random knots with interior multiplicities up to the degree, at random
+// points, at every knot of the domain and at its ends.
+TEST_P(FastBasisTest, EqualsTheGenericKernel) {
+  const int p = GetParam().degree;
+  Rng rng(31, static_cast<std::uint64_t>(p * 10 + static_cast<int>(GetParam().kind)));
+  for (int trial = 0; trial < 8; ++trial) {
+    const int n = p + 1 + static_cast<int>(rng.below(3 * p + 4));
+    const std::vector<double> U = test::randomKnots(rng, p, n, GetParam().kind, p);
+    validateKnots(U, p, n, "test");
+    std::vector<double> ts = {U[p], U[n]};
+    for (int k = p; k <= n; ++k) ts.push_back(U[k]);
+    for (int k = 0; k < 30; ++k) ts.push_back(rng.uniform(U[p], U[n]));
+    for (double t : ts) {
+      const int span = findSpan(U, p, n, t);
+      std::vector<double> ref((p + 1) * (p + 1));
+      basisDerivsAny(U, p, span, t, std::min(p, 2), ref.data());
+      for (int order = 0; order <= 2; ++order) {
+        BasisDerivs b;
+        basisDerivs(U, p, span, t, order, b);
+        double dyn[3 * BasisDerivs::kStride];
+        if (order == 0) basisFast<0, 0>(U.data(), p, span, t, dyn, BasisDerivs::kStride);
+        if (order == 1) basisFast<0, 1>(U.data(), p, span, t, dyn, BasisDerivs::kStride);
+        if (order == 2) basisFast<0, 2>(U.data(), p, span, t, dyn, BasisDerivs::kStride);
+        for (int k = 0; k <= order; ++k) {
+          const double scale = k <= p ? rowScale(&ref[k * (p + 1)], p) : 0.0;
+          for (int j = 0; j <= p; ++j) {
+            const double want = k <= p ? ref[k * (p + 1) + j] : 0.0;
+            EXPECT_LE(std::abs(b(k, j) - want), 1e-14 * scale) << "k=" << k << " j=" << j << " t=" << t;
+            EXPECT_LE(std::abs(dyn[k * BasisDerivs::kStride + j] - want), 1e-14 * scale)
+                << "run-time degree, k=" << k << " j=" << j << " t=" << t;
+          }
+        }
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Degrees, FastBasisTest,
+                         testing::ValuesIn([] {
+                           std::vector<FastCase> v;
+                           for (int p = 1; p <= kMaxDegree; ++p)
+                             for (test::KnotKind k : {test::KnotKind::Clamped, test::KnotKind::Unclamped})
+                               v.push_back({p, k});
+                           return v;
+                         }()),
+                         [](const testing::TestParamInfo<FastCase>& i) {
+                           return std::string(i.param.kind == test::KnotKind::Clamped ? "clamped" : "unclamped") +
+                                  "_p" + std::to_string(i.param.degree);
+                         });
+
+// findSpan's guess-and-bisect against the definition (the last s in
+// [p, n) with t_s <= t), on uniform knots (the guess is exact), clustered
+// knots (the guess misses by many spans) and repeated ones, at and between
+// knots, at the ends, outside the domain and at NaN.
+TEST(FindSpan, EqualsTheDefinition) {
+  Rng rng(32);
+  // Linear scans; at (or beyond) the ends, the first or last non-empty span.
+  auto reference = [](const std::vector<double>& U, int p, int n, double t) {
+    int s = p;
+    if (!(t > U[p])) {
+      while (U[s + 1] == U[s]) ++s;
+    } else if (t >= U[n]) {
+      s = n - 1;
+      while (U[s + 1] == U[s]) --s;
+    } else {
+      while (U[s + 1] <= t) ++s;
+    }
+    return s;
+  };
+  for (int trial = 0; trial < 300; ++trial) {
+    const int p = 1 + static_cast<int>(rng.below(5));
+    const int n = p + 1 + static_cast<int>(rng.below(60));
+    std::vector<double> U;
+    switch (trial % 3) {
+      case 0: U = clampedUniformKnots(p, n, -1.0, 2.0); break;
+      case 1: U = test::randomKnots(rng, p, n, test::KnotKind::Unclamped, p); break;
+      default: {  // most knots crowded near the start
+        std::vector<double> breaks = {0.0};
+        for (int i = 1; i < n - p; ++i) breaks.push_back(std::pow(double(i) / (n - p), 4.0));
+        breaks.push_back(1.0);
+        U = clampedKnotsFromBreaks(p, breaks, 1);
+        break;
+      }
+    }
+    ASSERT_NO_THROW(validateKnots(U, p, n, "test")) << trial;
+    std::vector<double> ts = {U[p], U[n], U[p] - 1.0, U[n] + 1.0, std::nan("")};
+    for (double k : U) ts.insert(ts.end(), {k, std::nextafter(k, -1e300), std::nextafter(k, 1e300)});
+    for (int k = 0; k < 40; ++k) ts.push_back(rng.uniform(U[p], U[n]));
+    for (double t : ts) ASSERT_EQ(findSpan(U, p, n, t), reference(U, p, n, t)) << "trial " << trial << " t=" << t;
+  }
+}
 
 TEST(PeriodicKnots, FlatVectorRepeatsThePeriod) {
   const std::vector<double> period = {0.0, 0.5, 1.25, 2.0, 3.0};

@@ -78,7 +78,8 @@ TEST_P(DerivativeTest, SurfaceDerivativesMatchFiniteDifferences) {
     expectClose(d.suv, suv, s2, "S_uv", p);
     // Order 1 gives the same first derivatives and zero second ones.
     const SurfaceDerivs d1only = s.derivs(p.u, p.v, 1);
-    EXPECT_EQ(d1only.su, d.su);
+    EXPECT_LE((d1only.su - d.su).norm(), 1e-14 * s1);
+    EXPECT_LE((d1only.sv - d.sv).norm(), 1e-14 * s1);
     EXPECT_EQ(d1only.suu, Vec3::Zero());
   }
 }
