@@ -128,11 +128,13 @@ template <int PU, int PV, int ORDER, class BU, class BV>
 
 // One point for degrees known at compile time (PU, PV <= kFixedDegreeMax)
 // or at run time (0): both bases on the stack (in paired lanes when the
-// degrees agree), then the contraction. With ORDER (0..2) and the degrees
-// fixed everything unrolls and stays in registers.
+// degrees agree), the contraction and the rational quotients (ORDER 0: the
+// position only). With ORDER and the degrees fixed everything unrolls and
+// stays in registers.
 template <int PU, int PV, int ORDER>
-void contractAt(const Vec4* hp, int nv, const double* ku, const double* kv, int pudyn, int pvdyn, int su, int sv,
-                double u, double v, HDerivs& h) {
+void evalAt(const Vec4* hp, int nv, const double* ku, const double* kv, int pudyn, int pvdyn, int su, int sv,
+            double u, double v, bool rational, SurfaceDerivs& out) {
+  HDerivs h;
   if constexpr (PU > 0 && PU == PV) {
     constexpr int S = PU + 1;
     Lanes2 d[3 * S];
@@ -149,39 +151,41 @@ void contractAt(const Vec4* hp, int nv, const double* ku, const double* kv, int 
         hp, nv, pudyn, pvdyn, su, sv, [&](int k, int i) { return bu[k * SU + i]; },
         [&](int k, int j) { return bv[k * SV + j]; }, h);
   }
+  if constexpr (ORDER == 0) {
+    out.p = h.a00.head<3>() / h.a00[3];
+  } else {
+    rationalize(h, ORDER, rational, out);
+  }
 }
 
-using ContractFn = void (*)(const Vec4*, int, const double*, const double*, int, int, int, int, double, double,
-                            HDerivs&);
+using EvalFn = void (*)(const Vec4*, int, const double*, const double*, int, int, int, int, double, double, bool,
+                        SurfaceDerivs&);
 
-// contractAt for the degrees (pu, pv): fixed where both are small.
+// evalAt for the degrees (pu, pv): fixed where both are small.
 template <int ORDER>
-ContractFn contractFor(int pu, int pv) {
+EvalFn evalFor(int pu, int pv) {
   constexpr int M = kFixedDegreeMax;
   static constexpr auto table = [] {
-    std::array<ContractFn, M * M> t{};
+    std::array<EvalFn, M * M> t{};
     [&]<int... I>(std::integer_sequence<int, I...>) {
-      ((t[I] = contractAt<I / M + 1, I % M + 1, ORDER>), ...);
+      ((t[I] = evalAt<I / M + 1, I % M + 1, ORDER>), ...);
     }(std::make_integer_sequence<int, M * M>{});
     return t;
   }();
   if (pu <= M && pv <= M) return table[(pu - 1) * M + (pv - 1)];
-  return contractAt<0, 0, ORDER>;
+  return evalAt<0, 0, ORDER>;
 }
 
 }  // namespace
 
 SurfaceDerivs NurbsSurface::derivs(double u, double v, int order) const {
-  order = std::clamp(order, 1, 2);
   const Domain dom = domain();
   u = clampTo(u, dom.u0, dom.u1);
   v = clampTo(v, dom.v0, dom.v1);
   const int su = findSpan(ku_, pu_, nu_, u), sv = findSpan(kv_, pv_, nv_, v);
-  HDerivs h;
-  (order >= 2 ? contractFor<2>(pu_, pv_) : contractFor<1>(pu_, pv_))(hp_.data(), nv_, ku_.data(), kv_.data(), pu_,
-                                                                       pv_, su, sv, u, v, h);
   SurfaceDerivs d;
-  rationalize(h, order, rational_, d);
+  (order >= 2 ? evalFor<2>(pu_, pv_) : evalFor<1>(pu_, pv_))(hp_.data(), nv_, ku_.data(), kv_.data(), pu_, pv_, su,
+                                                               sv, u, v, rational_, d);
   return d;
 }
 
@@ -190,9 +194,9 @@ Vec3 NurbsSurface::point(double u, double v) const {
   u = clampTo(u, dom.u0, dom.u1);
   v = clampTo(v, dom.v0, dom.v1);
   const int su = findSpan(ku_, pu_, nu_, u), sv = findSpan(kv_, pv_, nv_, v);
-  HDerivs h;
-  contractFor<0>(pu_, pv_)(hp_.data(), nv_, ku_.data(), kv_.data(), pu_, pv_, su, sv, u, v, h);
-  return h.a00.head<3>() / h.a00[3];
+  SurfaceDerivs d;
+  evalFor<0>(pu_, pv_)(hp_.data(), nv_, ku_.data(), kv_.data(), pu_, pv_, su, sv, u, v, rational_, d);
+  return d.p;
 }
 
 namespace {
