@@ -134,15 +134,26 @@ Scene syntheticScene() {
   return sc;
 }
 
-const Scene& benchScene() {
-  static const Scene scene = gScenePath.empty() ? syntheticScene() : loadScene(gScenePath);
+// The paper's kind of scene: scenes/dinner/dinner.json (40 faces), or the
+// file given with --scene; the synthetic scene when neither is there.
+const Scene& fileScene() {
+  static const Scene scene = [] {
+    const std::string path = gScenePath.empty() ? bench::sceneFile("dinner") : gScenePath;
+    return path.empty() ? syntheticScene() : loadScene(path);
+  }();
+  return scene;
+}
+
+const Scene& synthetic() {
+  static const Scene scene = syntheticScene();
   return scene;
 }
 
 // Maps at 256 x 256 per face; range(0) threads, range(1) the method
-// (0 paper, 1 exact, 2 intrinsic, 3 all three channels).
+// (0 paper, 1 exact, 2 intrinsic, 3 all three channels), range(2) the
+// scene (0 synthetic, 1 dinner or --scene).
 void BM_SceneMaps(benchmark::State& state) {
-  const Scene& scene = benchScene();
+  const Scene& scene = state.range(2) ? fileScene() : synthetic();
   ThreadLimit limit(static_cast<int>(state.range(0)));
   ImportanceOptions o;
   o.resolution = 256;
@@ -151,11 +162,12 @@ void BM_SceneMaps(benchmark::State& state) {
   o.allChannels = m == 3;
   for (auto _ : state) benchmark::DoNotOptimize(computeImportance(scene, o).surfaceNormalizer);
   state.counters["faces"] = scene.faceCount();
-  state.SetLabel(m == 0 ? "paper" : m == 1 ? "exact" : m == 2 ? "intrinsic" : "all channels");
+  state.SetLabel(std::string(state.range(2) ? (gScenePath.empty() ? "dinner " : "scene ") : "synthetic ") +
+                 (m == 0 ? "paper" : m == 1 ? "exact" : m == 2 ? "intrinsic" : "all channels"));
 }
 BENCHMARK(BM_SceneMaps)
-    ->ArgsProduct({{1, 2}, {0}})
-    ->ArgsProduct({{2}, {1, 2, 3}})
+    ->ArgsProduct({{1, 2}, {0}, {0, 1}})
+    ->ArgsProduct({{2}, {1, 2, 3}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -38,6 +38,23 @@ inline std::string sharedData(const std::string& relative) {
   return {};
 }
 
+// scenes/NAME/NAME.json of the source tree (the build folder's parent), or
+// under the working folder. Empty when not found.
+inline std::string sceneFile(const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> roots;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) roots.push_back(exe.parent_path() / ".." / ".." / "scenes");
+  roots.emplace_back("scenes");
+  roots.emplace_back("../scenes");
+  for (const fs::path& r : roots) {
+    const fs::path p = r / name / (name + ".json");
+    if (fs::is_regular_file(p, ec)) return p.string();
+  }
+  return {};
+}
+
 // Each triangle split into four at its edge midpoints (shared midpoints, so
 // a closed mesh stays closed): 4x the triangles, ~4x the vertices.
 inline TriMesh midpointSubdivide(const TriMesh& m) {

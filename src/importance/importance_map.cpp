@@ -127,7 +127,10 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
         exact = static_cast<float>(exactCellProbability(n4, &in));
         wide += !in;
       }
-      if (wantSigma) sigma = static_cast<float>(intrinsicDensity(fr.degenerate ? s.curvatureAt(u, v) : curvature(dd, fr.n)));
+      if (wantSigma) {
+        const Vec2 k = fr.degenerate ? Vec2::Zero() : principalCurvatures(dd, fr.n);
+        sigma = static_cast<float>(fr.degenerate ? intrinsicDensity(s.curvatureAt(u, v)) : intrinsicDensity(k.x(), k.y()));
+      }
       if (!f.paper.empty()) f.paper[i] = paper;
       if (!f.exact.empty()) f.exact[i] = exact;
       if (!f.intrinsic.empty()) f.intrinsic[i] = sigma;

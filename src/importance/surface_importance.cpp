@@ -114,9 +114,42 @@ double paperCellProbability(const NormalFrame& centre, double du, double dv) {
   return std::isfinite(p) ? std::min(1.0, p) : 1.0;
 }
 
-double intrinsicDensity(const Curvature& c) {
-  const double s = silhouetteDensity(c.k1, c.k2);
-  return std::isfinite(s) ? s : 0.0;
+double intrinsicDensity(double k1, double k2) {
+  double a = std::abs(k1), b = std::abs(k2);
+  if (a < b) std::swap(a, b);
+  if (!(a > 0.0) || !std::isfinite(a)) return 0.0;
+  b /= a;  // semi-axes 1 and b: perimeter 4 E(sqrt(1 - b^2))
+  if (b == 0.0) return a / M_PI;  // E(1) = 1 (a cylinder)
+  // E(m) = K(m) (1 - sum_n 2^(n-1) c_n^2) with the AGM of (1, b), c_0^2 = m.
+  double x = 1.0, y = b, sum = 0.5 * (1.0 - b * b), scale = 0.5;
+  for (int n = 0; n < 64; ++n) {
+    // Converged (x and y may stay an ulp apart for ever): what is left adds
+    // less than 1e-29 to the sum.
+    const double c = 0.5 * (x - y);
+    if (c <= 1e-15 * x) break;
+    scale *= 2.0;
+    sum += scale * c * c;
+    const double xn = 0.5 * (x + y);
+    y = std::sqrt(x * y);
+    x = xn;
+  }
+  const double E = (0.5 * M_PI / x) * (1.0 - sum);
+  return a * E / M_PI;
+}
+
+double intrinsicDensity(const Curvature& c) { return intrinsicDensity(c.k1, c.k2); }
+
+Vec2 principalCurvatures(const SurfaceDerivs& d, const Vec3& n) {
+  const double E = d.su.dot(d.su), F = d.su.dot(d.sv), G = d.sv.dot(d.sv);
+  const double L = d.suu.dot(n), M = d.suv.dot(n), N = d.svv.dot(n);
+  const double det = E * G - F * F;
+  if (!(det > 0.0)) return Vec2::Zero();
+  // Shape operator W = I^-1 II; eigenvalues H +- sqrt(((W11 - W22)/2)^2 + W12 W21).
+  const double w11 = (G * L - F * M) / det, w12 = (G * M - F * N) / det;
+  const double w21 = (E * M - F * L) / det, w22 = (E * N - F * M) / det;
+  const double H = 0.5 * (w11 + w22), half = 0.5 * (w11 - w22);
+  const double r = std::sqrt(std::max(0.0, half * half + w12 * w21));
+  return {H + r, H - r};
 }
 
 CellImportance cellImportance(const ParametricSurface& s, const Domain& cell) {
@@ -127,7 +160,12 @@ CellImportance cellImportance(const ParametricSurface& s, const Domain& cell) {
   const Vec2 m = cell.center();
   const SurfacePoint sp = s.evaluate(m.x(), m.y());
   r.paper = paperCellProbability(sp.f, cell.width(), cell.height());
-  r.intrinsic = intrinsicDensity(sp.f.degenerate ? s.curvatureAt(m.x(), m.y()) : curvature(sp.d, sp.f.n));
+  if (sp.f.degenerate) {
+    r.intrinsic = intrinsicDensity(s.curvatureAt(m.x(), m.y()));
+  } else {
+    const Vec2 k = principalCurvatures(sp.d, sp.f.n);
+    r.intrinsic = intrinsicDensity(k.x(), k.y());
+  }
   return r;
 }
 

@@ -29,8 +29,18 @@ double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisph
 double paperCellProbability(const NormalFrame& centre, double du, double dv);
 
 // MATH.md §3: sigma = (1/4pi) Int sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt, the
-// expected silhouette length per unit area (parametrisation-free, 1/length).
+// expected silhouette length per unit area (parametrisation-free, 1/length):
+// a quarter of the perimeter of the ellipse with semi-axes |k1|, |k2|, over
+// pi. Computed with the arithmetic-geometric mean (Gauss-Kummer), about
+// five times faster than std::comp_ellint_2 (nurbs' silhouetteDensity, the
+// tests' reference) at the same precision: maps evaluate it per texel.
+double intrinsicDensity(double k1, double k2);
 double intrinsicDensity(const Curvature& c);
+
+// The principal curvatures alone (no directions), k1 >= k2 with respect to
+// n: the eigenvalues of the shape operator, as nurbs' curvature() computes
+// them. 0, 0 where the first fundamental form is singular.
+Vec2 principalCurvatures(const SurfaceDerivs& d, const Vec3& n);
 
 // Everything about one cell. `paper` and `intrinsic` use the centre, `exact`
 // the four corners; the normals are the surface's limit normals at degenerate

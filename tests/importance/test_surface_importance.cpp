@@ -66,6 +66,68 @@ TEST(SurfaceImportance, NurbsSphereEq3FollowsTheChainRule) {
   }
 }
 
+// sigma by the trapezoid rule in long double. The integrand is periodic and
+// analytic within about the axis ratio of the real line, so 20000 points are
+// exact to rounding for ratios >= 0.01.
+double sigmaByQuadrature(double k1, double k2) {
+  constexpr int n = 20000;
+  static const std::vector<std::pair<long double, long double>> cs = [] {
+    std::vector<std::pair<long double, long double>> t(n);
+    for (int i = 0; i < n; ++i) {
+      const long double a = 2.0L * M_PIl * (i + 0.5L) / n;
+      t[i] = {cosl(a) * cosl(a), sinl(a) * sinl(a)};
+    }
+    return t;
+  }();
+  long double sum = 0.0L;
+  for (const auto& [c2, s2] : cs) sum += sqrtl((long double)k1 * k1 * c2 + (long double)k2 * k2 * s2);
+  return static_cast<double>(sum / n / 2.0L);
+}
+
+// Thin ellipses: sigma = (a/pi) E(m), E = 1 + (r^2/2)(ln(4/r) - 1/2) + O(r^4 ln r), r = b/a.
+double sigmaThin(double a, double r) { return a / M_PI * (1.0 + 0.5 * r * r * (std::log(4.0 / r) - 0.5)); }
+
+TEST(SurfaceImportance, AgmDensityMatchesClosedFormsAndQuadrature) {
+  // std::comp_ellint_2 (nurbs' silhouetteDensity) drifts to ~3e-13 on thin
+  // ellipses, so it is only the coarse reference here.
+  Rng rng(25);
+  for (double k : {0.3, 2.0, 7.0}) {
+    EXPECT_NEAR(intrinsicDensity(k, 0.0), k / M_PI, 1e-16 * k);  // cylinder
+    EXPECT_NEAR(intrinsicDensity(k, -k), k / 2.0, 1e-16 * k);    // sphere
+    for (double r : {1e-12, 1e-6, 1e-4}) EXPECT_NEAR(intrinsicDensity(-k, r * k), sigmaThin(k, r), 1e-15 * k) << r;
+    for (double r : {0.01, 0.5, 0.999999}) {
+      const double want = sigmaByQuadrature(k, r * k);
+      EXPECT_NEAR(intrinsicDensity(k, r * k), want, 1e-15 * k) << r;
+      EXPECT_NEAR(intrinsicDensity(-r * k, k), want, 1e-15 * k) << r;
+      EXPECT_NEAR(intrinsicDensity(k, r * k), silhouetteDensity(k, r * k), 1e-12 * k) << r;
+    }
+  }
+  for (int i = 0; i < 200; ++i) {
+    const double k1 = rng.uniform(-5.0, 5.0), k2 = rng.uniform(-5.0, 5.0), scale = std::abs(k1) + std::abs(k2);
+    if (std::min(std::abs(k1), std::abs(k2)) >= 0.01 * std::max(std::abs(k1), std::abs(k2))) {
+      EXPECT_NEAR(intrinsicDensity(k1, k2), sigmaByQuadrature(k1, k2), 1e-15 * scale) << k1 << " " << k2;
+    }
+    EXPECT_NEAR(intrinsicDensity(k1, k2), silhouetteDensity(k1, k2), 1e-12 * scale);
+  }
+  EXPECT_EQ(intrinsicDensity(0.0, 0.0), 0.0);
+}
+
+TEST(SurfaceImportance, PrincipalCurvaturesMatchTheFullCurvature) {
+  for (int id = 0; id < 4; ++id) {
+    const auto s = test::randomRationalPatch(650 + id);
+    Rng rng(26, id);
+    for (int i = 0; i < 50; ++i) {
+      const double u = rng.uniform(), v = rng.uniform();
+      const SurfacePoint sp = s->evaluate(u, v);
+      const Curvature c = curvature(sp.d, sp.f.n);
+      const Vec2 k = principalCurvatures(sp.d, sp.f.n);
+      const double scale = std::max(1.0, std::abs(c.k1) + std::abs(c.k2));
+      EXPECT_NEAR(k.x(), c.k1, 1e-10 * scale);
+      EXPECT_NEAR(k.y(), c.k2, 1e-10 * scale);
+    }
+  }
+}
+
 TEST(SurfaceImportance, PlaneHasNone) {
   const NurbsSurface s = bilinear(Vec3(0, 0, 0), Vec3(2, 0, 1), Vec3(0, 3, 0), Vec3(2, 3, 1));
   for (const Domain& cell : {Domain{0, 1, 0, 1}, Domain{0.2, 0.3, 0.5, 0.55}}) {
