@@ -46,6 +46,13 @@ struct Loaded {
   occt::CadDocument doc;
   CadModel model;
   std::vector<TopoDS_Face> faces;  // the explorer's faces, by source index
+  // BRepBuilderAPI_NurbsConvert's version of each, made on first use.
+  mutable std::map<int, TopoDS_Face> converted;
+  const TopoDS_Face& occtConverted(int sourceIndex) const {
+    auto it = converted.find(sourceIndex);
+    if (it == converted.end()) it = converted.emplace(sourceIndex, test::occtConverted(faces[sourceIndex])).first;
+    return it->second;
+  }
 };
 
 const Loaded& load(const std::string& rel) {
@@ -66,8 +73,8 @@ class CadRead : public ::testing::TestWithParam<CadFile> {
   const Loaded& file() const { return load(GetParam().path); }
 };
 
-TEST_P(CadRead, FaceCountsMatchOcct) {
-  const Loaded& l = file();
+void checkFaceCounts(const Loaded& l, const CadFile& param) {
+  SCOPED_TRACE("FaceCountsMatchOcct");
   TopTools_IndexedMapOfShape distinct;
   TopExp::MapShapes(l.doc.shape, TopAbs_FACE, distinct);
   EXPECT_EQ(l.model.sourceFaceCount, static_cast<int>(l.faces.size()));
@@ -82,7 +89,7 @@ TEST_P(CadRead, FaceCountsMatchOcct) {
     last = f.sourceIndex;
     ASSERT_NE(f.nurbs(), nullptr);
   }
-  EXPECT_EQ(l.model.unit, GetParam().unit);
+  EXPECT_EQ(l.model.unit, param.unit);
 }
 
 // OCCT's box of a shape without tolerances, as (lo, hi).
@@ -100,8 +107,8 @@ std::pair<Vec3, Vec3> occtBox(const TopoDS_Shape& s) {
 // stray from their 3-D edges further than the edges' tolerances say
 // (ship_kcs.igs: 0.09 against 0.002): the trim follows the pcurves, so the
 // upper bound is taken in (u, v) and the lower one allows for the stray.
-TEST_P(CadRead, BoundingBoxesMatchOcct) {
-  const Loaded& l = file();
+void checkBoundingBoxes(const Loaded& l) {
+  SCOPED_TRACE("BoundingBoxesMatchOcct");
   Box3 ours, edgesAll, facesAll;
   for (const Face& f : l.model.faces) {
     Box3 fb;  // boundary polylines, and the inside on a grid
@@ -114,7 +121,7 @@ TEST_P(CadRead, BoundingBoxesMatchOcct) {
         if (f.inside(u, v)) fb.add(f.surface->point(u, v));
       }
     const TopoDS_Face& face = l.faces[f.sourceIndex];
-    const TopoDS_Face conv = test::occtConverted(face);
+    const TopoDS_Face& conv = l.occtConverted(f.sourceIndex);
     double u0, u1, v0, v1;
     BRepTools::UVBounds(conv, u0, u1, v0, v1);
     Bnd_Box sb;
@@ -155,10 +162,10 @@ TEST_P(CadRead, BoundingBoxesMatchOcct) {
   }
 }
 
-TEST_P(CadRead, EvaluationMatchesOcctConvertedFaces) {
-  const Loaded& l = file();
+void checkEvaluation(const Loaded& l) {
+  SCOPED_TRACE("EvaluationMatchesOcctConvertedFaces");
   for (const Face& f : l.model.faces) {
-    const TopoDS_Face conv = test::occtConverted(l.faces[f.sourceIndex]);
+    const TopoDS_Face& conv = l.occtConverted(f.sourceIndex);
     const test::EvalError e = test::compareEvaluation(conv, f, test::faceDiagonal(f));
     EXPECT_LE(e.point, 1e-9) << "face " << f.sourceIndex;
     EXPECT_LE(e.derivative, 1e-9) << "face " << f.sourceIndex;
@@ -166,11 +173,11 @@ TEST_P(CadRead, EvaluationMatchesOcctConvertedFaces) {
   }
 }
 
-TEST_P(CadRead, TrimsClassifyLikeOcct) {
-  const Loaded& l = file();
+void checkTrimsClassify(const Loaded& l) {
+  SCOPED_TRACE("TrimsClassifyLikeOcct");
   int checked = 0;
   for (const Face& f : l.model.faces) {
-    const TopoDS_Face conv = test::occtConverted(l.faces[f.sourceIndex]);
+    const TopoDS_Face& conv = l.occtConverted(f.sourceIndex);
     const double band = 2.0 * f.trim->tolerance() + 2.0 * BRep_Tool::MaxTolerance(conv, TopAbs_EDGE);
     const test::ClassifyResult r = test::compareClassification(conv, f, band, 400, 1000 + f.sourceIndex);
     EXPECT_EQ(r.disagree, 0) << "face " << f.sourceIndex << ": " << r.disagree << " of " << r.checked << ", first "
@@ -180,8 +187,8 @@ TEST_P(CadRead, TrimsClassifyLikeOcct) {
   EXPECT_GT(checked, 100 * static_cast<int>(l.model.faces.size()));
 }
 
-TEST_P(CadRead, TrimmedAreaAndVolumeMatchOcct) {
-  const Loaded& l = file();
+void checkTrimmedAreaAndVolume(const Loaded& l) {
+  SCOPED_TRACE("TrimmedAreaAndVolumeMatchOcct");
   const test::Integrals ours = test::integrate(l.model.faces);
   // Repeated faces count once for us: compare per distinct face.
   double occtArea = 0.0;
@@ -202,8 +209,8 @@ TEST_P(CadRead, TrimmedAreaAndVolumeMatchOcct) {
   }
 }
 
-TEST_P(CadRead, TrimLoopsAreOrientedAndClosed) {
-  const Loaded& l = file();
+void checkTrimLoopsAreOrientedAndClosed(const Loaded& l) {
+  SCOPED_TRACE("TrimLoopsAreOrientedAndClosed");
   for (const Face& f : l.model.faces) {
     ASSERT_TRUE(f.trim) << "face " << f.sourceIndex;
     const auto& loops = f.trim->loops();
@@ -224,8 +231,8 @@ TEST_P(CadRead, TrimLoopsAreOrientedAndClosed) {
   }
 }
 
-TEST_P(CadRead, NeighboursShareTheirEdges) {
-  const Loaded& l = file();
+void checkNeighboursShareTheirEdges(const Loaded& l) {
+  SCOPED_TRACE("NeighboursShareTheirEdges");
   for (int fi = 0; fi < static_cast<int>(l.model.faces.size()); ++fi) {
     const Face& f = l.model.faces[fi];
     for (int c = 0; c < f.trim->curveCount(); ++c) {
@@ -255,9 +262,9 @@ TEST_P(CadRead, NeighboursShareTheirEdges) {
   }
 }
 
-TEST_P(CadRead, ColoursAreTheFilesOwn) {
-  const Loaded& l = file();
-  const std::string path = test::sharedData(GetParam().path);
+void checkColoursAreTheFilesOwn(const Loaded& l, const CadFile& param) {
+  SCOPED_TRACE("ColoursAreTheFilesOwn");
+  const std::string path = test::sharedData(param.path);
   if (l.doc.format != occt::CadFormat::Step) {
     for (const Face& f : l.model.faces)
       if (f.color) {
@@ -275,6 +282,24 @@ TEST_P(CadRead, ColoursAreTheFilesOwn) {
     EXPECT_TRUE(found) << "face " << f.sourceIndex << " colour " << f.color->transpose();
   }
   EXPECT_EQ(coloured > 0, !colours.empty());
+}
+
+// Each test case runs in its own process under CTest: two cases per file,
+// so that the file is read twice, not once per check.
+TEST_P(CadRead, GeometryMatchesOcct) {
+  const Loaded& l = file();
+  checkFaceCounts(l, GetParam());
+  checkBoundingBoxes(l);
+  checkEvaluation(l);
+  checkTrimsClassify(l);
+  checkTrimmedAreaAndVolume(l);
+}
+
+TEST_P(CadRead, TopologyAndAttributes) {
+  const Loaded& l = file();
+  checkTrimLoopsAreOrientedAndClosed(l);
+  checkNeighboursShareTheirEdges(l);
+  checkColoursAreTheFilesOwn(l, GetParam());
 }
 
 std::string fileName(const ::testing::TestParamInfo<CadFile>& info) {
