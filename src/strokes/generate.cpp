@@ -20,9 +20,11 @@
 namespace silimp {
 namespace {
 
-// Polylines stay within this fraction of the scene's diagonal of the true
-// curves (0.2 px in a 1024 px picture of the whole scene).
-constexpr double kChordTolerance = 2e-4;
+// Polylines stay within these fractions of the scene's diagonal of the true
+// curves: 0.5 px in a 1024 px picture of the whole scene for the many short
+// seeded strokes, 0.1 px for silhouettes, boundaries and creases.
+constexpr double kStrokeChordTolerance = 5e-4;
+constexpr double kLineChordTolerance = 1e-4;
 // Texels per side of the shading seed grids (at most; fewer when the face's
 // importance map is coarser).
 constexpr int kShadingGrid = 48;
@@ -59,7 +61,8 @@ class Generator {
     if (scene_.objects.empty()) return out;
     if (!(diag_ > 0.0) || !std::isfinite(diag_))
       throw InputError("scene: the geometry has no extent (its bounding box is empty, flat to a point or not finite)");
-    tol_ = kChordTolerance * diag_;
+    tol_ = kStrokeChordTolerance * diag_;
+    lineTol_ = kLineChordTolerance * diag_;
     length_ = style_.lengthAbsolute ? style_.strokeLength : style_.strokeLength * diag_;
     const bool seeded = style_.isoclines > 0 || style_.orthoclines > 0 || style_.curvatureLines > 0 ||
                         style_.isoparametric > 0;
@@ -141,7 +144,7 @@ class Generator {
 
   void silhouettesOf(int o, int f, std::vector<Built>& out) const {
     SilhouetteOptions so;
-    so.chordTol = tol_;
+    so.chordTol = lineTol_;
     for (auto& line : surfaceSilhouettes(scene_.objects[o].faces[f], view_, so)) {
       fillImportance(o, f, line);
       out.push_back({StrokeKind::Silhouette, o, f, std::move(line)});
@@ -155,7 +158,7 @@ class Generator {
       eo.boundaries = style_.boundaries;
       eo.creases = style_.creases;
       eo.creaseAngleDegrees = style_.creaseAngleDegrees;
-      eo.chordTol = tol_;
+      eo.chordTol = lineTol_;
       for (FaceEdgeLine& l : surfaceEdgeLines(obj.faces, eo)) {
         fillImportance(o, l.face, l.points);
         out.push_back({l.kind, o, l.face, std::move(l.points)});
@@ -374,7 +377,7 @@ class Generator {
   const SceneImportance& imp_;
   const ViewSpec& view_;
   const Style& style_;
-  double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
+  double diag_ = 0.0, tol_ = 0.0, lineTol_ = 0.0, length_ = 0.0;
   std::vector<std::optional<MeshData>> meshes_;
 };
 

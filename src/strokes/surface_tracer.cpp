@@ -6,6 +6,16 @@
 namespace silimp {
 namespace {
 
+// Largest change of the unit tangent in one step (about 29 degrees).
+constexpr double kMaxTurn = 0.5;
+
+// Distance from q to the segment [a, b].
+double closestOnChord(const Vec3& a, const Vec3& b, const Vec3& q) {
+  const Vec3 ab = b - a;
+  const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * ab - q).norm();
+}
+
 class Tracer {
  public:
   Tracer(const Face& face, const DirectionField& field, const TraceOptions& o)
@@ -21,8 +31,9 @@ class Tracer {
     if (!dir0) return out;
     f0_ = inclination(sp0, field_.d).f;
     std::vector<StrokeVertex> back, fwd;
-    march(uv0, sp0, -*dir0, back);
-    march(uv0, sp0, *dir0, fwd);
+    // A closed curve (isoclines round a bump, parallels) ends where it
+    // started: then there is no other way to go.
+    if (!march(uv0, sp0, *dir0, fwd)) march(uv0, sp0, -*dir0, back);
     out.points.assign(back.rbegin(), back.rend());
     out.seedIndex = static_cast<int>(out.points.size());
     out.points.push_back(vertex(uv0, sp0));
@@ -44,8 +55,7 @@ class Tracer {
   // Wrapped across seams and clamped to the domain: where to evaluate.
   Vec2 evalPoint(const Vec2& uv) const { return dom_.clamp(wrap(uv)); }
   bool inside(const Vec2& uv) const {
-    if (!pu_ && !(uv.x() >= dom_.u0 && uv.x() <= dom_.u1)) return false;
-    if (!pv_ && !(uv.y() >= dom_.v0 && uv.y() <= dom_.v1)) return false;
+    if (!inDomain(uv)) return false;
     const Vec2 w = wrap(uv);
     return face_.inside(w.x(), w.y());
   }
@@ -59,18 +69,33 @@ class Tracer {
     return v;
   }
 
+  // Within the domain's non-periodic sides.
+  bool inDomain(const Vec2& uv) const {
+    return (pu_ || (uv.x() >= dom_.u0 && uv.x() <= dom_.u1)) && (pv_ || (uv.y() >= dom_.v0 && uv.y() <= dom_.v1));
+  }
+
   // Newton steps onto f = f0 (isoclines); uv stays unwrapped-continuous.
-  bool project(Vec2& uv, SurfacePoint& sp) const {
-    for (int it = 0; it < 6; ++it) {
+  // Convergence is quadratic, so from a Heun step's residual one or two
+  // steps reach 1e-8. Gives up (false) early where that fails, so that the
+  // caller can take a shorter step: when a step would move farther than
+  // maxMove in 3-D or leave the domain, when the residual does not at
+  // least quarter, or after four steps.
+  bool project(Vec2& uv, SurfacePoint& sp, double maxMove) const {
+    double last = 1e300;
+    for (int it = 0; it < 4; ++it) {
       const Inclination f = inclination(sp, field_.d);
-      if (std::abs(f.f - f0_) <= 1e-12) return true;
+      const double r = std::abs(f.f - f0_);
+      if (r <= 1e-8) return true;
+      if (r > 0.25 * last) return false;
+      last = r;
       const std::optional<Vec2> delta = levelCorrection(sp.d, f, f0_);
-      if (!delta) return false;
+      if (!delta || tangentOf(sp.d, *delta).norm() > maxMove) return false;
       uv += *delta;
+      if (!inDomain(uv)) return false;
       const Vec2 e = evalPoint(uv);
       sp = s_.evaluate(e.x(), e.y());
     }
-    return std::abs(inclination(sp, field_.d).f - f0_) <= 1e-9;
+    return std::abs(inclination(sp, field_.d).f - f0_) <= 1e-8;
   }
 
   // Direction at sp, oriented along the 3-D tangent t.
@@ -105,23 +130,32 @@ class Tracer {
       uv = a + t * (b - a);
       const Vec2 e = evalPoint(uv);
       sp = s_.evaluate(e.x(), e.y());
-      if (project(uv, sp) && inside(uv)) return true;
+      if (project(uv, sp, chord) && inside(uv)) return true;
       back = back == 0.0 ? unit : 2.0 * back;
     }
     return false;
   }
 
-  void march(Vec2 uv, SurfacePoint sp, Vec2 dir, std::vector<StrokeVertex>& out) const {
+  // Appends the curve's vertices from (uv, sp) along dir; true when it came
+  // back to its start (the start is then repeated as the last vertex).
+  bool march(Vec2 uv, SurfacePoint sp, Vec2 dir, std::vector<StrokeVertex>& out) const {
+    const Vec2 uvStart = uv;
+    const SurfacePoint spStart = sp;
+    double travelled = 0.0;
     const double L = 0.5 * o_.length;
     const double maxStep = o_.maxStep > 0.0 ? o_.maxStep : o_.length / 4.0;
     const double tol = o_.chordTol;
     const double hmin = 1e-9 * std::max(o_.length, 1e-300);
     double remaining = L;
-    double h = std::min(maxStep, 0.25 * L);
     Vec3 T = tangentOf(sp.d, dir);
+    // First step: the chord tolerance's step for the normal curvature along
+    // dir, kappa_n = II(dir, dir) (the curve's own curvature is at least that).
+    const double kn = std::abs(dir.x() * dir.x() * sp.d.suu.dot(sp.f.n) + 2.0 * dir.x() * dir.y() * sp.d.suv.dot(sp.f.n) +
+                               dir.y() * dir.y() * sp.d.svv.dot(sp.f.n));
+    double h = std::min({maxStep, 0.25 * L, std::sqrt(8.0 * tol / std::max(kn, 1e-300))});
     for (int step = 0; step < o_.maxSteps && remaining > 1e-9 * L; ++step) {
       const double hh = std::min(h, remaining);
-      if (hh < hmin) return;
+      if (hh < hmin) return false;
       // Heun predictor-corrector in (u, v), lengths in 3-D.
       const Vec2 uv1 = uv + hh * dir;
       const Vec2 e1 = evalPoint(uv1);
@@ -133,35 +167,64 @@ class Tracer {
       }
       // The 3-D tangents' turn over the step (the surface's own bending
       // included: S_u, S_v taken at each end) bounds the chord's sagitta.
-      const double err = 0.125 * hh * (tangentOf(sp1.d, *k2) - T).norm();
-      if (err > tol) {
-        h = hh * std::max(0.2, 0.9 * std::sqrt(tol / err));
+      // Isoclines also turn at most kMaxTurn per step, so that Newton's pull
+      // starts close to the curve on features smaller than the tolerance.
+      const double turn = (tangentOf(sp1.d, *k2) - T).norm();
+      const double err = 0.125 * hh * turn;
+      const double maxTurn = projects() ? kMaxTurn : 2.0;
+      if (err > tol || turn > maxTurn) {
+        h = hh * std::max(0.2, 0.9 * std::min(std::sqrt(tol / err), maxTurn / turn));
         continue;
       }
       Vec2 uv2 = uv + 0.5 * hh * (dir + *k2);
-      const Vec2 e2 = evalPoint(uv2);
-      SurfacePoint sp2 = s_.evaluate(e2.x(), e2.y());
-      bool ok = !projects() || project(uv2, sp2);
-      if (!ok) return;  // the level set degenerates here
-      if (!inside(uv2)) {
+      if (projects()) {
+        // A first Newton step towards f = f0 from f linearised at the
+        // predictor (no evaluation needed): the corrector lands next to the
+        // level set, so the pull below rarely needs more than one step.
+        Inclination f1 = inclination(sp1, field_.d);
+        f1.f += f1.fu * (uv2 - uv1).x() + f1.fv * (uv2 - uv1).y();
+        if (const std::optional<Vec2> delta = levelCorrection(sp1.d, f1, f0_)) uv2 += *delta;
+      }
+      SurfacePoint sp2;
+      bool onFace = inDomain(uv2);
+      if (onFace) {
+        const Vec2 e2 = evalPoint(uv2);
+        sp2 = s_.evaluate(e2.x(), e2.y());
+        if (projects() && !project(uv2, sp2, hh)) {
+          if (inDomain(uv2)) {
+            h = 0.25 * hh;  // the pull did not converge: a much shorter step
+            continue;
+          }
+          onFace = false;  // pulled out of the domain: the curve leaves here
+        }
+      }
+      if (!onFace || !inside(uv2)) {
         Vec2 ub;
         SurfacePoint sb;
         if (boundaryPoint(uv, uv2, sp.d.p, ub, sb) && keep(ub)) out.push_back(vertex(wrap(ub), sb));
-        return;
+        return false;
       }
-      if (!keep(uv2)) return;
+      if (!keep(uv2)) return false;
       const double moved = (sp2.d.p - sp.d.p).norm();
+      // Back at the start: close the curve there.
+      if (travelled > 2.0 * moved && closestOnChord(sp.d.p, sp2.d.p, spStart.d.p) <= tol) {
+        out.push_back(vertex(uvStart, spStart));
+        return true;
+      }
       out.push_back(vertex(wrap(uv2), sp2));
       remaining -= moved;
+      travelled += moved;
       const Vec3 Tprev = tangentOf(sp2.d, *k2);
       const std::optional<Vec2> next = direction(sp2, Tprev);
-      if (!next) return;
+      if (!next) return false;
       uv = wrap(uv2);
       sp = sp2;
       dir = *next;
       T = tangentOf(sp.d, dir);
-      h = std::min(maxStep, hh * std::min(2.0, 0.9 * std::sqrt(tol / std::max(err, 1e-300))));
+      h = std::min(maxStep, hh * std::min({2.0, 0.9 * std::sqrt(tol / std::max(err, 1e-300)),
+                                           0.9 * maxTurn / std::max(turn, 1e-300)}));
     }
+    return false;
   }
 
   // The importance threshold test.
