@@ -60,18 +60,26 @@ Vec2 ParametricSurface::inward(double u, double v, double h) const {
 Curvature ParametricSurface::curvatureAt(double u, double v) const {
   const SurfacePoint sp = evaluate(u, v);
   if (!sp.f.degenerate) return curvature(sp.d, sp.f.n);
-  for (double h = 1e-6; h <= 1e-2; h *= 10.0) {
+  // Degenerate point: curvature just inside, w.r.t. the limit normal, at two
+  // distances h and 2h, extrapolated to h = 0 (Richardson). Near a pole the
+  // forms lose precision like eps / h^2, so h cannot simply be tiny.
+  auto inside = [&](double h, Curvature& c) {
     const Vec2 q = inward(u, v, h);
     const SurfaceDerivs d = derivs(q.x(), q.y(), 2);
     const NormalFrame f = normalFrame(d);
-    // Curvature w.r.t. the limit normal: flip if the inner normal disagrees.
-    if (!f.degenerate) {
-      Curvature c = curvature(d, f.n);
-      if (f.n.dot(sp.f.n) < 0.0) {
-        c = Curvature{-c.k2, -c.k1, c.K, -c.H, c.dir2, c.dir1, c.t2, c.t1, c.umbilic};
-      }
-      return c;
-    }
+    if (f.degenerate) return false;
+    c = curvature(d, f.n);
+    if (f.n.dot(sp.f.n) < 0.0) c = Curvature{-c.k2, -c.k1, c.K, -c.H, c.dir2, c.dir1, c.t2, c.t1, c.umbilic};
+    return true;
+  };
+  for (double h = 1e-4; h <= 1e-1; h *= 10.0) {
+    Curvature c1, c2;
+    if (!inside(h, c1) || !inside(2.0 * h, c2)) continue;
+    c1.k1 = 2.0 * c1.k1 - c2.k1;
+    c1.k2 = 2.0 * c1.k2 - c2.k2;
+    c1.K = 2.0 * c1.K - c2.K;
+    c1.H = 2.0 * c1.H - c2.H;
+    return c1;
   }
   return Curvature{};
 }
