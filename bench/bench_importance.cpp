@@ -26,7 +26,8 @@ std::string gScenePath;  // --scene=FILE
 
 const TriMesh& bigMesh() {
   const TriMesh& m = bench::millionTriangleBunny();
-  if (m.triangles.empty()) throw std::runtime_error("bench_importance: ../shared/data/mesh/stanford-bunny.obj not found");
+  if (m.triangles.empty())
+    throw std::runtime_error("bench_importance: ../shared/data/mesh/stanford-bunny.obj not found");
   return m;
 }
 
@@ -102,8 +103,10 @@ Scene syntheticScene() {
   };
   for (int k = 0; k < 10; ++k) {
     const Vec3 c(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(0, 2));
-    if (k % 2) add(sphere(c, rng.uniform(0.5, 1.5)));
-    else add(torus(c, rng.uniform(1.0, 1.5), rng.uniform(0.2, 0.5)));
+    if (k % 2)
+      add(sphere(c, rng.uniform(0.5, 1.5)));
+    else
+      add(torus(c, rng.uniform(1.0, 1.5), rng.uniform(0.2, 0.5)));
   }
   for (int k = 0; k < 10; ++k) {  // vases: a quadratic profile of 6 poles, revolved
     std::vector<Vec3> prof;
@@ -124,7 +127,8 @@ Scene syntheticScene() {
     std::shared_ptr<const Trim> trim;
     if (k % 2) {
       std::vector<Vec2> disc;
-      for (int i = 0; i < 64; ++i) disc.emplace_back(0.5 + 0.45 * std::cos(i * M_PI / 32), 0.5 + 0.45 * std::sin(i * M_PI / 32));
+      for (int i = 0; i < 64; ++i)
+        disc.emplace_back(0.5 + 0.45 * std::cos(i * M_PI / 32), 0.5 + 0.45 * std::sin(i * M_PI / 32));
       std::vector<TrimLoop> loops{TrimLoop{{}, disc}};
       trim = std::make_shared<const Trim>(std::move(loops), 0.0);
     }
@@ -163,7 +167,10 @@ void BM_SceneMaps(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(computeImportance(scene, o).surfaceNormalizer);
   state.counters["faces"] = scene.faceCount();
   state.SetLabel(std::string(state.range(2) ? (gScenePath.empty() ? "dinner " : "scene ") : "synthetic ") +
-                 (m == 0 ? "paper" : m == 1 ? "exact" : m == 2 ? "intrinsic" : "all channels"));
+                 (m == 0   ? "paper"
+                  : m == 1 ? "exact"
+                  : m == 2 ? "intrinsic"
+                           : "all channels"));
 }
 BENCHMARK(BM_SceneMaps)
     ->ArgsProduct({{1, 2}, {0}, {0, 1}})

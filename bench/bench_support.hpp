@@ -6,13 +6,13 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 #include <unordered_map>
 #include <vector>
 

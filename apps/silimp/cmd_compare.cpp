@@ -4,12 +4,12 @@
 // z-scores of Theorems 1 and 2, a log-log plot (docs/importance.md).
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "core/error.hpp"
@@ -179,8 +179,10 @@ int runCompare(const CompareCliOptions& o) {
   ThreadLimit limit(o.common.threads);
   CompareOptions co;
   if (!o.levels.empty()) co.levels = parseLevels(o.levels);
-  if (o.reference == "along") co.reference = CompareReference::Along;
-  else if (o.reference != "across") throw InputError("--reference: expected \"across\" or \"along\"");
+  if (o.reference == "along")
+    co.reference = CompareReference::Along;
+  else if (o.reference != "across")
+    throw InputError("--reference: expected \"across\" or \"along\"");
   co.monteCarlo = o.monteCarlo;
   co.seed = o.seed;
   std::vector<CompareResult> results;

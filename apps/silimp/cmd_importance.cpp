@@ -71,17 +71,17 @@ int runCells(const ImportanceCliOptions& o) {
     if (!(u0 >= d.u0 - slack && u1 <= d.u1 + slack && v0 >= d.v0 - slack && v1 <= d.v1 + slack)) {
       std::ostringstream msg;
       msg.precision(17);
-      msg << where(o.cells, lineNo) << "cell [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1
-          << "] leaves face " << face << "'s domain [" << d.u0 << ", " << d.u1 << "] x [" << d.v0 << ", " << d.v1 << "]";
+      msg << where(o.cells, lineNo) << "cell [" << u0 << ", " << u1 << "] x [" << v0 << ", " << v1 << "] leaves face "
+          << face << "'s domain [" << d.u0 << ", " << d.u1 << "] x [" << d.v0 << ", " << d.v1 << "]";
       throw InputError(msg.str());
     }
     const Domain cell{std::max(u0, d.u0), std::min(u1, d.u1), std::max(v0, d.v0), std::min(v1, d.v1)};
     const CellImportance c = cellImportance(*f.surface, cell);
     float inside = 1.0f;
     if (f.trim && !f.trim->empty()) rowCoverage(*f.trim, cell, 1, cell.v0, cell.v1, 64, {&inside, 1});
-    json j{{"face", face},       {"u0", u0},          {"u1", u1},
-           {"v0", v0},           {"v1", v1},          {"paper", c.paper},
-           {"exact", c.exact},   {"intrinsic", c.intrinsic}, {"inside", inside}};
+    json j{{"face", face},    {"u0", u0},         {"u1", u1},         {"v0", v0},
+           {"v1", v1},        {"paper", c.paper}, {"exact", c.exact}, {"intrinsic", c.intrinsic},
+           {"inside", inside}};
     if (!c.inHemisphere) j["in_hemisphere"] = false;
     if (o.json) {
       out += j.dump() + "\n";
@@ -115,8 +115,10 @@ FloatImage mapImage(const FaceImportance& f, bool png) {
   FloatImage img;
   img.width = f.width;
   img.height = f.height;
-  if (png) img.channels = {"Y", "A"};  // normalised importance, trim mask
-  else img.channels = {"paper", "exact", "intrinsic", "mask"};
+  if (png)
+    img.channels = {"Y", "A"};  // normalised importance, trim mask
+  else
+    img.channels = {"paper", "exact", "intrinsic", "mask"};
   const std::size_t nc = img.channels.size();
   img.pixels.resize(static_cast<std::size_t>(f.width) * f.height * nc);
   for (int r = 0; r < f.height; ++r)
@@ -152,8 +154,8 @@ std::string meshPly(const TriMesh& m, const MeshImportance& mi) {
   }
   for (int t = 0; t < m.triangleCount(); ++t) {
     const Eigen::Vector3i& f = m.triangles[t];
-    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << ' ' << mi.triangle[t] << ' ' << mi.triangleNormalized[t]
-       << ' ' << mi.seedWeight[t] << '\n';
+    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << ' ' << mi.triangle[t] << ' ' << mi.triangleNormalized[t] << ' '
+       << mi.seedWeight[t] << '\n';
   }
   return os.str();
 }
@@ -267,10 +269,11 @@ int runSummary(const ImportanceCliOptions& o) {
       texels += f.value.size();
       wide += f.wideTexels;
     }
-    json j{{"object", ob}, {"name", obj.name}, {"faces", oi.faces.size()}, {"texels", texels}, {"area", area},
-           {"expected_silhouette_length", length}, {"wide_texels", wide}};
-    os << "object " << ob << " \"" << obj.name << "\": " << oi.faces.size() << " faces, " << texels
-       << " texels, area " << area << ", expected silhouette length " << length;
+    json j{{"object", ob},       {"name", obj.name}, {"faces", oi.faces.size()},
+           {"texels", texels},   {"area", area},     {"expected_silhouette_length", length},
+           {"wide_texels", wide}};
+    os << "object " << ob << " \"" << obj.name << "\": " << oi.faces.size() << " faces, " << texels << " texels, area "
+       << area << ", expected silhouette length " << length;
     if (oi.mesh) {
       double sum = 0.0;
       for (float t : oi.mesh->triangle) sum += t;
@@ -287,8 +290,10 @@ int runSummary(const ImportanceCliOptions& o) {
     objects.push_back(j);
   }
   if (o.json) {
-    std::cout << json{{"method", o.method}, {"surface_normalizer", si.surfaceNormalizer},
-                      {"mesh_normalizer", si.meshNormalizer}, {"objects", objects}}
+    std::cout << json{{"method", o.method},
+                      {"surface_normalizer", si.surfaceNormalizer},
+                      {"mesh_normalizer", si.meshNormalizer},
+                      {"objects", objects}}
                      .dump()
               << "\n";
   } else {
@@ -324,8 +329,9 @@ const CommandRegistration reg(
       sub.add_option("--cells", o->cells, "Text file with one \"face u0 u1 v0 v1\" per line ('#' comments)");
       sub.add_flag("--json", o->json, "One JSON object per cell (--cells) or a JSON summary");
       sub.add_option("--maps", o->maps, "Folder for one map per face, one value file per mesh, and importance.json");
-      sub.add_option("-o,--output", o->picture,
-                     "The colour-coded picture (paper Fig. 5: green, blue, red) from the scene's camera, .png/.pdf/.svg");
+      sub.add_option(
+          "-o,--output", o->picture,
+          "The colour-coded picture (paper Fig. 5: green, blue, red) from the scene's camera, .png/.pdf/.svg");
       sub.add_option("--width", o->width, "Picture width in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
       sub.add_option("--height", o->height, "Picture height in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
       sub.add_option("--format", o->format, "Map files: exr, tiff (float, named channels) or png (16-bit, normalised)")

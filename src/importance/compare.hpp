@@ -34,7 +34,7 @@ struct CompareOptions {
 };
 
 struct MonteCarloStats {
-  std::size_t tested = 0;  // edges or cells with 0 < p < 1
+  std::size_t tested = 0;          // edges or cells with 0 < p < 1
   double maxZ = 0.0, meanZ = 0.0;  // of |z|
 };
 
@@ -42,7 +42,7 @@ struct CompareLevel {
   int n = 0;
   std::size_t triangles = 0;
   double meanError = 0.0, maxError = 0.0;  // per triangle, relative to the mean analytic triangle value
-  bool flat = false;  // mean analytic value below 1e-9: a plane; errors are reported as 0
+  bool flat = false;                       // mean analytic value below 1e-9: a plane; errors are reported as 0
   std::optional<double> order;             // log(previous mean / mean) / log(n / previous n)
   double ms = 0.0;                         // tessellation, Theorem 1 and the analytic side
   // Share of the mesh's total Theorem 1 value carried by the diagonals
@@ -51,8 +51,8 @@ struct CompareLevel {
   // then Theorem 1 on this triangulation does not converge to the surface's
   // importance (the diagonal's direction biases it, docs/importance.md).
   double diagonalShare = 0.0;
-  std::optional<MonteCarloStats> edges;    // Theorem 1 on the mesh's edges (flat normals, alpha / pi)
-  std::optional<MonteCarloStats> cells;    // Theorem 2 on the grid's cells (corner normals, hull perimeter / 2 pi)
+  std::optional<MonteCarloStats> edges;  // Theorem 1 on the mesh's edges (flat normals, alpha / pi)
+  std::optional<MonteCarloStats> cells;  // Theorem 2 on the grid's cells (corner normals, hull perimeter / 2 pi)
 };
 
 struct CompareResult {

@@ -19,7 +19,8 @@ Vec2 GridTessellation::param(const Eigen::Vector2i& ij) const {
 }
 
 GridTessellation tessellateGrid(const ParametricSurface& s, int n) {
-  if (n < 1 || n > 8192) throw InputError("grid tessellation: " + std::to_string(n) + " cells per side outside 1..8192");
+  if (n < 1 || n > 8192)
+    throw InputError("grid tessellation: " + std::to_string(n) + " cells per side outside 1..8192");
   GridTessellation g;
   g.n = n;
   g.domain = s.domain();

@@ -22,8 +22,8 @@ struct GridTessellation {
   TriMesh mesh;
   int n = 0;
   Domain domain;
-  bool wrapU = false, wrapV = false;     // seams joined
-  std::vector<Eigen::Vector2i> cell;     // per triangle: its cell (i, j)
+  bool wrapU = false, wrapV = false;                    // seams joined
+  std::vector<Eigen::Vector2i> cell;                    // per triangle: its cell (i, j)
   std::vector<std::array<Eigen::Vector2i, 3>> corners;  // per triangle: grid indices of its corners
   double du() const { return domain.width() / n; }
   double dv() const { return domain.height() / n; }

@@ -34,7 +34,8 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
   f.domain = job.domain;
   f.periodicU = s.periodicU() && job.domain.u0 <= sd.u0 && job.domain.u1 >= sd.u1;
   f.periodicV = s.periodicV() && job.domain.v0 <= sd.v0 && job.domain.v1 >= sd.v1;
-  const std::size_t n = static_cast<std::size_t>(std::max(job.width, 0)) * static_cast<std::size_t>(std::max(job.height, 0));
+  const std::size_t n =
+      static_cast<std::size_t>(std::max(job.width, 0)) * static_cast<std::size_t>(std::max(job.height, 0));
   f.value.assign(n, 0.0f);
   f.coverage.assign(n, 0.0f);
   f.area.assign(n, 0.0f);
@@ -129,7 +130,8 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
       }
       if (wantSigma) {
         const Vec2 k = fr.degenerate ? Vec2::Zero() : principalCurvatures(dd, fr.n);
-        sigma = static_cast<float>(fr.degenerate ? intrinsicDensity(s.curvatureAt(u, v)) : intrinsicDensity(k.x(), k.y()));
+        sigma =
+            static_cast<float>(fr.degenerate ? intrinsicDensity(s.curvatureAt(u, v)) : intrinsicDensity(k.x(), k.y()));
       }
       if (!f.paper.empty()) f.paper[i] = paper;
       if (!f.exact.empty()) f.exact[i] = exact;
@@ -199,7 +201,8 @@ std::pair<int, int> automaticSize(const Face& face, const Domain& domain, double
   return {side(L.x()), side(L.y())};
 }
 
-void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double v1, int samples, std::span<float> out) {
+void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double v1, int samples,
+                 std::span<float> out) {
   std::fill(out.begin(), out.begin() + width, 0.0f);
   const double du = D.width() / width;
   std::vector<std::pair<double, double>> spans;

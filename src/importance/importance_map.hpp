@@ -71,7 +71,7 @@ double expectedSilhouetteLength(const FaceImportance& f);
 
 // Paper Fig. 7: the parts whose normalised importance reaches level t.
 std::vector<std::uint8_t> texelsAtLevel(const FaceImportance& f, float t);
-std::vector<int> edgesAtLevel(const MeshImportance& m, float t);      // informative edges only
+std::vector<int> edgesAtLevel(const MeshImportance& m, float t);  // informative edges only
 std::vector<int> trianglesAtLevel(const MeshImportance& m, float t);
 // Fraction of the scene's importance-bearing area (face texels inside the
 // trim and mesh triangles) at level t or above.

@@ -55,11 +55,16 @@ std::size_t countMixedSigns(const ViewDirections& dirs, std::span<const Vec3> no
     if (v.squaredNorm() > 0.0) n.push_back(v.normalized());
   switch (n.size()) {
     case 0:
-    case 1: return 0;
-    case 2: return countFixed<2>(dirs, n.data());
-    case 3: return countFixed<3>(dirs, n.data());
-    case 4: return countFixed<4>(dirs, n.data());
-    default: break;
+    case 1:
+      return 0;
+    case 2:
+      return countFixed<2>(dirs, n.data());
+    case 3:
+      return countFixed<3>(dirs, n.data());
+    case 4:
+      return countFixed<4>(dirs, n.data());
+    default:
+      break;
   }
   std::size_t count = 0;
   for (std::size_t k = 0; k < dirs.size(); ++k) {

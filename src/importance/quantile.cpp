@@ -44,8 +44,8 @@ std::vector<double> histogram(std::span<const std::span<const float>> values,
 
 }  // namespace
 
-double weightedQuantile(std::span<const std::span<const float>> values,
-                        std::span<const std::span<const float>> weights, double q) {
+double weightedQuantile(std::span<const std::span<const float>> values, std::span<const std::span<const float>> weights,
+                        double q) {
   q = std::clamp(q, 0.0, 1.0);
   const std::vector<double> high =
       histogram(values, weights, kHighBins, [](std::uint32_t b) { return static_cast<int>(b >> 16); });

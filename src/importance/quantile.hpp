@@ -14,7 +14,7 @@ namespace silimp {
 //   sum of weights of values <= v  >=  q x total weight,
 // q in [0, 1] (q = 1: the largest value of positive weight). 0 when the
 // total weight is 0. Non-finite or negative entries are ignored.
-double weightedQuantile(std::span<const std::span<const float>> values,
-                        std::span<const std::span<const float>> weights, double q);
+double weightedQuantile(std::span<const std::span<const float>> values, std::span<const std::span<const float>> weights,
+                        double q);
 
 }  // namespace silimp

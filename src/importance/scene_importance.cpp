@@ -23,8 +23,7 @@ void checkOptions(const ImportanceOptions& o) {
     bad("minimum resolution " + std::to_string(o.minResolution) + " outside 1.." + std::to_string(o.maxResolution));
   if (!(o.normalizePercentile > 0.0 && o.normalizePercentile <= 1.0))
     bad("normalisation percentile " + std::to_string(o.normalizePercentile) + " outside (0, 1]");
-  if (o.trimSamples < 1 || o.trimSamples > 64)
-    bad("trim samples " + std::to_string(o.trimSamples) + " outside 1..64");
+  if (o.trimSamples < 1 || o.trimSamples > 64) bad("trim samples " + std::to_string(o.trimSamples) + " outside 1..64");
 }
 
 }  // namespace
@@ -44,8 +43,8 @@ float FaceImportance::sample(double u, double v) const {
   double sum = 0.0, weight = 0.0;
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
-      const std::size_t k = static_cast<std::size_t>(index(cy + j, height, periodicV)) * width +
-                            index(cx + i, width, periodicU);
+      const std::size_t k =
+          static_cast<std::size_t>(index(cy + j, height, periodicV)) * width + index(cx + i, width, periodicU);
       if (coverage[k] <= 0.0f) continue;
       const double w = (i ? tx : 1.0 - tx) * (j ? ty : 1.0 - ty);
       sum += w * normalized[k];

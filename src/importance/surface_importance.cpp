@@ -47,9 +47,8 @@ double cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
 // indices, counter-clockwise, collinear points dropped, are written to hull.
 template <class IdxVec>
 std::size_t convexHull2(const Vec2* q, IdxVec& idx, std::size_t n, IdxVec& hull) {
-  std::sort(idx.begin(), idx.begin() + n, [q](int a, int b) {
-    return q[a].x() < q[b].x() || (q[a].x() == q[b].x() && q[a].y() < q[b].y());
-  });
+  std::sort(idx.begin(), idx.begin() + n,
+            [q](int a, int b) { return q[a].x() < q[b].x() || (q[a].x() == q[b].x() && q[a].y() < q[b].y()); });
   std::size_t k = 0;
   for (std::size_t i = 0; i < n; ++i) {  // lower hull
     while (k >= 2 && cross2(q[hull[k - 2]], q[hull[k - 1]], q[idx[i]]) <= 0.0) --k;
@@ -118,7 +117,7 @@ double intrinsicDensity(double k1, double k2) {
   double a = std::abs(k1), b = std::abs(k2);
   if (a < b) std::swap(a, b);
   if (!(a > 0.0) || !std::isfinite(a)) return 0.0;
-  b /= a;  // semi-axes 1 and b: perimeter 4 E(sqrt(1 - b^2))
+  b /= a;                         // semi-axes 1 and b: perimeter 4 E(sqrt(1 - b^2))
   if (b == 0.0) return a / M_PI;  // E(1) = 1 (a cylinder)
   // E(m) = K(m) (1 - sum_n 2^(n-1) c_n^2) with the AGM of (1, b), c_0^2 = m.
   double x = 1.0, y = b, sum = 0.5 * (1.0 - b * b), scale = 0.5;

@@ -28,7 +28,7 @@ Kind kindOf(const std::string& path) {
 }
 
 // Colour-blind-safe palette (Okabe & Ito).
-constexpr double kPalette[][3] = {{0.0, 0.45, 0.70}, {0.84, 0.37, 0.0},  {0.0, 0.62, 0.45}, {0.80, 0.47, 0.65},
+constexpr double kPalette[][3] = {{0.0, 0.45, 0.70},  {0.84, 0.37, 0.0}, {0.0, 0.62, 0.45}, {0.80, 0.47, 0.65},
                                   {0.34, 0.71, 0.91}, {0.90, 0.62, 0.0}, {0.0, 0.0, 0.0},   {0.6, 0.6, 0.6}};
 constexpr int kColours = sizeof(kPalette) / sizeof(kPalette[0]);
 
@@ -126,8 +126,10 @@ void draw(cairo_t* cr, const LogLogPlot& p, const Frame& f, const std::set<doubl
     bool first = true;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!drawable(s.x[i], s.y[i])) continue;
-      if (first) cairo_move_to(cr, f.x(s.x[i]), f.y(s.y[i]));
-      else cairo_line_to(cr, f.x(s.x[i]), f.y(s.y[i]));
+      if (first)
+        cairo_move_to(cr, f.x(s.x[i]), f.y(s.y[i]));
+      else
+        cairo_line_to(cr, f.x(s.x[i]), f.y(s.y[i]));
       first = false;
     }
     cairo_stroke(cr);

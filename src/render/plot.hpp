@@ -13,7 +13,7 @@ struct PlotSeries {
   std::string name;
   std::vector<double> x, y;  // points with x, y > 0 (others are skipped)
   bool dashed = false;
-  int colour = -1;           // index into the palette; -1: the series' own index
+  int colour = -1;  // index into the palette; -1: the series' own index
 };
 
 struct LogLogPlot {

@@ -116,7 +116,7 @@ TEST(GridTessellation, WeldsSeamsAndPoles) {
   const GridTessellation sp = tessellateGrid(*builtinSurface("sphere"), 8);
   EXPECT_TRUE(sp.wrapU);
   EXPECT_FALSE(sp.wrapV);
-  EXPECT_EQ(sp.mesh.vertexCount(), 8 * 7 + 2);       // 7 inner latitude rings and two poles
+  EXPECT_EQ(sp.mesh.vertexCount(), 8 * 7 + 2);         // 7 inner latitude rings and two poles
   EXPECT_EQ(sp.mesh.triangleCount(), 2 * 8 * 8 - 16);  // one triangle per pole cell
   const MeshTopology ts = buildTopology(sp.mesh);
   EXPECT_TRUE(ts.closedManifold());

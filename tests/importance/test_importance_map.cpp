@@ -45,7 +45,7 @@ class MapMatchesCells : public ::testing::TestWithParam<int> {};
 TEST_P(MapMatchesCells, EveryTexelIsItsCell) {
   const int id = GetParam();
   const std::shared_ptr<const ParametricSurface> s =
-      id == 0 ? std::shared_ptr<const ParametricSurface>(std::make_shared<NurbsSurface>(sphere(Vec3::Zero(), 1.5)))
+      id == 0   ? std::shared_ptr<const ParametricSurface>(std::make_shared<NurbsSurface>(sphere(Vec3::Zero(), 1.5)))
       : id == 1 ? std::make_shared<NurbsSurface>(torus(Vec3(1, 0, 0), 2.0, 0.5))
                 : std::shared_ptr<const ParametricSurface>(test::randomRationalPatch(800 + id));
   const Face f = faceOf(s);
@@ -54,7 +54,8 @@ TEST_P(MapMatchesCells, EveryTexelIsItsCell) {
   const double du = m.du(), dv = m.dv();
   for (int r = 0; r < m.height; ++r)
     for (int c = 0; c < m.width; ++c) {
-      const Domain cell{m.domain.u0 + c * du, m.domain.u0 + (c + 1) * du, m.domain.v0 + r * dv, m.domain.v0 + (r + 1) * dv};
+      const Domain cell{m.domain.u0 + c * du, m.domain.u0 + (c + 1) * du, m.domain.v0 + r * dv,
+                        m.domain.v0 + (r + 1) * dv};
       const CellImportance ci = cellImportance(*s, cell);
       const std::size_t i = static_cast<std::size_t>(r) * m.width + c;
       EXPECT_NEAR(m.paper[i], ci.paper, 1e-6 * std::max(1.0, ci.paper));
@@ -171,7 +172,8 @@ TEST(SceneImportance, NormalisedValuesSeedWeightsAndLevels) {
   EXPECT_GT(si.surfaceNormalizer, 0.0);
   // The cube: every edge is a 90 degree fold (0.5) or a flat diagonal (0).
   const MeshImportance& mi = *si.objects[1].mesh;
-  for (std::size_t e = 0; e < mi.edge.size(); ++e) EXPECT_TRUE(mi.edge[e] == 0.0f || std::abs(mi.edge[e] - 0.5f) < 1e-6);
+  for (std::size_t e = 0; e < mi.edge.size(); ++e)
+    EXPECT_TRUE(mi.edge[e] == 0.0f || std::abs(mi.edge[e] - 0.5f) < 1e-6);
   EXPECT_NEAR(si.meshNormalizer, 1.0 / 3.0, 1e-6);  // every triangle: two folds and a diagonal
   for (float t : mi.triangleNormalized) EXPECT_NEAR(t, 1.0f, 1e-6);
   for (std::size_t t = 0; t < mi.seedWeight.size(); ++t) EXPECT_NEAR(mi.seedWeight[t], 0.5f, 1e-6);  // area 1/2
@@ -300,9 +302,9 @@ TEST(SceneImportance, SampleInterpolatesAndWraps) {
 
 TEST(SceneImportance, BadOptionsAreInputErrors) {
   const Scene sc = testScene();
-  for (auto tweak : {+[](ImportanceOptions& o) { o.resolution = -1; }, +[](ImportanceOptions& o) { o.maxResolution = 0; },
-                     +[](ImportanceOptions& o) { o.normalizePercentile = 0.0; },
-                     +[](ImportanceOptions& o) { o.trimSamples = 0; }}) {
+  for (auto tweak :
+       {+[](ImportanceOptions& o) { o.resolution = -1; }, +[](ImportanceOptions& o) { o.maxResolution = 0; },
+        +[](ImportanceOptions& o) { o.normalizePercentile = 0.0; }, +[](ImportanceOptions& o) { o.trimSamples = 0; }}) {
     ImportanceOptions o;
     tweak(o);
     EXPECT_THROW(computeImportance(sc, o), InputError);

@@ -45,7 +45,8 @@ TEST(MeshImportance, SmallAngleSeriesMatchesAtan2) {
 }
 
 TEST(MeshImportance, RegularTetrahedron) {
-  const TriMesh m = meshOf({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
+  const TriMesh m =
+      meshOf({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
   const MeshImportance mi = meshImportance(m);
   // Normals of neighbouring faces meet at pi - acos(1/3).
   const double want = (M_PI - std::acos(1.0 / 3.0)) / M_PI;
@@ -63,8 +64,8 @@ class FoldedPair : public ::testing::TestWithParam<double> {};
 TEST_P(FoldedPair, TheSharedEdgeCarriesTheFoldAndBoundariesNothing) {
   // Two triangles on the edge (0,0,0)-(1,0,0), the second turned by theta.
   const double theta = GetParam();
-  const TriMesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -std::cos(theta), std::sin(theta)}},
-                           {{0, 1, 2}, {1, 0, 3}});
+  const TriMesh m =
+      meshOf({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -std::cos(theta), std::sin(theta)}}, {{0, 1, 2}, {1, 0, 3}});
   const MeshImportance mi = meshImportance(m);
   ASSERT_EQ(mi.edge.size(), 5u);
   const int shared = edgeIndex(mi, 0, 1);
@@ -118,8 +119,8 @@ TEST(MeshImportance, NonManifoldFanUsesTheSmallestArc) {
 
 TEST(MeshImportance, DegenerateTrianglesCarryNoNormal) {
   // A zero-area triangle (collinear corners) between two proper ones.
-  const TriMesh m = meshOf({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, -1, 0.5}},
-                           {{0, 2, 3}, {2, 1, 3}, {0, 1, 2}, {0, 4, 1}});
+  const TriMesh m =
+      meshOf({{0, 0, 0}, {2, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, -1, 0.5}}, {{0, 2, 3}, {2, 1, 3}, {0, 1, 2}, {0, 4, 1}});
   const MeshImportance mi = meshImportance(m);
   for (std::size_t e = 0; e < mi.edge.size(); ++e) EXPECT_TRUE(std::isfinite(mi.edge[e]));
   // The edges shared only with the degenerate triangle are not informative.

@@ -40,7 +40,8 @@ TEST_P(SphereDensity, IsHalfTheInverseRadiusEverywhere) {
   Rng rng(21);
   for (int i = 0; i < 20; ++i) {
     const double u = rng.uniform(0.0, 2 * M_PI), f = rng.uniform(0.02, 0.98);
-    for (const ParametricSurface* s : {static_cast<const ParametricSurface*>(&ns), static_cast<const ParametricSurface*>(&ts)}) {
+    for (const ParametricSurface* s :
+         {static_cast<const ParametricSurface*>(&ns), static_cast<const ParametricSurface*>(&ts)}) {
       const Domain D = s->domain();
       const double v = D.v0 + f * D.height();
       EXPECT_NEAR(cellImportance(*s, cellAround(u, v, 1e-3, 1e-3)).intrinsic, 0.5 / r, 1e-9 / r);
@@ -62,7 +63,8 @@ TEST(SurfaceImportance, NurbsSphereEq3FollowsTheChainRule) {
     const double dlat = (arcAngleAt(-M_PI / 2, M_PI / 2, v + h) - arcAngleAt(-M_PI / 2, M_PI / 2, v - h)) / (2 * h);
     const double lat = arcAngleAt(-M_PI / 2, M_PI / 2, v);
     const double du = 1e-3, dv = 2e-3;
-    EXPECT_NEAR(cellImportance(s, cellAround(u, v, du, dv)).paper, (std::cos(lat) * dlon * du + dlat * dv) / M_PI, 1e-8);
+    EXPECT_NEAR(cellImportance(s, cellAround(u, v, du, dv)).paper, (std::cos(lat) * dlon * du + dlat * dv) / M_PI,
+                1e-8);
   }
 }
 
@@ -259,9 +261,9 @@ TEST(SurfaceImportance, PolesGiveFiniteValues) {
   // Cells touching the poles of a NURBS sphere and the apex of a cone.
   const NurbsSurface sp = sphere(Vec3::Zero(), 1.0);
   const NurbsSurface cn = cone(Vec3::Zero(), 1.0, 0.0, 0.0, 1.0);
-  for (const auto& [s, cell] : {std::pair{&sp, Domain{0.0, 0.1, -M_PI / 2, -M_PI / 2 + 0.05}},
-                                std::pair{&sp, Domain{1.0, 1.2, M_PI / 2 - 0.01, M_PI / 2}},
-                                std::pair{&cn, Domain{0.5, 0.6, 0.9, 1.0}}}) {
+  for (const auto& [s, cell] :
+       {std::pair{&sp, Domain{0.0, 0.1, -M_PI / 2, -M_PI / 2 + 0.05}},
+        std::pair{&sp, Domain{1.0, 1.2, M_PI / 2 - 0.01, M_PI / 2}}, std::pair{&cn, Domain{0.5, 0.6, 0.9, 1.0}}}) {
     const CellImportance c = cellImportance(*s, cell);
     EXPECT_TRUE(std::isfinite(c.paper) && std::isfinite(c.exact) && std::isfinite(c.intrinsic));
     EXPECT_GT(c.exact, 0.0);
