@@ -46,8 +46,8 @@ NurbsSurface revolveAt(const NurbsCurve3& profile, const Vec3& base) {
 // Rounded rectangle of half sizes (a, b) and corner radius r, counter-clockwise.
 Profile2 roundedRect(double a, double b, double r) {
   Profile2 p(Vec2(a - r, -b));
-  p.arcTo(Vec2(a, -b + r), -90).lineTo(Vec2(a, b - r)).arcTo(Vec2(a - r, b), -90).lineTo(Vec2(-a + r, b));
-  p.arcTo(Vec2(-a, b - r), -90).lineTo(Vec2(-a, -b + r)).arcTo(Vec2(-a + r, -b), -90).lineTo(Vec2(a - r, -b));
+  p.arcTo(Vec2(a, -b + r), 90).lineTo(Vec2(a, b - r)).arcTo(Vec2(a - r, b), 90).lineTo(Vec2(-a + r, b));
+  p.arcTo(Vec2(-a, b - r), 90).lineTo(Vec2(-a, -b + r)).arcTo(Vec2(-a + r, -b), 90).lineTo(Vec2(a - r, -b));
   return p;
 }
 

@@ -40,7 +40,7 @@ void dinner(const fs::path& dir) {
              {"comment", "The paper's Figure 12 dinner scene analogue: about forty NURBS surfaces (mm)."},
              {"unit", "mm"},
              {"objects", objectsOf(b, "dinner.step", glass)},
-             {"camera", {{"projection", "perspective"}, {"eye", {1500, -1900, 1750}}, {"target", {0, 0, 600}},
+             {"camera", {{"projection", "perspective"}, {"eye", {1750, -2350, 1850}}, {"target", {0, 0, 540}},
                          {"up", {0, 0, 1}}, {"fov", 40}}},
              {"lights", json::array({{{"direction", {-0.35, -0.6, 0.75}}, {"intensity", 1.0}}})},
              {"style", {{"isoclines", 6000}, {"orthoclines", 6000}, {"length", 0.03}, {"seed", 1}}},
