@@ -54,19 +54,28 @@ inline NormalFrame normalFrame(const SurfaceDerivs& d) {
   const double len = std::sqrt(len2);
   f.area = len;
   // isDegenerate(len, |S_u|, |S_v|) with max(|S_u|, |S_v|)^2 taken from
-  // the squared norms (two square roots fewer); also |n| < 1e-140, where
-  // 1/|n|^2 below would overflow (no real geometry comes near).
+  // the squared norms: two square roots fewer.
   const double s2 = std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz);
-  if (!(len > 1e-10 * s2) || !(s2 > 0.0) || !(len2 > 1e-280)) {
+  if (!(len > 1e-10 * s2) || !(s2 > 0.0)) {
     f.degenerate = true;
     return f;
   }
-  // A single point's frame is one dependency chain: 1/|n|^2 is divided in
-  // parallel with the square root and 1/|n| = |n| / |n|^2 (one division,
-  // no quotient waits for the root), and N.n_u = (n.n_u) / |n| is folded in:
-  //   N_u = (n_u - (n.n_u) / |n|^2 n) / |n|.
-  const double il2 = 1.0 / len2;
-  const double il = len * il2;
+  // A single point's frame is one dependency chain: c = 1/|n|^2 is divided
+  // in parallel with the square root, 1/|n| = |n| c (one division, and none
+  // waits for the root), and N.n_u = (n.n_u) / |n| is folded in:
+  //   N_u = (n_u - (m.n_u) c m) / |n|  with m = n.
+  // Where |n|^2 nears under- or overflow, m = N and c = 1 instead.
+  double il, c, mx = nx, my = ny, mz = nz;
+  if (len2 > 1e-280 && len2 < 1e280) [[likely]] {
+    c = 1.0 / len2;
+    il = len * c;
+  } else {
+    il = 1.0 / len;
+    mx *= il;
+    my *= il;
+    mz *= il;
+    c = 1.0;
+  }
   const double uux = d.suu.x(), uuy = d.suu.y(), uuz = d.suu.z();
   const double uvx = d.suv.x(), uvy = d.suv.y(), uvz = d.suv.z();
   const double vvx = d.svv.x(), vvy = d.svv.y(), vvz = d.svv.z();
@@ -77,10 +86,10 @@ inline NormalFrame normalFrame(const SurfaceDerivs& d) {
   const double pvx = (uvy * bz - uvz * by) + (ay * vvz - az * vvy);
   const double pvy = (uvz * bx - uvx * bz) + (az * vvx - ax * vvz);
   const double pvz = (uvx * by - uvy * bx) + (ax * vvy - ay * vvx);
-  const double ku = (nx * pux + ny * puy + nz * puz) * il2, kv = (nx * pvx + ny * pvy + nz * pvz) * il2;
+  const double ku = (mx * pux + my * puy + mz * puz) * c, kv = (mx * pvx + my * pvy + mz * pvz) * c;
   f.n = Vec3(nx * il, ny * il, nz * il);
-  f.nu = Vec3((pux - ku * nx) * il, (puy - ku * ny) * il, (puz - ku * nz) * il);
-  f.nv = Vec3((pvx - kv * nx) * il, (pvy - kv * ny) * il, (pvz - kv * nz) * il);
+  f.nu = Vec3((pux - ku * mx) * il, (puy - ku * my) * il, (puz - ku * mz) * il);
+  f.nv = Vec3((pvx - kv * mx) * il, (pvy - kv * my) * il, (pvz - kv * mz) * il);
   return f;
 }
 

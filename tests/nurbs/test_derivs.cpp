@@ -172,6 +172,28 @@ TEST(NormalFrame, EqualsTheVectorFormulas) {
     EXPECT_LE((f.nu - Nu).norm(), 1e-13 * std::max(1.0, Nu.norm()));
     EXPECT_LE((f.nv - Nv).norm(), 1e-13 * std::max(1.0, Nv.norm()));
   }
+  // Scaling S scales n by c^2 but leaves N, N_u, N_v alone: also where |n|^2
+  // would under- or overflow (|n| ~ 1e-150, 1e150: the guarded branch).
+  for (int i = 0; i < 200; ++i) {
+    SurfaceDerivs d;
+    d.su = rng.direction() * rng.uniform(0.5, 2);
+    d.sv = rng.direction() * rng.uniform(0.5, 2);
+    d.suu = rng.direction() * rng.uniform(0, 2);
+    d.suv = rng.direction() * rng.uniform(0, 2);
+    d.svv = rng.direction() * rng.uniform(0, 2);
+    const NormalFrame f = normalFrame(d);
+    if (f.degenerate) continue;
+    for (double c : {1e-75, 1e75}) {
+      SurfaceDerivs e = d;
+      for (Vec3* x : {&e.su, &e.sv, &e.suu, &e.suv, &e.svv}) *x *= c;
+      const NormalFrame g = normalFrame(e);
+      ASSERT_FALSE(g.degenerate) << c;
+      EXPECT_NEAR(g.area / (c * c), f.area, 1e-14 * f.area);
+      EXPECT_LE((g.n - f.n).norm(), 1e-14);
+      EXPECT_LE((g.nu - f.nu).norm(), 1e-13 * std::max(1.0, f.nu.norm()));
+      EXPECT_LE((g.nv - f.nv).norm(), 1e-13 * std::max(1.0, f.nv.norm()));
+    }
+  }
   // Parallel tangents: degenerate, defaults kept, no NaN.
   SurfaceDerivs d;
   d.su = Vec3(1, 2, 3);
