@@ -82,9 +82,35 @@ double hullPerimeter(std::span<const Vec3> p, const Vec3& c, Vec2Buf& q, IdxBuf&
 
 }  // namespace
 
+namespace {
+
+// Four points in cyclic order (a cell's corners) that form a convex
+// spherical quadrilateral: the hull is the quadrilateral itself. Convex iff
+// the four turns det(p_k, p_k+1, p_k+2) have one strict sign (the gnomonic
+// projection keeps orientation inside the hemisphere of the points' sum).
+// False when that does not hold (the general hull decides then).
+bool convexQuadPerimeter(std::span<const Vec3> p, double& perimeter) {
+  const Vec3 s = p[0] + p[1] + p[2] + p[3];
+  for (int k = 0; k < 4; ++k)
+    if (!(p[k].dot(s) > 0.0)) return false;
+  int positive = 0, negative = 0;
+  for (int k = 0; k < 4; ++k) {
+    const double d = p[k].cross(p[(k + 1) & 3]).dot(p[(k + 2) & 3]);
+    positive += d > 0.0;
+    negative += d < 0.0;
+  }
+  if (positive != 4 && negative != 4) return false;
+  perimeter = arcLength(p[0], p[1]) + arcLength(p[1], p[2]) + arcLength(p[2], p[3]) + arcLength(p[3], p[0]);
+  return true;
+}
+
+}  // namespace
+
 double sphericalHullPerimeter(std::span<const Vec3> p, bool* inHemisphere) {
   if (inHemisphere) *inHemisphere = true;
   if (p.size() < 2) return 0.0;
+  double quad = 0.0;
+  if (p.size() == 4 && convexQuadPerimeter(p, quad)) return quad;
   Vec3 c;
   if (!hemisphereCentre(p, c)) {
     if (inHemisphere) *inHemisphere = false;

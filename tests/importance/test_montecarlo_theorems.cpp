@@ -165,6 +165,27 @@ TEST(SphericalHull, SquareAroundThePoleMatchesSphericalTrigonometry) {
   }
 }
 
+TEST(SphericalHull, CellOrderAndAnyOrderAgree) {
+  // Corners in cyclic order take the convex-quadrilateral path; the same
+  // points in a crossed order (not a simple polygon) take the general hull.
+  Rng rng(16);
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 c = rng.direction();
+    const double r = std::exp(rng.uniform(std::log(1e-6), std::log(0.8)));
+    std::array<Vec3, 4> q;
+    double a = rng.uniform(0, 2 * M_PI);
+    for (int k = 0; k < 4; ++k) {
+      a += rng.uniform(0.2, 1.5);
+      q[k] = atAngle(c, r * rng.uniform(0.5, 1.0), rng);
+    }
+    const std::array<Vec3, 4> crossed = {q[0], q[2], q[1], q[3]};
+    const std::array<Vec3, 5> five = {q[0], q[1], q[2], q[3], q[0]};  // > 4 points: always the general hull
+    const double want = sphericalHullPerimeter(five);
+    EXPECT_NEAR(sphericalHullPerimeter(q), want, 1e-12 * want);
+    EXPECT_NEAR(sphericalHullPerimeter(crossed), want, 1e-12 * want);
+  }
+}
+
 TEST(SphericalHull, NoOpenHemisphereGivesProbabilityOne) {
   const std::array<Vec3, 4> n = {Vec3::UnitX(), -Vec3::UnitX(), Vec3::UnitY(), Vec3(0, -1, 1).normalized()};
   bool in = true;
