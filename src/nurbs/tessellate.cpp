@@ -10,7 +10,7 @@ namespace {
 
 // Sampled second derivatives are not a bound; this leaves room for what
 // the samples miss between them.
-constexpr double kSafety = 1.5;
+constexpr double kSafety = 1.25;
 // At most this many sample intervals per direction for the derivative survey.
 constexpr int kMaxSampleIntervals = 256;
 
@@ -25,14 +25,19 @@ std::vector<double> breakpoints(const std::vector<double>* knots, double lo, dou
   return b;
 }
 
-// Sample coordinates: each span between breakpoints split evenly.
-std::vector<double> sampleLine(const std::vector<double>& br) {
+// Sample coordinates: each span between breakpoints split evenly; `knot`
+// marks the sample intervals after which a breakpoint lies.
+std::vector<double> sampleLine(const std::vector<double>& br, std::vector<char>& knot) {
   const int spans = static_cast<int>(br.size()) - 1;
   const int per = std::clamp(kMaxSampleIntervals / std::max(spans, 1), 1, 8);
   std::vector<double> s;
   s.reserve(spans * per + 1);
+  knot.clear();
   for (int k = 0; k < spans; ++k)
-    for (int q = 0; q < per; ++q) s.push_back(br[k] + (br[k + 1] - br[k]) * q / per);
+    for (int q = 0; q < per; ++q) {
+      s.push_back(br[k] + (br[k + 1] - br[k]) * q / per);
+      knot.push_back(q == per - 1);
+    }
   s.push_back(br.back());
   return s;
 }
@@ -76,33 +81,57 @@ void markSegment(const std::vector<double>& us, const std::vector<double>& vs, c
   }
 }
 
-// Cells per sample interval so that h^2 M / 8 <= share.
-int cellsFor(double width, double m, double share) {
-  if (!(m > 0.0) || !(width > 0.0)) return 1;
-  const double h = std::sqrt(8.0 * share / m);
-  const double n = std::ceil(width / h);
-  return n > 1e6 ? 1000000 : std::max(1, static_cast<int>(n));
-}
+// Largest cell width with h^2 M / 8 <= share (infinite where M = 0).
+double widthFor(double m, double share) { return m > 0.0 ? std::sqrt(8.0 * share / m) : HUGE_VAL; }
 
-// Grid lines from the sample lines and cells per sample interval.
-std::vector<double> gridLines(const std::vector<double>& s, const std::vector<int>& n) {
+// Grid lines over sample intervals [s_i, s_i+1] where cells may be about
+// h_i wide: within each knot span (grid lines fall on every knot, where the
+// surface may have a crease) the cell density 1/h is integrated and the
+// span is cut into ceil(integral) cells of equal integral (<= 1 each).
+std::vector<double> gridLines(const std::vector<double>& s, const std::vector<double>& h,
+                              const std::vector<char>& knot) {
   std::vector<double> g{s[0]};
-  for (std::size_t i = 0; i < n.size(); ++i)
-    for (int q = 1; q <= n[i]; ++q) g.push_back(q == n[i] ? s[i + 1] : s[i] + (s[i + 1] - s[i]) * q / n[i]);
+  const std::size_t n = h.size();
+  std::size_t i = 0;
+  while (i < n) {
+    std::size_t j = i;
+    while (!knot[j] && j + 1 < n) ++j;
+    // Span [s_i, s_j+1]: cumulative density at the interval ends.
+    double total = 0.0;
+    for (std::size_t k = i; k <= j; ++k) total += (s[k + 1] - s[k]) / h[k];
+    const double want = std::ceil(total - 1e-9);
+    const int cells = want > 1e6 ? 1000000 : std::max(1, static_cast<int>(want));
+    const double step = total / cells;
+    double acc = 0.0, next = step;
+    const double end = total - 0.5 * step;  // the span's last line is s[j + 1] itself
+    for (std::size_t k = i; k <= j; ++k) {
+      const double w = s[k + 1] - s[k], d = w / h[k];
+      for (; next < acc + d && next < end; next += step) g.push_back(s[k] + w * (next - acc) / d);
+      acc += d;
+    }
+    g.push_back(s[j + 1]);
+    i = j + 1;
+  }
   return g;
 }
 
-// Keeps the total number of cells within [lo, hi], proportionally.
-void fitTotal(std::vector<int>& n, int lo, int hi) {
-  long total = 0;
-  for (int c : n) total += c;
-  if (total > hi) {
-    const double f = double(hi) / double(total);
-    for (int& c : n) c = std::max(1, static_cast<int>(std::floor(c * f)));
-  } else if (total < lo) {
-    const int f = static_cast<int>((lo + total - 1) / std::max(total, 1L));
-    for (int& c : n) c *= f;
+// Grid lines whose count lies within [lo, hi] (widths scaled and the grid
+// rebuilt; the count is monotone in the scale).
+std::vector<double> fittedLines(const std::vector<double>& s, std::vector<double> h, const std::vector<char>& knot,
+                                int lo, int hi, bool& capped) {
+  std::vector<double> g = gridLines(s, h, knot);
+  capped = static_cast<int>(g.size()) - 1 > hi;
+  for (int it = 0; it < 40; ++it) {
+    const int cells = static_cast<int>(g.size()) - 1;
+    double f;
+    if (cells > hi) f = 1.25 * double(cells) / hi;
+    else if (cells < lo) f = 0.8 * double(cells) / lo;
+    else break;
+    const double span = s.back() - s.front();
+    for (double& w : h) w = std::isfinite(w) ? w * f : (f < 1.0 ? span * f : w);
+    g = gridLines(s, h, knot);
   }
+  return g;
 }
 
 }  // namespace
@@ -124,8 +153,9 @@ FaceTessellation tessellateFace(const Face& face, const TessellationOptions& opt
     if (!(dom.u1 > dom.u0) || !(dom.v1 > dom.v0)) return out;
   }
   const NurbsSurface* nurbs = face.nurbs();
-  const std::vector<double> su = sampleLine(breakpoints(nurbs ? &nurbs->knotsU() : nullptr, dom.u0, dom.u1));
-  const std::vector<double> sv = sampleLine(breakpoints(nurbs ? &nurbs->knotsV() : nullptr, dom.v0, dom.v1));
+  std::vector<char> knotU, knotV;
+  const std::vector<double> su = sampleLine(breakpoints(nurbs ? &nurbs->knotsU() : nullptr, dom.u0, dom.u1), knotU);
+  const std::vector<double> sv = sampleLine(breakpoints(nurbs ? &nurbs->knotsV() : nullptr, dom.v0, dom.v1), knotV);
   const int au = static_cast<int>(su.size()) - 1, av = static_cast<int>(sv.size()) - 1;
 
   // Survey of the second derivatives on the sample grid.
@@ -146,29 +176,45 @@ FaceTessellation tessellateFace(const Face& face, const TessellationOptions& opt
         for (int i : {a - 1, a})
           if (i >= 0 && i < au && j >= 0 && j < av) muv[j * au + i] = std::max(muv[j * au + i], uv);
     }
+  // The budget: a third each for h^2 |S_uu|, k^2 |S_vv| and 2 h k |S_uv| (over 8).
   const double share = options.tolerance / kSafety / 3.0;
-  std::vector<int> nu(au), nv(av);
-  for (int i = 0; i < au; ++i) nu[i] = cellsFor(su[i + 1] - su[i], muu[i], share);
-  for (int j = 0; j < av; ++j) nv[j] = cellsFor(sv[j + 1] - sv[j], mvv[j], share);
-  // Mixed term 2 h k |S_uv| / 8 <= share: shrink h and k by sqrt of the excess.
-  std::vector<double> gu(au, 1.0), gv(av, 1.0);
-  for (int j = 0; j < av; ++j)
-    for (int i = 0; i < au; ++i) {
-      const double h = (su[i + 1] - su[i]) / nu[i], k = (sv[j + 1] - sv[j]) / nv[j];
-      const double r = h * k * muv[j * au + i] / 4.0 / share;
-      if (r > 1.0) {
-        gu[i] = std::max(gu[i], std::sqrt(r));
-        gv[j] = std::max(gv[j], std::sqrt(r));
-      }
-    }
-  for (int i = 0; i < au; ++i) nu[i] = static_cast<int>(std::min(1e6, std::ceil(nu[i] * gu[i])));
-  for (int j = 0; j < av; ++j) nv[j] = static_cast<int>(std::min(1e6, std::ceil(nv[j] * gv[j])));
+  std::vector<double> hu(au), hv(av);
+  for (int i = 0; i < au; ++i) hu[i] = std::min(widthFor(muu[i], share), su[i + 1] - su[i] + (su.back() - su[0]));
+  for (int j = 0; j < av; ++j) hv[j] = std::min(widthFor(mvv[j], share), sv[j + 1] - sv[j] + (sv.back() - sv[0]));
+  // Mixed term h k |S_uv| / 4 <= share: where the excess r > 1, shrink h by
+  // r^a and k by r^(1-a); of a = 1/2, 1, 0 the one giving the fewest cells
+  // (one that would exceed maxCellsPerSide only if all do).
   const int maxSide = std::max(1, options.maxCellsPerSide);
   const int minSide = face.trim ? std::min(options.minTrimCells, maxSide) : 1;
-  fitTotal(nu, minSide, maxSide);
-  fitTotal(nv, minSide, maxSide);
+  std::vector<double> us, vs;
+  bool bestCapped = true;
+  for (double a : {0.5, 1.0, 0.0}) {
+    std::vector<double> gu(au, 1.0), gv(av, 1.0);
+    for (int j = 0; j < av; ++j)
+      for (int i = 0; i < au; ++i) {
+        const double h = std::min(hu[i], su.back() - su[0]), k = std::min(hv[j], sv.back() - sv[0]);
+        const double r = h * k * muv[j * au + i] / 4.0 / share;
+        if (r > 1.0) {
+          gu[i] = std::max(gu[i], std::pow(r, a));
+          gv[j] = std::max(gv[j], std::pow(r, 1.0 - a));
+        }
+      }
+    std::vector<double> hu2(hu), hv2(hv);
+    for (int i = 0; i < au; ++i) hu2[i] /= gu[i];
+    for (int j = 0; j < av; ++j) hv2[j] /= gv[j];
+    bool cu2, cv2;
+    std::vector<double> u2 = fittedLines(su, hu2, knotU, minSide, maxSide, cu2);
+    std::vector<double> v2 = fittedLines(sv, hv2, knotV, minSide, maxSide, cv2);
+    const bool capped = cu2 || cv2;
+    const double cells = double(u2.size() - 1) * double(v2.size() - 1);
+    if (us.empty() || (bestCapped && !capped) ||
+        (capped == bestCapped && cells < double(us.size() - 1) * double(vs.size() - 1))) {
+      us = std::move(u2);
+      vs = std::move(v2);
+      bestCapped = capped;
+    }
+  }
 
-  const std::vector<double> us = gridLines(su, nu), vs = gridLines(sv, nv);
   const int cu = static_cast<int>(us.size()) - 1, cv = static_cast<int>(vs.size()) - 1;
   out.cellsU = cu;
   out.cellsV = cv;

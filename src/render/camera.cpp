@@ -31,11 +31,22 @@ CameraSpec cameraSpecFor(const Scene& scene) {
 }
 
 Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int width, int height) {
+  const std::span<const Vec3> one[1] = {extent};
+  return frame(spec, std::span<const std::span<const Vec3>>(one), width, height);
+}
+
+Camera Camera::frame(const CameraSpec& spec, std::span<const std::span<const Vec3>> parts, int width, int height) {
   if (width < 1 || height < 1) throw InputError("camera: picture size must be at least 1x1 pixels");
   if (!(spec.margin >= 0.0 && spec.margin < 0.5)) throw InputError("camera: margin must be in [0, 0.5)");
-  if (extent.empty()) throw InputError("camera: the scene has no geometry to frame");
   Box3 box;
-  for (const Vec3& p : extent) box.add(p);
+  for (const auto& part : parts)
+    for (const Vec3& p : part) box.add(p);
+  if (box.empty()) throw InputError("camera: the scene has no geometry to frame");
+  // Every point of every part.
+  auto each = [&](auto&& f) {
+    for (const auto& part : parts)
+      for (const Vec3& p : part) f(p);
+  };
   if (!std::isfinite(box.diagonal())) throw InputError("camera: the scene's extent is not finite");
   const double diag = std::max(box.diagonal(), 1e-9 * std::max(1.0, box.hi.cwiseAbs().maxCoeff()));
   const Vec3 centre = box.center();
@@ -70,7 +81,7 @@ Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int w
     c.target_ = spec.target ? *spec.target : centre;
     double zmin = HUGE_VAL;
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
-    for (const Vec3& p : extent) {
+    each([&](const Vec3& p) {
       const Vec3 q = p - c.target_;
       zmin = std::min(zmin, q.dot(forward));
       const double x = q.dot(c.right_), y = q.dot(c.up_);
@@ -78,7 +89,7 @@ Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int w
       xhi = std::max(xhi, x);
       ylo = std::min(ylo, y);
       yhi = std::max(yhi, y);
-    }
+    });
     if (spec.target) {  // keep the given target at the centre
       xhi = std::max(std::abs(xlo), std::abs(xhi));
       xlo = -xhi;
@@ -108,12 +119,12 @@ Camera Camera::frame(const CameraSpec& spec, std::span<const Vec3> extent, int w
       c.target_ = spec.target ? *spec.target : centre;
       // Back away until every point is inside the frame less the margin.
       double dist = 0.0;
-      for (const Vec3& p : extent) {
+      each([&](const Vec3& p) {
         const Vec3 q = p - c.target_;
         const double zc = q.dot(forward);
         dist = std::max({dist, std::abs(q.dot(c.right_)) / (tanH * m) - zc, std::abs(q.dot(c.up_)) / (tanV * m) - zc,
                          0.05 * diag - zc});
-      }
+      });
       c.eye_ = c.target_ - forward * dist;
     }
     c.near_ = 1e-4 * diag;

@@ -29,6 +29,8 @@ class Camera {
   // along z). Throws InputError for contradictory or degenerate settings
   // (zero direction, eye == target, up parallel to the view, bad fov).
   static Camera frame(const CameraSpec& spec, std::span<const Vec3> extent, int width, int height);
+  // The same over several point lists (e.g. one per tessellated part).
+  static Camera frame(const CameraSpec& spec, std::span<const std::span<const Vec3>> extent, int width, int height);
 
   Projection projection() const { return projection_; }
   int width() const { return width_; }

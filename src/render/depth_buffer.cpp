@@ -1,6 +1,7 @@
 #include "render/depth_buffer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -59,7 +60,9 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   partTrim_.assign(scene.parts.size(), nullptr);
   partObject_.assign(scene.parts.size(), -1);
   partFace_.assign(scene.parts.size(), -1);
+  partTol_.assign(scene.parts.size(), 0.0);
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
+    partTol_[i] = scene.parts[i].tolerance;
     partTrim_[i] = scene.parts[i].trim.get();
     partObject_[i] = scene.parts[i].object;
     partFace_[i] = scene.parts[i].face;
@@ -76,123 +79,203 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
     }
   });
 
-  // Triangles; perspective ones crossing the near depth are clipped there
-  // (the pieces get new vertices).
-  for (std::size_t i = 0; i < scene.parts.size(); ++i) {
-    const TessellatedPart& part = scene.parts[i];
-    if (part.transparent) continue;
-    const auto tri = part.triangles();
-    const auto pos = part.positions();
-    const int o = static_cast<int>(vertexStart[i]);
-    for (std::size_t t = 0; t < tri.size(); ++t) {
-      const Eigen::Vector3i g(tri[t][0] + o, tri[t][1] + o, tri[t][2] + o);
-      const bool front[3] = {verts_[g[0]].z() >= nearZ, verts_[g[1]].z() >= nearZ, verts_[g[2]].z() >= nearZ};
-      auto add = [&](const Eigen::Vector3i& v) {
-        tris_.push_back(v);
-        triPart_.push_back(static_cast<int>(i));
-        triSource_.push_back(static_cast<int>(t));
-        triTrim_.push_back(part.crossesTrim(static_cast<int>(t)) ? 1 : 0);
-      };
-      if (!persp || (front[0] && front[1] && front[2])) {
-        add(g);
-        continue;
-      }
-      if (!front[0] && !front[1] && !front[2]) continue;
-      // Sutherland-Hodgman against depth >= near, in world space.
-      std::vector<int> poly;
-      for (int k = 0; k < 3; ++k) {
-        const int a = k, b = (k + 1) % 3;
-        const int la = tri[t][a], lb = tri[t][b];
-        if (front[a]) poly.push_back(g[a]);
-        if (front[a] != front[b]) {
-          const double za = camera_.depthOf(pos[la]), zb = camera_.depthOf(pos[lb]);
-          const double u = (nearZ - za) / (zb - za);
-          verts_.push_back(project(pos[la] + u * (pos[lb] - pos[la])));
-          verts_.back().z() = nearZ;
-          uv_.push_back(part.uv(la) + u * (part.uv(lb) - part.uv(la)));
-          poly.push_back(static_cast<int>(verts_.size()) - 1);
-        }
-      }
-      for (std::size_t k = 1; k + 1 < poly.size(); ++k) add(Eigen::Vector3i(poly[0], poly[k], poly[k + 1]));
+  // Triangles, in chunks of the parts' concatenated triangle lists: counted,
+  // then filled in parallel at exact offsets (the order is the serial one).
+  // Perspective triangles crossing the near depth are clipped there (the
+  // pieces get new vertices).
+  std::vector<std::size_t> triStart(scene.parts.size() + 1, 0);
+  for (std::size_t i = 0; i < scene.parts.size(); ++i)
+    triStart[i + 1] = triStart[i] + (scene.parts[i].transparent ? 0 : scene.parts[i].triangles().size());
+  const std::size_t total = triStart.back();
+  constexpr std::size_t kChunk = 16384;
+  const std::size_t chunks = (total + kChunk - 1) / kChunk;
+  // For every input triangle of a chunk, in order: its part, its index there.
+  auto forChunk = [&](std::size_t c, auto&& visit) {
+    const std::size_t g0 = c * kChunk, g1 = std::min(total, g0 + kChunk);
+    std::size_t part = std::upper_bound(triStart.begin(), triStart.end(), g0) - triStart.begin() - 1;
+    for (std::size_t g = g0; g < g1; ++g) {
+      while (g >= triStart[part + 1]) ++part;
+      visit(part, g - triStart[part]);
     }
+  };
+  auto frontMask = [&](std::size_t part, std::size_t t) {
+    const auto& T = scene.parts[part].triangles()[t];
+    const int o = static_cast<int>(vertexStart[part]);
+    int m = 0;
+    for (int k = 0; k < 3; ++k) m |= (!persp || verts_[T[k] + o].z() >= nearZ ? 1 : 0) << k;
+    return m;
+  };
+  // Clipping a triangle with 1 (2) corners in front gives 1 (2) triangles
+  // and 2 new vertices.
+  auto outTris = [](int m) { const int n = std::popcount(static_cast<unsigned>(m)); return n == 3 ? 1 : n; };
+  auto outVerts = [](int m) { const int n = std::popcount(static_cast<unsigned>(m)); return n == 1 || n == 2 ? 2 : 0; };
+  std::vector<std::size_t> chunkTris(chunks + 1, 0), chunkVerts(chunks + 1, 0);
+  parallelFor(chunks, 1, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c)
+      forChunk(c, [&](std::size_t part, std::size_t t) {
+        const int m = frontMask(part, t);
+        chunkTris[c + 1] += outTris(m);
+        chunkVerts[c + 1] += outVerts(m);
+      });
+  });
+  for (std::size_t c = 0; c < chunks; ++c) {
+    chunkTris[c + 1] += chunkTris[c];
+    chunkVerts[c + 1] += chunkVerts[c];
   }
-  if (tris_.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  if (chunkTris[chunks] > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+      verts_.size() + chunkVerts[chunks] > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw InputError("depth buffer: too many triangles");
+  const std::size_t baseVerts = verts_.size();
+  verts_.resize(baseVerts + chunkVerts[chunks]);
+  uv_.resize(baseVerts + chunkVerts[chunks]);
+  tris_.resize(chunkTris[chunks]);
+  triPart_.resize(chunkTris[chunks]);
+  triSource_.resize(chunkTris[chunks]);
+  triTrim_.resize(chunkTris[chunks]);
+  parallelFor(chunks, 1, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c) {
+      std::size_t ot = chunkTris[c], ov = baseVerts + chunkVerts[c];
+      forChunk(c, [&](std::size_t i, std::size_t t) {
+        const TessellatedPart& part = scene.parts[i];
+        const auto& T = part.triangles()[t];
+        const int o = static_cast<int>(vertexStart[i]);
+        const Eigen::Vector3i g(T[0] + o, T[1] + o, T[2] + o);
+        const int m = frontMask(i, t);
+        auto add = [&](const Eigen::Vector3i& v) {
+          tris_[ot] = v;
+          triPart_[ot] = static_cast<int>(i);
+          triSource_[ot] = static_cast<int>(t);
+          triTrim_[ot] = part.crossesTrim(static_cast<int>(t)) ? 1 : 0;
+          ++ot;
+        };
+        if (m == 7) {
+          add(g);
+          return;
+        }
+        if (m == 0) return;
+        // Sutherland-Hodgman against depth >= near, in world space.
+        const auto pos = part.positions();
+        int poly[4], n = 0;
+        for (int k = 0; k < 3; ++k) {
+          const int a = k, b = (k + 1) % 3;
+          const bool fa = (m >> a) & 1, fb = (m >> b) & 1;
+          if (fa) poly[n++] = g[a];
+          if (fa != fb) {
+            const Vec3 &pa = pos[T[a]], &pb = pos[T[b]];
+            const double za = camera_.depthOf(pa), zb = camera_.depthOf(pb);
+            const double u = (nearZ - za) / (zb - za);
+            verts_[ov] = project(pa + u * (pb - pa));
+            verts_[ov].z() = nearZ;
+            uv_[ov] = part.uv(T[a]) + u * (part.uv(T[b]) - part.uv(T[a]));
+            poly[n++] = static_cast<int>(ov++);
+          }
+        }
+        for (int k = 1; k + 1 < n; ++k) add(Eigen::Vector3i(poly[0], poly[k], poly[k + 1]));
+      });
+    }
+  });
 
-  // Depth slope per primitive (world depth per buffer pixel), for
-  // tolerances, and its facing: counter-clockwise seen from outside means
-  // clockwise on the y-down screen when the outside faces the viewer.
-  slope_.assign(tris_.size(), 0.0);
-  front_.assign(tris_.size(), 0);
+  // Per primitive: barycentric and depth planes, depth slope (world depth
+  // per buffer pixel, for tolerances) and facing: counter-clockwise seen
+  // from outside means clockwise on the y-down screen when the outside
+  // faces the viewer.
+  perspective_ = persp;
+  planes_ = std::make_unique_for_overwrite<PrimPlanes[]>(tris_.size());
   parallelFor(tris_.size(), 4096, [&](std::size_t b, std::size_t e) {
     for (std::size_t t = b; t < e; ++t) {
       const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
+      PrimPlanes& q = planes_[t];
+      q = PrimPlanes{0, 0, 0, 0, 0, 0, 0, 0, HUGE_VAL, HUGE_VAL, 0};
       const double area = (p1.x() - p0.x()) * (p2.y() - p0.y()) - (p2.x() - p0.x()) * (p1.y() - p0.y());
-      front_[t] = (area < 0.0) != scene.parts[triPart_[t]].reversed ? 1 : 0;
-      Plane pl;
+      q.front = (area < 0.0) != scene.parts[triPart_[t]].reversed ? 1 : 0;
+      Plane b1, b2, z;
+      const bool ok = planeThrough(p0, p1, p2, 0.0, 1.0, 0.0, b1) && planeThrough(p0, p1, p2, 0.0, 0.0, 1.0, b2) &&
+                      (persp ? planeThrough(p0, p1, p2, 1.0 / p0.z(), 1.0 / p1.z(), 1.0 / p2.z(), z)
+                             : planeThrough(p0, p1, p2, p0.z(), p1.z(), p2.z(), z));
+      if (!ok) continue;  // degenerate on screen: never drawn
+      q.ua = b1.a, q.ub = b1.b, q.uc = b1.c;
+      q.va = b2.a, q.vb = b2.b, q.vc = b2.c;
+      q.za = z.a, q.zb = z.b, q.zc = z.c;
       if (!persp) {
-        slope_[t] = planeThrough(p0, p1, p2, p0.z(), p1.z(), p2.z(), pl) ? std::hypot(pl.a, pl.b) : HUGE_VAL;
-      } else if (planeThrough(p0, p1, p2, 1.0 / p0.z(), 1.0 / p1.z(), 1.0 / p2.z(), pl)) {
-        const double z = 3.0 / (1.0 / p0.z() + 1.0 / p1.z() + 1.0 / p2.z());
-        slope_[t] = z * z * std::hypot(pl.a, pl.b);  // |grad z| = z^2 |grad 1/z|
+        q.slope = std::hypot(z.a, z.b);
       } else {
-        slope_[t] = HUGE_VAL;
+        const double zm = 3.0 / (1.0 / p0.z() + 1.0 / p1.z() + 1.0 / p2.z());
+        q.slope = zm * zm * std::hypot(z.a, z.b);  // |grad z| = z^2 |grad 1/z|
       }
     }
   });
 
-  // Bin triangles by bands of rows (counting sort, deterministic).
+  // Bin triangles by bands of rows: counted per chunk and band, then filled
+  // in parallel (band-major, chunk order within a band: deterministic).
   const int bands = (height_ + kBandRows - 1) / kBandRows;
-  std::vector<int> rowLo(tris_.size()), rowHi(tris_.size());
+  const std::size_t nt = tris_.size(), tchunks = (nt + kChunk - 1) / kChunk;
+  std::vector<int> rowLo(nt, -1), rowHi(nt, -1);
+  std::vector<int> cb(tchunks * bands, 0);  // count of chunk c in band b at [c * bands + b]
+  parallelFor(tchunks, 1, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c)
+      for (std::size_t t = c * kChunk; t < std::min(nt, (c + 1) * kChunk); ++t) {
+        const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
+        const double ylo = std::min({p0.y(), p1.y(), p2.y()}), yhi = std::max({p0.y(), p1.y(), p2.y()});
+        const double xlo = std::min({p0.x(), p1.x(), p2.x()}), xhi = std::max({p0.x(), p1.x(), p2.x()});
+        if (!(yhi >= 0.0 && ylo < height_ && xhi >= 0.0 && xlo < width_)) continue;  // off screen (or NaN)
+        const int r0 = std::max(0, static_cast<int>(std::ceil(ylo - 0.5)));
+        const int r1 = std::min(height_ - 1, static_cast<int>(std::floor(yhi - 0.5)));
+        if (r0 > r1) continue;
+        rowLo[t] = r0;
+        rowHi[t] = r1;
+        for (int b = r0 / kBandRows; b <= r1 / kBandRows; ++b) ++cb[c * bands + b];
+      }
+  });
   std::vector<int> count(bands + 1, 0);
-  for (std::size_t t = 0; t < tris_.size(); ++t) {
-    const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
-    const double ylo = std::min({p0.y(), p1.y(), p2.y()}), yhi = std::max({p0.y(), p1.y(), p2.y()});
-    const double xlo = std::min({p0.x(), p1.x(), p2.x()}), xhi = std::max({p0.x(), p1.x(), p2.x()});
-    rowLo[t] = rowHi[t] = -1;
-    if (!(yhi >= 0.0 && ylo < height_ && xhi >= 0.0 && xlo < width_)) continue;  // off screen (or NaN)
-    const int r0 = std::max(0, static_cast<int>(std::ceil(ylo - 0.5)));
-    const int r1 = std::min(height_ - 1, static_cast<int>(std::floor(yhi - 0.5)));
-    if (r0 > r1) continue;
-    rowLo[t] = r0;
-    rowHi[t] = r1;
-    for (int b = r0 / kBandRows; b <= r1 / kBandRows; ++b) ++count[b + 1];
-  }
-  for (int b = 0; b < bands; ++b) count[b + 1] += count[b];
-  std::vector<int> binned(count[bands]);
+  std::vector<int> start(tchunks * bands, 0);
   {
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (std::size_t t = 0; t < tris_.size(); ++t)
-      if (rowLo[t] >= 0)
-        for (int b = rowLo[t] / kBandRows; b <= rowHi[t] / kBandRows; ++b) binned[fill[b]++] = static_cast<int>(t);
+    int run = 0;
+    for (int b = 0; b < bands; ++b) {
+      count[b] = run;
+      for (std::size_t c = 0; c < tchunks; ++c) {
+        start[c * bands + b] = run;
+        run += cb[c * bands + b];
+      }
+    }
+    count[bands] = run;
   }
+  std::vector<int> binned(count[bands]);
+  parallelFor(tchunks, 1, [&](std::size_t c0, std::size_t c1) {
+    for (std::size_t c = c0; c < c1; ++c) {
+      int* fill = &start[c * bands];
+      for (std::size_t t = c * kChunk; t < std::min(nt, (c + 1) * kChunk); ++t)
+        if (rowLo[t] >= 0)
+          for (int b = rowLo[t] / kBandRows; b <= rowHi[t] / kBandRows; ++b) binned[fill[b]++] = static_cast<int>(t);
+    }
+  });
 
-  depth_.assign(static_cast<std::size_t>(width_) * height_, kEmpty);
-  prim_.assign(static_cast<std::size_t>(width_) * height_, -1);
+  const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
+  depth_ = std::make_unique_for_overwrite<float[]>(pixels);
+  prim_ = std::make_unique_for_overwrite<std::int32_t[]>(pixels);
   parallelFor(bands, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t band = b0; band < b1; ++band) {
       const int y0 = static_cast<int>(band) * kBandRows, y1 = std::min(height_, y0 + kBandRows) - 1;
+      const std::size_t p0 = static_cast<std::size_t>(y0) * width_, p1 = static_cast<std::size_t>(y1 + 1) * width_;
+      std::fill(depth_.get() + p0, depth_.get() + p1, kEmpty);
+      std::fill(prim_.get() + p0, prim_.get() + p1, -1);
       for (int it = count[band]; it < count[band + 1]; ++it) {
         const int t = binned[it];
         const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
-        Plane zp, up, vp;
-        const Vec2 &t0 = uv_[tris_[t][0]], &t1 = uv_[tris_[t][1]], &t2 = uv_[tris_[t][2]];
+        const PrimPlanes& pq = planes_[t];
+        if (!(pq.slope < HUGE_VAL)) continue;  // degenerate on screen
+        const Plane zp{pq.za, pq.zb, pq.zc};
+        Plane up, vp;
         const Trim* trim = triTrim_[t] ? partTrim_[triPart_[t]] : nullptr;
-        bool ok;
-        if (persp) {
-          ok = planeThrough(p0, p1, p2, 1.0 / p0.z(), 1.0 / p1.z(), 1.0 / p2.z(), zp);
-          if (ok && trim) {
+        if (trim) {
+          const Vec2 &t0 = uv_[tris_[t][0]], &t1 = uv_[tris_[t][1]], &t2 = uv_[tris_[t][2]];
+          if (persp) {
             planeThrough(p0, p1, p2, t0.x() / p0.z(), t1.x() / p1.z(), t2.x() / p2.z(), up);
             planeThrough(p0, p1, p2, t0.y() / p0.z(), t1.y() / p1.z(), t2.y() / p2.z(), vp);
-          }
-        } else {
-          ok = planeThrough(p0, p1, p2, p0.z(), p1.z(), p2.z(), zp);
-          if (ok && trim) {
+          } else {
             planeThrough(p0, p1, p2, t0.x(), t1.x(), t2.x(), up);
             planeThrough(p0, p1, p2, t0.y(), t1.y(), t2.y(), vp);
           }
         }
-        if (!ok) continue;  // degenerate on screen
         // Edge functions, oriented so that the inside is >= 0.
         const Vec3* P[3] = {&p0, &p1, &p2};
         double ea[3], eb[3], ec[3];
@@ -242,21 +325,9 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
 }
 
 Vec3 DepthBuffer::barycentric(int prim, double bx, double by) const {
-  const Vec3 &p0 = verts_[tris_[prim][0]], &p1 = verts_[tris_[prim][1]], &p2 = verts_[tris_[prim][2]];
-  const double x1 = p1.x() - p0.x(), y1 = p1.y() - p0.y(), x2 = p2.x() - p0.x(), y2 = p2.y() - p0.y();
-  const double det = x1 * y2 - x2 * y1;
-  if (!(std::abs(det) > 1e-300)) return {1.0, 0.0, 0.0};
-  const double dx = bx - p0.x(), dy = by - p0.y();
-  const double b1 = (dx * y2 - x2 * dy) / det, b2 = (x1 * dy - dx * y1) / det;
+  const PrimPlanes& q = planes_[prim];
+  const double b1 = q.ua * bx + q.ub * by + q.uc, b2 = q.va * bx + q.vb * by + q.vc;
   return {1.0 - b1 - b2, b1, b2};
-}
-
-double DepthBuffer::planeDepth(int prim, double bx, double by) const {
-  const Vec3 b = barycentric(prim, bx, by);
-  const Vec3 &p0 = verts_[tris_[prim][0]], &p1 = verts_[tris_[prim][1]], &p2 = verts_[tris_[prim][2]];
-  if (camera_.projection() == Projection::Orthographic) return b[0] * p0.z() + b[1] * p1.z() + b[2] * p2.z();
-  const double iz = b[0] / p0.z() + b[1] / p1.z() + b[2] / p2.z();
-  return iz > 0.0 ? 1.0 / iz : HUGE_VAL;
 }
 
 Vec2 DepthBuffer::planeUV(int prim, double bx, double by) const {

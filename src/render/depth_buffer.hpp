@@ -3,8 +3,10 @@
 // (paper §4; transparent objects are left out of it, Fig. 12). Plumbing.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "render/camera.hpp"
@@ -42,13 +44,27 @@ class DepthBuffer {
   // The scene object and face (-1: its mesh) a part comes from.
   int partObject(int part) const { return partObject_[part]; }
   int partFace(int part) const { return partFace_[part]; }
+  // How far the part's triangles may be from its surface (0 for meshes).
+  double partTolerance(int part) const { return partTol_[part]; }
   // Whether the primitive's outward side faces the viewer.
-  bool frontFacing(int prim) const { return front_[prim] != 0; }
+  bool frontFacing(int prim) const { return planes_[prim].front != 0; }
   int sourceTriangle(int prim) const { return triSource_[prim]; }
   // Depth of the primitive's plane at buffer coordinates (bx, by), and the
   // magnitude of its depth gradient (world depth per buffer pixel).
-  double planeDepth(int prim, double bx, double by) const;
-  double depthSlope(int prim) const { return slope_[prim]; }
+  double planeDepth(int prim, double bx, double by) const {
+    const PrimPlanes& q = planes_[prim];
+    const double d = q.za * bx + q.zb * by + q.zc;
+    if (!perspective_) return d;
+    return d > 0.0 ? 1.0 / d : HUGE_VAL;
+  }
+  double depthSlope(int prim) const { return planes_[prim].slope; }
+  // Whether the primitive's screen triangle contains (bx, by) (edges included).
+  bool covers(int prim, double bx, double by) const {
+    const PrimPlanes& q = planes_[prim];
+    const double b1 = q.ua * bx + q.ub * by + q.uc, b2 = q.va * bx + q.vb * by + q.vc;
+    constexpr double eps = -1e-9;
+    return b1 >= eps && b2 >= eps && 1.0 - b1 - b2 >= eps;
+  }
   // (u,v) on the primitive's face at buffer coordinates (bx, by).
   Vec2 planeUV(int prim, double bx, double by) const;
   // Barycentric weights of (bx, by) in the primitive's screen triangle.
@@ -63,17 +79,30 @@ class DepthBuffer {
 
   Camera camera_;
   int scale_ = 1, width_ = 0, height_ = 0;
-  std::vector<float> depth_;
-  std::vector<std::int32_t> prim_;
+  // Pixels and per-primitive data are allocated without initialisation and
+  // first written by the parallel passes (so page faults are spread).
+  std::unique_ptr<float[]> depth_;
+  std::unique_ptr<std::int32_t[]> prim_;
   // Projected geometry: vertices (x, y in buffer pixels; depth) and their
   // (u,v); triangles with their part, source triangle and depth slope.
   std::vector<Vec3> verts_;
   std::vector<Vec2> uv_;
   std::vector<Eigen::Vector3i> tris_;
   std::vector<int> triPart_, triSource_;
-  std::vector<std::uint8_t> triTrim_, front_;
+  std::vector<std::uint8_t> triTrim_;
+  // Per primitive, precomputed: barycentric weights b1, b2 and the depth
+  // (orthographic) or inverse depth (perspective) as affine functions of
+  // the buffer coordinates; depth slope; facing.
+  struct PrimPlanes {
+    double ua, ub, uc, va, vb, vc;
+    double za, zb, zc;
+    double slope;  // HUGE_VAL: degenerate on screen, never drawn
+    std::uint8_t front;
+  };
+  std::unique_ptr<PrimPlanes[]> planes_;
+  bool perspective_ = false;
   std::vector<int> partObject_, partFace_;
-  std::vector<double> slope_;
+  std::vector<double> partTol_;
   std::vector<const Trim*> partTrim_;
 };
 

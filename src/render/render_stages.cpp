@@ -15,16 +15,13 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Finest world size of an output pixel over the points (perspective: at the
-// nearest of them in front of the eye).
-double finestPixel(const Camera& cam, const std::vector<Vec3>& pts) {
+// World size of an output pixel at the nearest point of a part in front of
+// the eye (orthographic: everywhere the same).
+double finestPixel(const Camera& cam, std::span<const Vec3> pts) {
   if (cam.projection() == Projection::Orthographic) return cam.orthoScale();
   double zmin = HUGE_VAL;
-  for (const Vec3& p : pts) {
-    const double z = cam.depthOf(p);
-    if (z >= cam.nearDepth()) zmin = std::min(zmin, z);
-  }
-  return std::isfinite(zmin) ? cam.pixelSize(zmin) : cam.pixelSize(cam.nearDepth());
+  for (const Vec3& p : pts) zmin = std::min(zmin, cam.depthOf(p));
+  return cam.pixelSize(std::isfinite(zmin) ? std::max(zmin, cam.nearDepth()) : cam.nearDepth());
 }
 
 }  // namespace
@@ -37,16 +34,17 @@ SceneView prepareView(const Scene& scene, const RenderOptions& options) {
   if (!(diag > 0.0) || !std::isfinite(diag)) throw InputError("render: the scene has no geometry to draw");
   auto t0 = std::chrono::steady_clock::now();
   // Coarse pass for framing: vertices lie on the surfaces, so the frame is
-  // right up to the coarse chord error; the fine pass corrects it.
+  // right up to the coarse chord error; the fine pass corrects it. Each
+  // face is then tessellated for the pixel size at its nearest point.
   const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
-  std::vector<Vec3> pts = coarse.vertices();
   const CameraSpec spec = cameraSpecFor(scene);
-  Camera cam = Camera::frame(spec, pts, scene.width, scene.height);
-  const double tol = std::max(options.tessellationPixels * finestPixel(cam, pts), 1e-6 * diag);
+  const Camera cam = Camera::frame(spec, coarse.vertices(), scene.width, scene.height);
+  std::vector<double> tol(coarse.parts.size());
+  for (std::size_t i = 0; i < tol.size(); ++i)
+    tol[i] = std::max(options.tessellationPixels * finestPixel(cam, coarse.parts[i].positions()), 1e-6 * diag);
   SceneView v;
   v.tessellation = tessellateScene(scene, tol);
-  pts = v.tessellation.vertices();
-  v.camera = Camera::frame(spec, pts, scene.width, scene.height);
+  v.camera = Camera::frame(spec, v.tessellation.vertices(), scene.width, scene.height);
   v.msTessellate = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   v.buffer = std::make_shared<const DepthBuffer>(v.tessellation, v.camera, options.bufferScale);
@@ -64,7 +62,6 @@ RenderResult renderStrokes(const Scene& scene, const SceneView& view, std::vecto
   auto t0 = std::chrono::steady_clock::now();
   VisibilityOptions vo;
   vo.spacing = options.sampleSpacing;
-  vo.tessTolerance = view.tessellation.tolerance;
   vo.keepHidden = scene.style.hidden == HiddenStyle::Dashed;
   r.pieces = splitByVisibility(strokes, scene, *view.buffer, vo);
   r.ms.visibility = msSince(t0);

@@ -18,6 +18,7 @@ struct TessellatedPart {
   int face = -1;  // index into the object's faces; -1: the object's mesh
   bool transparent = false;
   bool reversed = false;  // faces: outward is -S_u x S_v, so triangles (counter-clockwise in (u,v)) face inwards
+  double tolerance = 0.0;  // faces: the chord tolerance they were made with; meshes: 0 (exact)
   std::shared_ptr<const Trim> trim;                // faces: their trim (may be null)
   std::shared_ptr<const FaceTessellation> surface;  // faces
   std::shared_ptr<const TriMesh> mesh;              // meshes
@@ -31,16 +32,23 @@ struct TessellatedPart {
 };
 
 struct SceneTessellation {
-  double tolerance = 0.0;  // the chord tolerance the faces were made with
   std::vector<TessellatedPart> parts;  // object-major: faces in order, then the mesh
   int triangleCount() const;
-  // Every vertex of every part (for framing the camera).
-  std::vector<Vec3> vertices() const;
+  // The vertices of every part, one span each (for framing the camera).
+  std::vector<std::span<const Vec3>> vertices() const;
 };
 
+// The parts a scene tessellates into, in SceneTessellation's order:
+// (object, face), face -1 for an object's mesh.
+std::vector<std::pair<int, int>> sceneParts(const Scene& scene);
+
 // Tessellates every face of the scene (in parallel, over faces; the result
-// does not depend on the thread count) with the given 3-D tolerance.
-// Transparent objects are included (flagged) so framing sees them.
+// does not depend on the thread count), part k of sceneParts() with 3-D
+// tolerance tolerances[k] (ignored for meshes). Transparent objects are
+// included (flagged) so framing sees them.
+SceneTessellation tessellateScene(const Scene& scene, const std::vector<double>& tolerances,
+                                  int maxCellsPerSide = 1024);
+// The same tolerance everywhere.
 SceneTessellation tessellateScene(const Scene& scene, double tolerance, int maxCellsPerSide = 1024);
 
 }  // namespace silimp

@@ -13,7 +13,7 @@ struct Probe {
   double z;        // the point's depth
   double pix;      // world size of a buffer pixel at that depth
   double tolZ;     // depth difference always accepted (rounding)
-  double tolPerp;  // distance from the buffer's surface within which the point lies on it
+  double tolPerp;  // distance from a buffer surface within which the point lies on it, beyond its tessellation's
   int object, face;
   int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
 
@@ -30,7 +30,7 @@ struct Probe {
     // A steep primitive's plane is no guide to depth beyond its edges (its
     // facing still is).
     if (centre >= 0 &&
-        occludedBy(centre, bx, by, buf.depth(x, y), covers(centre, bx, by) || buf.depthSlope(centre) < 4.0 * pix))
+        occludedBy(centre, bx, by, buf.depth(x, y), buf.covers(centre, bx, by) || buf.depthSlope(centre) < 4.0 * pix))
       return true;
     int seen[9], nseen = 0;
     for (int dy = -1; dy <= 1; ++dy)
@@ -39,7 +39,7 @@ struct Probe {
         const int prim = buf.primitive(x + dx, y + dy);
         if (prim < 0 || prim == centre || std::find(seen, seen + nseen, prim) != seen + nseen) continue;
         seen[nseen++] = prim;
-        if (covers(prim, bx, by) && occludedBy(prim, bx, by, -HUGE_VAL, true)) return true;
+        if (buf.covers(prim, bx, by) && occludedBy(prim, bx, by, -HUGE_VAL, true)) return true;
       }
     return false;
   }
@@ -54,11 +54,6 @@ struct Probe {
     const int part = buf.partOf(prim);
     return buf.partObject(part) == object && buf.partFace(part) == face &&
            (buf.frontFacing(prim) ? 1 : -1) != facing && buf.planeDepth(prim, bx, by) < z - tolZ;
-  }
-
-  bool covers(int prim, double bx, double by) const {
-    const Vec3 b = buf.barycentric(prim, bx, by);
-    return b.minCoeff() >= -1e-9;
   }
 
   // Whether primitive `prim` hides the point at (bx, by); `pixelDepth` is
@@ -81,13 +76,13 @@ struct Probe {
     // is grazing (and the depth gap large); a point behind a grazing sheet
     // is a few times its distance on screen from the outline away.
     const double slope = buf.depthSlope(prim) / pix;
-    return dz / std::sqrt(1.0 + slope * slope) > tolPerp;
+    return dz / std::sqrt(1.0 + slope * slope) > tolPerp + 1.5 * buf.partTolerance(part);
   }
 };
 
 }  // namespace
 
-bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample, double tessTolerance) {
+bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
   const Vec3 &p = sample.p, &n = sample.n;
   const StrokeKind kind = sample.kind;
   const Camera& cam = buffer.camera();
@@ -104,9 +99,8 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample, double
   // surface by up to its tolerance); mesh strokes lie on the very triangles
   // rasterised, and their interpolated normals need not match those.
   const int facing = kind == StrokeKind::Silhouette || sample.face < 0 ? 0 : (cosView > 0.0 ? 1 : -1);
-  const double tolPerp = (sample.face >= 0 ? 1.5 * tessTolerance : 0.0) + 0.05 * pix;
-  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), tolPerp, sample.object, sample.face,
-                    facing};
+  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.object,
+                    sample.face, facing};
   // The image of the normal: outward across the outline at a fold.
   Vec2 out = Vec2::Zero();
   if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
@@ -217,7 +211,7 @@ class Splitter {
  private:
   bool test(double g) const {
     const StrokeVertex v = at(g);
-    return sampleVisible(buf_, {v.p, v.n, st_.kind, st_.object, st_.face}, o_.tessTolerance);
+    return sampleVisible(buf_, {v.p, v.n, st_.kind, st_.object, st_.face});
   }
 
   // Interior runs shorter than minRunSamples take their neighbours' state.

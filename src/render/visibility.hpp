@@ -13,7 +13,6 @@ namespace silimp {
 
 struct VisibilityOptions {
   double spacing = 0.5;        // sample spacing along strokes, in buffer pixels
-  double tessTolerance = 0.0;  // chord tolerance (world) the buffer's faces were tessellated with
   bool keepHidden = false;     // also return the hidden pieces (for the dashed style)
   int minRunSamples = 2;       // shorter interior runs of one state are taken as noise and flipped
   int refineSteps = 4;         // bisection steps locating each change of visibility
@@ -42,13 +41,14 @@ struct StrokeSample {
 // does not lie on that plane (distance over the tessellation tolerance:
 // this holds where the surface is grazing too), or when the primitive is
 // of the point's own surface but faces the other way (the point is on the
-// far sheet behind a fold). Silhouettes are also tried 1 and 2 buffer pixels
+// far sheet behind a fold). The tessellation tolerance is the primitive's
+// part's (DepthBuffer::partTolerance). Silhouettes are also tried 1 and 2 buffer pixels
 // outward across the outline (along the normal's image), boundaries and
 // creases at the 8 neighbouring pixels: those lines lie where the buffer's
 // own surface is grazing or ends, so a point is seen if the buffer just
 // beside it shows nothing nearer. Points behind a perspective camera's near
 // depth are hidden; points off the picture are visible (the writers clip).
-bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample, double tessTolerance);
+bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample);
 
 // Splits every stroke into visible (and, with keepHidden, hidden) pieces.
 // Parallel over strokes; the order of the result (by stroke, then along it)
