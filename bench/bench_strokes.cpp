@@ -2,7 +2,7 @@
 // forty-surface dinner): 10,000 importance isoclines and 10,000 shading
 // orthoclines, each 5% of the scene's diagonal, and the silhouettes of a view.
 //
-//   bench_strokes [--scene=FILE] [--keep-freed-memory] [benchmark flags]
+//   bench_strokes [--scene=FILE|synthetic] [--keep-freed-memory] [benchmark flags]
 //
 // FILE defaults to scenes/dinner/dinner.json (next to the build folder, or in
 // the working folder) when it exists, else a synthetic
@@ -88,6 +88,13 @@ Scene syntheticScene() {
   return s;
 }
 
+// scenes/dinner/dinner.json beside the build folder (build/bin/..).
+std::filesystem::path exeDinner() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path() : exe.parent_path() / ".." / ".." / "scenes" / "dinner" / "dinner.json";
+}
+
 struct Fixture {
   Scene scene;
   SceneImportance importance;
@@ -99,11 +106,10 @@ const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
     std::string path = g_scenePath;
-    std::error_code ec;
-    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    for (const auto& guess : {exe.parent_path() / ".." / ".." / "scenes" / "dinner" / "dinner.json",
-                              std::filesystem::path("scenes/dinner/dinner.json")})
-      if (path.empty() && !ec && std::filesystem::exists(guess)) path = guess.string();
+    if (path == "synthetic") path.clear();
+    else if (path.empty())
+      for (const auto& guess : {exeDinner(), std::filesystem::path("scenes/dinner/dinner.json")})
+        if (path.empty() && std::filesystem::exists(guess)) path = guess.string();
     if (!path.empty()) {
       x.scene = loadScene(path);
       x.name = path;

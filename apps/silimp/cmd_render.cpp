@@ -1,0 +1,226 @@
+// `silimp render INPUT -o OUT.svg|.pdf|.png`: the line drawing (paper §3
+// Algorithm 1 and §4, Fig. 12) of a scene JSON or a single geometry file,
+// with automatic camera and defaults; options override the scene's values.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "io/load.hpp"
+#include "render/cairo_output.hpp"
+#include "render/lines_json.hpp"
+#include "render/render_scene.hpp"
+
+namespace silimp::cli {
+namespace {
+
+struct RenderCliOptions {
+  std::string input, output, linesJson;
+  std::optional<int> width, height;
+  std::string camera;  // "", "ortho", "persp"
+  std::string dir, eye, target, up, light;
+  std::optional<double> fov, margin;
+  std::string kinds;
+  bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
+  std::optional<int> isoclines, orthoclines, curvature, isoparametric;
+  std::optional<double> length, threshold, lineWidth, silhouetteWidth;
+  bool absoluteLength = false;
+  std::optional<std::uint64_t> seed;
+  std::string hidden;
+  int scale = 2;
+  CommonOptions common;
+};
+
+Vec3 parseVec3(const std::string& text, const char* option) {
+  std::istringstream in(text);
+  double v[3];
+  char comma;
+  if (!(in >> v[0] >> comma) || comma != ',' || !(in >> v[1] >> comma) || comma != ',' || !(in >> v[2]))
+    throw InputError(std::string(option) + ": expected three numbers x,y,z, got \"" + text + "\"");
+  std::string rest;
+  if (in >> rest) throw InputError(std::string(option) + ": expected three numbers x,y,z, got \"" + text + "\"");
+  const Vec3 r(v[0], v[1], v[2]);
+  if (!r.allFinite()) throw InputError(std::string(option) + ": coordinates must be finite");
+  return r;
+}
+
+// Default seed counts for kinds named in --kinds whose count is 0.
+constexpr int kDefaultCurvature = 2000, kDefaultIsoparametric = 400, kDefaultImportance = 4000;
+
+void applyKinds(const std::string& list, Style& s) {
+  std::map<std::string, bool> on{{"silhouette", false}, {"boundary", false}, {"crease", false}, {"isocline", false},
+                                 {"orthocline", false}, {"curvature", false}, {"isoparametric", false}};
+  std::istringstream in(list);
+  std::string k;
+  while (std::getline(in, k, ',')) {
+    if (k.empty()) continue;
+    auto it = on.find(k);
+    if (it == on.end())
+      throw InputError("--kinds: unknown stroke kind \"" + k +
+                       "\" (expected silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric)");
+    it->second = true;
+  }
+  s.silhouettes = on["silhouette"];
+  s.boundaries = on["boundary"];
+  s.creases = on["crease"];
+  auto count = [](bool enabled, int current, int fallback) { return enabled ? (current > 0 ? current : fallback) : 0; };
+  s.isoclines = count(on["isocline"], s.isoclines, kDefaultImportance);
+  s.orthoclines = count(on["orthocline"], s.orthoclines, kDefaultImportance);
+  s.curvatureLines = count(on["curvature"], s.curvatureLines, kDefaultCurvature);
+  s.isoparametric = count(on["isoparametric"], s.isoparametric, kDefaultIsoparametric);
+}
+
+// Command-line values over the scene's.
+void applyOptions(const RenderCliOptions& o, Scene& scene) {
+  if (o.width) scene.width = *o.width;
+  if (o.height) scene.height = *o.height;
+  CameraSpec& c = scene.camera;
+  if (o.camera == "ortho") c.projection = Projection::Orthographic;
+  if (o.camera == "persp") c.projection = Projection::Perspective;
+  if (!o.dir.empty()) c.direction = parseVec3(o.dir, "--dir");
+  if (!o.eye.empty()) c.eye = parseVec3(o.eye, "--eye");
+  if (!o.target.empty()) c.target = parseVec3(o.target, "--target");
+  if (!o.up.empty()) c.up = parseVec3(o.up, "--up");
+  if (o.fov) c.fovDegrees = *o.fov;
+  if (o.margin) c.margin = *o.margin;
+  if (!o.light.empty()) {
+    const Vec3 l = parseVec3(o.light, "--light");
+    if (!(l.norm() > 0.0)) throw InputError("--light: direction must not be zero");
+    if (scene.lights.empty()) scene.lights.push_back(Light{});
+    scene.lights[0].direction = l.normalized();
+  }
+  Style& s = scene.style;
+  if (o.isoclines) s.isoclines = *o.isoclines;
+  if (o.orthoclines) s.orthoclines = *o.orthoclines;
+  if (o.curvature) s.curvatureLines = *o.curvature;
+  if (o.isoparametric) s.isoparametric = *o.isoparametric;
+  if (!o.kinds.empty()) applyKinds(o.kinds, s);
+  if (o.noSilhouettes) s.silhouettes = false;
+  if (o.noBoundaries) s.boundaries = false;
+  if (o.noCreases) s.creases = false;
+  if (o.noIsoclines) s.isoclines = 0;
+  if (o.noOrthoclines) s.orthoclines = 0;
+  if (o.length) {
+    s.strokeLength = *o.length;
+    s.lengthAbsolute = o.absoluteLength;
+  }
+  if (o.threshold) s.threshold = *o.threshold;
+  if (o.lineWidth) s.lineWidth = *o.lineWidth;
+  if (o.silhouetteWidth) s.silhouetteWidth = *o.silhouetteWidth;
+  if (o.seed) s.seed = *o.seed;
+  if (o.hidden == "drop") s.hidden = HiddenStyle::Drop;
+  if (o.hidden == "dashed") s.hidden = HiddenStyle::Dashed;
+}
+
+// One-line progress bar on stderr, redrawn in place.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool on) : on_(on) {}
+  ~ProgressBar() { finish(); }
+  void operator()(std::string_view stage, double f) {
+    if (!on_) return;
+    const int width = 30, filled = static_cast<int>(f * width + 0.5);
+    std::string bar(filled, '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r[%s] %3d%% %-14.*s", bar.c_str(), static_cast<int>(f * 100 + 0.5),
+                 static_cast<int>(stage.size()), stage.data());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
+  }
+
+ private:
+  bool on_;
+  bool drawn_ = false;
+};
+
+int runRender(const RenderCliOptions& o) {
+  pictureFormatOf(o.output);  // fail on a bad extension before any work
+  ThreadLimit threads(o.common.threads);
+  Scene scene = loadScene(o.input);
+  applyOptions(o, scene);
+  if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
+    throw InputError("picture size must be between 1x1 and 16384x16384 pixels");
+
+  ProgressBar bar(!o.common.quiet && ::isatty(STDERR_FILENO));
+  RenderOptions ro;
+  ro.bufferScale = o.scale;
+  ro.progress = [&bar](std::string_view stage, double f) { bar(stage, f); };
+  const RenderResult r = renderScene(scene, ro);
+  bar("writing", 1.0);
+  writeDrawing(r.drawing, o.output);
+  if (!o.linesJson.empty()) writeLinesJson(o.linesJson, r.camera, r.strokes, r.pieces);
+  bar.finish();
+  if (!o.common.quiet) {
+    std::size_t visible = 0;
+    for (const StrokePiece& p : r.pieces) visible += p.visible;
+    std::fprintf(stderr,
+                 "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths; %.0f ms "
+                 "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",
+                 o.output.c_str(), scene.width, scene.height, r.strokes.size(), visible, r.drawing.pathCount(),
+                 r.ms.tessellate + r.ms.depth + r.ms.importance + r.ms.strokes + r.ms.visibility + r.ms.style,
+                 r.ms.tessellate, r.ms.depth, r.ms.importance, r.ms.strokes, r.ms.visibility, r.ms.style);
+  }
+  return kExitOk;
+}
+
+const CommandRegistration reg(
+    30, "render", "Line drawing of a scene or geometry file as SVG, PDF or PNG (paper Fig. 12)", [](CLI::App& sub) {
+      auto o = std::make_shared<RenderCliOptions>();
+      sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, surface JSON, mesh or teapot file")->required();
+      sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension)")->required();
+      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(CLI::Range(16, 16384));
+      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(CLI::Range(16, 16384));
+      sub.add_option("--camera", o->camera, "Projection: ortho or persp")->check(CLI::IsMember({"ortho", "persp"}));
+      sub.add_option("--dir", o->dir, "View direction x,y,z (into the scene; orthographic)");
+      sub.add_option("--eye", o->eye, "Eye position x,y,z");
+      sub.add_option("--target", o->target, "Point looked at x,y,z");
+      sub.add_option("--up", o->up, "Up direction x,y,z");
+      sub.add_option("--fov", o->fov, "Vertical field of view in degrees (perspective)")->check(CLI::Range(1.0, 170.0));
+      sub.add_option("--margin", o->margin, "Automatic framing: fraction of the frame left empty")->check(CLI::Range(0.0, 0.45));
+      sub.add_option("--light", o->light, "Direction towards the (first) light x,y,z");
+      sub.add_option("--kinds", o->kinds,
+                     "Stroke kinds to draw, comma-separated: silhouette, boundary, crease, isocline, orthocline, "
+                     "curvature, isoparametric (the others are off)");
+      sub.add_flag("--no-silhouettes", o->noSilhouettes, "No silhouette lines");
+      sub.add_flag("--no-boundaries", o->noBoundaries, "No boundary lines");
+      sub.add_flag("--no-creases", o->noCreases, "No crease lines");
+      sub.add_flag("--no-isoclines", o->noIsoclines, "No importance strokes");
+      sub.add_flag("--no-orthoclines", o->noOrthoclines, "No shading strokes");
+      sub.add_option("--isoclines", o->isoclines, "Importance strokes (seed count)")->check(CLI::Range(0, 10000000));
+      sub.add_option("--orthoclines", o->orthoclines, "Shading strokes (seed count)")->check(CLI::Range(0, 10000000));
+      sub.add_option("--curvature", o->curvature, "Strokes along lines of curvature (seed count)")
+          ->check(CLI::Range(0, 10000000));
+      sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")->check(CLI::Range(0, 10000000));
+      sub.add_option("--length", o->length, "Stroke length: fraction of the scene's diagonal (or absolute, see below)")
+          ->check(CLI::PositiveNumber);
+      sub.add_flag("--absolute-length", o->absoluteLength, "--length is in scene units");
+      sub.add_option("--threshold", o->threshold, "Importance threshold in [0, 1] for importance strokes")
+          ->check(CLI::Range(0.0, 1.0));
+      sub.add_option("--line-width", o->lineWidth, "Base stroke width in pixels")->check(CLI::Range(0.0, 100.0));
+      sub.add_option("--silhouette-width", o->silhouetteWidth, "Silhouette width in pixels")->check(CLI::Range(0.0, 100.0));
+      sub.add_option("--seed", o->seed, "Random seed (same seed, same picture)");
+      sub.add_option("--hidden", o->hidden, "Hidden lines: drop, or dashed (grey dashes)")
+          ->check(CLI::IsMember({"drop", "dashed"}));
+      sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
+      sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(CLI::Range(1, 4));
+      addThreadsOption(sub, o->common);
+      sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr");
+      sub.footer(
+          "Exit status: 0 success, 1 failure, 2 bad input (unreadable or invalid file, bad option value).\n"
+          "The picture (and --lines-json) is written to a hidden temporary file beside it and renamed when\n"
+          "complete: an interrupted or failed render leaves no partial output (see docs/cli.md).");
+      return [o] { return runRender(*o); };
+    });
+
+}  // namespace
+}  // namespace silimp::cli
