@@ -54,10 +54,10 @@ void dinner(const fs::path& dir) {
 void mask(const fs::path& dir) {
   const auto b = scenegen::maskScene();
   occt::writeStep((dir / "mask.step").string(), b.faces());
-  json camera{{"projection", "orthographic"}, {"direction", {0, 0, -1}}, {"up", {0, 1, 0}}};
+  json camera{{"projection", "orthographic"}, {"direction", {0.9, -0.2, -1}}, {"up", {0, 1, 0}}};
   json light = json::array({{{"direction", {-0.4, 0.5, 0.75}}}});
   writeJson(dir / "mask.json", {{"$schema", "../../docs/scene.schema.json"},
-                                {"comment", "Paper Fig. 12(b,c): one trimmed bicubic surface, 50 x 50 poles, head on."},
+                                {"comment", "Paper Fig. 12(b,c): one trimmed bicubic surface, 50 x 50 poles, turned a little so that the nose shows its silhouettes."},
                                 {"objects", json::array({{{"name", "mask"}, {"file", "mask.step"}}})},
                                 {"camera", camera}, {"lights", light},
                                 {"style", {{"isoclines", 5000}, {"orthoclines", 5000}, {"length", 0.04}}},

@@ -1,0 +1,73 @@
+#!/bin/sh
+# Regenerates docs/gallery/: the paper's figures (Elber & Cohen, Figs. 4-12)
+# drawn by silimp from the scenes in scenes/. Meshes are read in place from
+# ../shared/data, so this needs the shared folder beside the clone.
+#
+#   scripts/gallery.sh [OUTPUT_FOLDER]      (default docs/gallery)
+#
+# Builds first if build/bin/silimp is missing (scripts/setup.sh).
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-$here/docs/gallery}
+silimp=$here/build/bin/silimp
+[ -x "$silimp" ] || "$here/scripts/setup.sh"
+if [ ! -d "$here/../shared/data/mesh" ]; then
+  echo "gallery.sh: $here/../shared/data is missing (the meshes are read from there)" >&2
+  exit 2
+fi
+mkdir -p "$out"
+cd "$here/scenes"
+
+render() {  # OUTPUT-NAME SCENE [silimp render options...]
+  name=$1 scene=$2
+  shift 2
+  "$silimp" render "$scene" -o "$out/$name.png" --seed 1 --quiet "$@"
+  echo "$out/$name.png"
+}
+
+# Fig. 4: the wine glass with strokes of one kind each, no importance.
+render fig04a-wineglass-isoclines wineglass/wineglass-isoclines.json
+render fig04b-wineglass-orthoclines wineglass/wineglass-orthoclines.json
+render fig04c-wineglass-curvature wineglass/wineglass-curvature.json
+
+# Fig. 5: the importance map, green (low) through blue to red (high).
+"$silimp" importance gallery/cow.json -o "$out/fig05-cow-importance.png" --width 700 --height 560 --quiet
+echo "$out/fig05-cow-importance.png"
+
+# Fig. 6: silhouettes only; importance isoclines; plus shading orthoclines.
+render fig06a-armadillo-silhouettes gallery/armadillo.json --kinds silhouette,boundary
+render fig06b-armadillo-isoclines gallery/armadillo.json --kinds silhouette,boundary,isocline --isoclines 6000
+render fig06c-armadillo-shaded gallery/armadillo.json --kinds silhouette,boundary,isocline,orthocline \
+  --isoclines 6000 --orthoclines 5000
+
+# Fig. 7: silhouettes, then lines-of-curvature strokes seeded only where the
+# normalised importance passes three threshold levels.
+render fig07a-cow-silhouettes gallery/cow.json --height 560 --kinds silhouette,boundary
+for t in 0.1 0.3 0.5; do
+  render "fig07-cow-threshold-$t" gallery/cow.json --height 560 --kinds silhouette,boundary,curvature \
+    --curvature 5000 --threshold "$t"
+done
+
+# Fig. 8 (the David statue there): silhouettes; shading; importance; both.
+render fig08a-bunny-silhouettes gallery/bunny.json --kinds silhouette,boundary
+render fig08b-bunny-shading gallery/bunny.json --kinds silhouette,boundary,orthocline --orthoclines 6000
+render fig08c-bunny-isoclines gallery/bunny.json --kinds silhouette,boundary,isocline --isoclines 6000
+render fig08d-bunny-both gallery/bunny.json --kinds silhouette,boundary,isocline,orthocline \
+  --isoclines 6000 --orthoclines 5000
+
+# Fig. 9 (David's head there): importance isoclines, then with shading.
+render fig09a-face-isoclines gallery/face.json --kinds silhouette,boundary,isocline --isoclines 8000
+render fig09b-face-shaded gallery/face.json --kinds silhouette,boundary,isocline,orthocline \
+  --isoclines 8000 --orthoclines 6000
+
+# Figs. 10 and 11: complete drawings (importance isoclines and shading orthoclines).
+render fig10a-spot gallery/spot.json
+render fig10b-fandisk gallery/fandisk.json
+render fig11a-bob gallery/bob.json
+render fig11b-teapot teapot/teapot.json --width 800 --height 600
+
+# Fig. 12: the dinner scene (transparent glassware hides nothing) and the
+# trimmed bicubic mask, silhouettes only and with importance strokes.
+render fig12a-dinner dinner/dinner.json
+render fig12b-mask-silhouettes mask/mask-silhouettes.json
+render fig12c-mask mask/mask.json
