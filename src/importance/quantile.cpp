@@ -17,28 +17,43 @@ constexpr std::size_t kMaxChunks = 64;
 
 bool usable(float x, float w) { return std::isfinite(x) && x >= 0.0f && std::isfinite(w) && w > 0.0f; }
 
-// Histograms of `bins` doubles per chunk of groups; key(x) < 0 skips x.
+// Histograms of `bins` doubles per chunk of groups, summed over the chunks
+// in order; key(x) < 0 skips x. A chunk keeps only the bins it touched
+// (dense per-chunk arrays would be tens of megabytes of fresh pages for a
+// few hundred thousand values); adding the untouched bins' zeros changed
+// nothing, so the sums are the dense ones bit for bit.
 template <class Key>
 std::vector<double> histogram(std::span<const std::span<const float>> values,
                               std::span<const std::span<const float>> weights, int bins, const Key& key) {
   const std::size_t G = values.size();
   const std::size_t grain = std::max<std::size_t>(1, (G + kMaxChunks - 1) / kMaxChunks);
   const std::size_t chunks = (G + grain - 1) / grain;
-  std::vector<double> per(chunks * static_cast<std::size_t>(bins), 0.0);
+  std::vector<std::vector<std::pair<int, double>>> per(chunks);
   parallelFor(G, grain, [&](std::size_t g0, std::size_t g1) {
-    double* h = per.data() + (g0 / grain) * static_cast<std::size_t>(bins);
-    for (std::size_t g = g0; g < g1; ++g) {
+    thread_local std::vector<double> h;
+    thread_local std::vector<int> touched;
+    h.resize(static_cast<std::size_t>(bins), 0.0);
+    touched.clear();
+    for (std::size_t g = g0; g < g1; ++g) {  // one chunk (parallelFor's ranges are its grains)
       const std::span<const float> x = values[g], w = weights[g];
       for (std::size_t i = 0; i < x.size(); ++i) {
         if (!usable(x[i], w[i])) continue;
         const int k = key(std::bit_cast<std::uint32_t>(x[i]));
-        if (k >= 0) h[k] += w[i];
+        if (k < 0) continue;
+        if (h[k] == 0.0) touched.push_back(k);
+        h[k] += w[i];
       }
+    }
+    auto& out = per[g0 / grain];
+    out.reserve(touched.size());
+    for (int k : touched) {
+      out.emplace_back(k, h[k]);
+      h[k] = 0.0;
     }
   });
   std::vector<double> total(bins, 0.0);
-  for (std::size_t c = 0; c < chunks; ++c)
-    for (int b = 0; b < bins; ++b) total[b] += per[c * bins + b];
+  for (const auto& chunk : per)
+    for (const auto& [k, v] : chunk) total[k] += v;
   return total;
 }
 
