@@ -80,9 +80,15 @@ class DepthBuffer {
   Camera camera_;
   int scale_ = 1, width_ = 0, height_ = 0;
   // Pixels and per-primitive data are allocated without initialisation and
-  // first written by the parallel passes (so page faults are spread).
-  std::unique_ptr<float[]> depth_;
-  std::unique_ptr<std::int32_t[]> prim_;
+  // first written by the parallel passes (so page faults are spread), on
+  // huge pages where the system offers them (depth_buffer.cpp).
+  struct FreeDelete {
+    void operator()(void* p) const;
+  };
+  template <class T>
+  using Array = std::unique_ptr<T[], FreeDelete>;
+  Array<float> depth_;
+  Array<std::int32_t> prim_;
   // Projected geometry: vertices (x, y in buffer pixels; depth) and their
   // (u,v); triangles with their part, source triangle and depth slope.
   std::vector<Vec3> verts_;
@@ -99,7 +105,7 @@ class DepthBuffer {
     double slope;  // HUGE_VAL: degenerate on screen, never drawn
     std::uint8_t front;
   };
-  std::unique_ptr<PrimPlanes[]> planes_;
+  Array<PrimPlanes> planes_;
   bool perspective_ = false;
   std::vector<int> partObject_, partFace_;
   std::vector<double> partTol_;
