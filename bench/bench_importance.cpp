@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "bench_support.hpp"
+#include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 #include "core/rng.hpp"
 #include "importance/mesh_importance.hpp"
@@ -36,25 +37,32 @@ void BM_MeshEdgeImportance(benchmark::State& state) {
   const TriMesh& m = bigMesh();
   ThreadLimit limit(static_cast<int>(state.range(0)));
   std::vector<Vec3> fn(m.triangles.size());
+  const long faults = bench::minorFaults();
   for (auto _ : state) {
     const MeshTopology topo = buildTopology(m);
     faceNormals(m, fn);
-    std::vector<float> edge(topo.edgeCount());
-    std::vector<std::uint8_t> info(topo.edgeCount());
+    // The output on huge pages, as meshImportance allocates it.
+    std::vector<float> edge;
+    std::vector<std::uint8_t> info;
+    resizeHuge(edge, topo.edgeCount());
+    resizeHuge(info, topo.edgeCount());
     edgeImportance(m, topo, fn, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
+  state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);
   state.counters["triangles"] = static_cast<double>(m.triangles.size());
 }
-BENCHMARK(BM_MeshEdgeImportance)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshEdgeImportance)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // The parts: adjacency alone, and Theorem 1 alone on a built adjacency.
 void BM_MeshTopologyOnly(benchmark::State& state) {
   const TriMesh& m = bigMesh();
   ThreadLimit limit(static_cast<int>(state.range(0)));
+  const long faults = bench::minorFaults();
   for (auto _ : state) benchmark::DoNotOptimize(buildTopology(m).edges.data());
+  state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);
 }
-BENCHMARK(BM_MeshTopologyOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshTopologyOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 void BM_MeshEdgesOnly(benchmark::State& state) {
   const TriMesh& m = bigMesh();
@@ -63,13 +71,15 @@ void BM_MeshEdgesOnly(benchmark::State& state) {
   std::vector<Vec3> fn(m.triangles.size());
   std::vector<float> edge(topo.edgeCount());
   std::vector<std::uint8_t> info(topo.edgeCount());
+  const long faults = bench::minorFaults();
   for (auto _ : state) {
     faceNormals(m, fn);
     edgeImportance(m, topo, fn, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
+  state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);
 }
-BENCHMARK(BM_MeshEdgesOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshEdgesOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Baseline: one plain serial pass computing every triangle's unit normal.
 void BM_BaselineTriangleNormals(benchmark::State& state) {

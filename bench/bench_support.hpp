@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 #include <cstdlib>
 #include <cstring>
@@ -77,6 +78,18 @@ inline TriMesh midpointSubdivide(const TriMesh& m) {
     out.triangles.emplace_back(a, b, c);
   }
   return out;
+}
+
+// Minor page faults of this process so far (first touches of fresh memory,
+// ~7 us each on the shared VM). faultCounter turns a difference into a
+// per-iteration counter, to see the allocator apart from the algorithm.
+inline long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+inline benchmark::Counter faultCounter(long faults) {
+  return benchmark::Counter(static_cast<double>(faults), benchmark::Counter::kAvgIterations);
 }
 
 // The bunny (69,451 triangles) subdivided twice: 1,111,216 triangles.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 #include "importance/spherical.hpp"
 
@@ -107,13 +108,13 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
 MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule) {
   MeshImportance m;
   const std::size_t nt = mesh.triangles.size(), ne = static_cast<std::size_t>(topo->edgeCount());
-  std::vector<Vec3> fn(nt);
-  faceNormals(mesh, fn);
-  m.edge.resize(ne);
-  m.informative.resize(ne);
-  edgeImportance(mesh, *topo, fn, m.edge, m.informative);
+  HugeArray<Vec3> fn(nt);
+  faceNormals(mesh, {fn.get(), nt});
+  resizeHuge(m.edge, ne);
+  resizeHuge(m.informative, ne);
+  edgeImportance(mesh, *topo, {fn.get(), nt}, m.edge, m.informative);
 
-  m.triangle.resize(nt);
+  resizeHuge(m.triangle, nt);
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
       float sum = 0.0f, best = 0.0f;

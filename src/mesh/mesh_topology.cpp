@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <memory>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 
 // Both tables come from stable counting sorts of the 3T corners: half-edge
@@ -29,13 +29,6 @@ using u32 = std::uint32_t;
 using u16 = std::uint16_t;
 
 constexpr std::size_t kTriangleGrain = std::size_t(1) << 15;
-
-// Uninitialised storage for trivially constructible scratch that is fully
-// overwritten (std::vector would first zero it: a wasted pass).
-template <class T>
-std::unique_ptr<T[]> scratchArray(std::size_t n) {
-  return std::unique_ptr<T[]>(new T[n]);
-}
 
 // A half-edge within its bucket: the key (smaller vertex) is stored apart,
 // as its offset in the bucket, to keep the staged arrays small.
@@ -135,10 +128,10 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   if (corners) bucketPrefix(L, cornerCursor, cornerBucket);
 
   // 2. Scatter into bucket order (stable: chunk order, then index order).
-  auto half = scratchArray<HalfEdge>(nh);
-  auto halfLow = scratchArray<u16>(nh);
-  auto cornerTri = scratchArray<u32>(corners ? nh : 0);
-  auto cornerLow = scratchArray<u16>(corners ? nh : 0);
+  auto half = HugeArray<HalfEdge>(nh);
+  auto halfLow = HugeArray<u16>(nh);
+  auto cornerTri = HugeArray<u32>(corners ? nh : 0);
+  auto cornerLow = HugeArray<u16>(corners ? nh : 0);
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
     u32* eat = edgeCursor.data() + (t0 / kTriangleGrain) * L.buckets;
     u32* cat = corners ? cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets : nullptr;
@@ -163,10 +156,10 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   //    half-edges are sorted in place, then by the other vertex, and the
   //    unique edges of the bucket counted.
   if (corners) {
-    topo.vertexTriangleStart.resize(nv + 1);
-    topo.vertexTriangles.resize(nh);
+    resizeHuge(topo.vertexTriangleStart, nv + 1);
+    resizeHuge(topo.vertexTriangles, nh);
   }
-  auto vertexEdgeStart = scratchArray<int>(nv + 1);  // first half-edge of each smaller vertex
+  auto vertexEdgeStart = HugeArray<int>(nv + 1);  // first half-edge of each smaller vertex
   std::vector<int> bucketEdges(L.buckets + 1, 0);
   parallelFor(L.buckets, 1, [&](std::size_t b0, std::size_t b1) {
     std::vector<u32> count(std::size_t(1) << L.shift);
@@ -219,12 +212,13 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   const int ne = bucketEdges[L.buckets];
 
   // 4. Number the edges bucket by bucket and fill the edge and triangle tables.
-  topo.edges.resize(ne);
-  topo.edgeFaceStart.resize(std::size_t(ne) + 1);
-  topo.edgeKind.resize(ne);
-  topo.edgeFaces.resize(nh);
-  topo.triangleEdges.resize(nt);
-  topo.neighbors.resize(nt);
+  // The output arrays on huge pages: fresh 4 KiB pages would fault ~20k times.
+  resizeHuge(topo.edges, ne);
+  resizeHuge(topo.edgeFaceStart, std::size_t(ne) + 1);
+  resizeHuge(topo.edgeKind, ne);
+  resizeHuge(topo.edgeFaces, nh);
+  resizeHuge(topo.triangleEdges, nt);
+  resizeHuge(topo.neighbors, nt);
   int* triEdge = nt ? topo.triangleEdges[0].data() : nullptr;
   int* nbr = nt ? topo.neighbors[0].data() : nullptr;
   std::vector<int> bucketBoundary(L.buckets, 0), bucketNonManifold(L.buckets, 0);
