@@ -154,6 +154,7 @@ class Splitter {
         st_.face < static_cast<int>(scene.objects[st_.object].faces.size())) {
       const auto& surf = scene.objects[st_.object].faces[st_.face].surface;
       if (surf) {
+        surface_ = surf.get();
         const Domain d = surf->domain();
         wrapU_ = surf->periodicU() ? d.width() : 0.0;
         wrapV_ = surf->periodicV() ? d.height() : 0.0;
@@ -279,7 +280,11 @@ class Splitter {
     piece.stroke = index_;
     piece.visible = visible;
     auto push = [&](double g) {
-      const StrokeVertex v = at(g);
+      StrokeVertex v = at(g);
+      // A cut between two vertices: the point on the surface at the
+      // interpolated (u,v), not on the chord, so that p = S(uv) holds for
+      // every output point (lines JSON).
+      if (surface_ && g != std::floor(g)) v.p = surface_->point(v.uv.x(), v.uv.y());
       if (!piece.points.empty() && (piece.points.back().p - v.p).squaredNorm() <= 1e-24 * (1.0 + v.p.squaredNorm()))
         return;
       piece.points.push_back(v);
@@ -298,6 +303,7 @@ class Splitter {
   int index_;
   const DepthBuffer& buf_;
   const VisibilityOptions& o_;
+  const ParametricSurface* surface_ = nullptr;  // surface strokes: their face's surface
   double wrapU_ = 0.0, wrapV_ = 0.0, u0_ = 0.0, v0_ = 0.0;
   std::vector<double> arc_;
   double total_ = 0.0;
