@@ -72,6 +72,18 @@ RunResult runSilimp(const std::vector<std::string>& args) {
   return r;
 }
 
+std::pair<int, int> pngSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[24];
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return {-1, -1};
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  for (int k = 0; k < 8; ++k)
+    if (h[k] != sig[k]) return {-1, -1};
+  if (h[12] != 'I' || h[13] != 'H' || h[14] != 'D' || h[15] != 'R') return {-1, -1};
+  auto be32 = [&](int o) { return (h[o] << 24) | (h[o + 1] << 16) | (h[o + 2] << 8) | h[o + 3]; };
+  return {be32(16), be32(20)};
+}
+
 TempDir::TempDir() {
   std::string tmpl = (std::filesystem::temp_directory_path() / "silimp-test-XXXXXX").string();
   if (!::mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace silimp::test {
@@ -26,6 +27,9 @@ struct RunResult {
 };
 // Runs build/bin/silimp with the given arguments (each shell-quoted here).
 RunResult runSilimp(const std::vector<std::string>& args);
+
+// Width and height from a PNG's IHDR chunk ({-1, -1} if it is not a PNG).
+std::pair<int, int> pngSize(const std::string& path);
 
 // A fresh temporary folder removed when the object goes away.
 class TempDir {
