@@ -14,7 +14,7 @@ namespace silimp {
 
 inline constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
 // Smaller arrays would waste most of a huge page: they use ordinary memory.
-inline constexpr std::size_t kHugeArrayMinBytes = std::size_t(4) << 20;
+inline constexpr std::size_t kHugeArrayMinBytes = std::size_t(1) << 20;
 
 // Uninitialised storage of `bytes`: its own 2 MiB-aligned mapping advised for
 // huge pages when at least kHugeArrayMinBytes, else operator new. Throws

@@ -9,15 +9,16 @@
 #include "core/huge_pages.hpp"
 #include "core/parallel.hpp"
 
-// Both tables come from stable counting sorts of the 3T corners: half-edge
-// 3t+k (corner k to k+1 of triangle t) keyed by its smaller vertex, and
-// corner 3t+k keyed by its vertex. Each sort has two levels so that every
-// counter array and every write stream stays in cache:
+// Both tables come from one stable counting sort of the 3T corners (corner
+// 3t+k keyed by its vertex), in two levels so that every counter array and
+// every write stream stays in cache:
 //  1. per chunk of triangles, histograms over buckets of 2^shift consecutive
-//     keys (at most ~256 buckets, so the scatter has few write streams);
+//     vertices (at most ~256 buckets, so the scatter has few write streams);
 //  2. bucket-major prefix sums, then a scatter into bucket order;
-//  3. per bucket, a local counting sort by key (and, for half-edges, by the
-//     other vertex), which yields the unique edges in (a, b) order.
+//  3. per bucket, a local counting sort by vertex: the vertex -> triangles
+//     lists. Each vertex v then takes from its corners the half-edges whose
+//     smaller end it is, sorted by the other end: the unique edges in (a, b)
+//     order, with their faces ascending (no second sort of half-edges).
 // Chunks and buckets are fixed by the input size, and every write position is
 // fixed by the stable counts, so the output is the same on any thread count.
 
@@ -35,6 +36,13 @@ constexpr std::size_t kTriangleGrain = std::size_t(1) << 15;
 struct HalfEdge {
   u32 other;  // larger vertex
   u32 he;     // 3 t + k
+};
+
+// Corner k of triangle t in the vertex sort, with the vertices at corners
+// k + 1 and k + 2 (mod 3).
+struct Corner {
+  u32 id;  // 3 t + k
+  u32 next, prev;
 };
 
 // Orders one vertex's half-edges by their other vertex, keeping half-edge
@@ -98,11 +106,11 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
 
   // 1. Histograms of half-edges (by smaller vertex) and corners (by vertex)
   //    per chunk and bucket; invalid triangles are only flagged here.
-  std::vector<u32> edgeCursor(L.chunks * L.buckets, 0), cornerCursor(corners ? L.chunks * L.buckets : 0, 0);
+  std::vector<u32> edgeCursor(L.chunks * L.buckets, 0), cornerCursor(L.chunks * L.buckets, 0);
   std::atomic<bool> invalid{false};
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
     u32* eh = edgeCursor.data() + (t0 / kTriangleGrain) * L.buckets;
-    u32* ch = corners ? cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets : nullptr;
+    u32* ch = cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets;
     bool bad = false;
     for (std::size_t t = t0; t < t1; ++t) {
       // Negative indices wrap to huge unsigned values and fail the range test.
@@ -114,94 +122,83 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
       ++eh[std::min(a, b) >> L.shift];
       ++eh[std::min(b, c) >> L.shift];
       ++eh[std::min(c, a) >> L.shift];
-      if (corners) {
-        ++ch[a >> L.shift];
-        ++ch[b >> L.shift];
-        ++ch[c >> L.shift];
-      }
+      ++ch[a >> L.shift];
+      ++ch[b >> L.shift];
+      ++ch[c >> L.shift];
     }
     if (bad) invalid = true;
   });
   if (invalid) validateMesh(mesh);  // throws, naming the first bad triangle
   std::vector<std::size_t> edgeBucket, cornerBucket;
-  bucketPrefix(L, edgeCursor, edgeBucket);
-  if (corners) bucketPrefix(L, cornerCursor, cornerBucket);
+  bucketPrefix(L, edgeCursor, edgeBucket);  // only the bucket starts are used
+  bucketPrefix(L, cornerCursor, cornerBucket);
 
-  // 2. Scatter into bucket order (stable: chunk order, then index order).
-  auto half = HugeArray<HalfEdge>(nh);
-  auto halfLow = HugeArray<u16>(nh);
-  auto cornerTri = HugeArray<u32>(corners ? nh : 0);
-  auto cornerLow = HugeArray<u16>(corners ? nh : 0);
+  // 2. Scatter the corners 3t+k into bucket order (stable: chunk order, then
+  //    index order), with their vertex's offset in the bucket and the two
+  //    other corners' vertices (step 3 then reads no triangle: those reads
+  //    would be scattered, here they are sequential).
+  auto corner = HugeArray<Corner>(nh);
+  auto cornerLow = HugeArray<u16>(nh);
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
-    u32* eat = edgeCursor.data() + (t0 / kTriangleGrain) * L.buckets;
-    u32* cat = corners ? cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets : nullptr;
+    u32* cat = cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets;
     for (std::size_t t = t0; t < t1; ++t) {
-      const u32 v[3] = {u32(tri[t][0]), u32(tri[t][1]), u32(tri[t][2])};
       for (int k = 0; k < 3; ++k) {
-        const u32 a = v[k], b = v[k == 2 ? 0 : k + 1];
-        const u32 lo = std::min(a, b);
-        const u32 pe = eat[lo >> L.shift]++;
-        half[pe] = HalfEdge{std::max(a, b), static_cast<u32>(3 * t + k)};
-        halfLow[pe] = static_cast<u16>(lo & lowMask);
-        if (corners) {
-          const u32 pc = cat[a >> L.shift]++;
-          cornerTri[pc] = static_cast<u32>(t);
-          cornerLow[pc] = static_cast<u16>(a & lowMask);
-        }
+        const u32 a = u32(tri[t][k]);
+        const u32 pc = cat[a >> L.shift]++;
+        corner[pc] = Corner{static_cast<u32>(3 * t + k), u32(tri[t][k == 2 ? 0 : k + 1]), u32(tri[t][k == 0 ? 2 : k - 1])};
+        cornerLow[pc] = static_cast<u16>(a & lowMask);
       }
     }
   });
 
-  // 3. Per bucket: counting sort by key. Corners land in their final place;
-  //    half-edges are sorted in place, then by the other vertex, and the
-  //    unique edges of the bucket counted.
+  // 3. Per bucket: counting sort of its corners by vertex (the final
+  //    vertex -> triangles lists), then each vertex v gathers from its
+  //    corners the half-edges it owns (v the smaller end), sorted by (other
+  //    vertex, half-edge), into the bucket's stretch of `half`; the unique
+  //    edges of the bucket are counted.
   if (corners) {
     resizeHuge(topo.vertexTriangleStart, nv + 1);
     resizeHuge(topo.vertexTriangles, nh);
   }
+  auto half = HugeArray<HalfEdge>(nh);
   auto vertexEdgeStart = HugeArray<int>(nv + 1);  // first half-edge of each smaller vertex
   std::vector<int> bucketEdges(L.buckets + 1, 0);
   parallelFor(L.buckets, 1, [&](std::size_t b0, std::size_t b1) {
-    std::vector<u32> count(std::size_t(1) << L.shift);
-    std::vector<HalfEdge> local;
+    std::vector<u32> count((std::size_t(1) << L.shift) + 1);
+    std::vector<Corner> sorted;
     for (std::size_t b = b0; b < b1; ++b) {
       const std::size_t k0 = b << L.shift;
       if (k0 >= nv) continue;
       const std::size_t keys = std::min<std::size_t>(std::size_t(1) << L.shift, nv - k0);
+      const std::size_t c0 = cornerBucket[b], c1 = cornerBucket[b + 1];
 
-      u32 pos = 0;
-      if (corners) {
-        std::fill(count.begin(), count.begin() + keys, 0u);
-        for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j) ++count[cornerLow[j]];
-        pos = static_cast<u32>(cornerBucket[b]);
-        for (std::size_t k = 0; k < keys; ++k) {
-          topo.vertexTriangleStart[k0 + k] = static_cast<int>(pos);
-          const u32 n = count[k];
-          count[k] = pos;
-          pos += n;
-        }
-        for (std::size_t j = cornerBucket[b]; j < cornerBucket[b + 1]; ++j)
-          topo.vertexTriangles[count[cornerLow[j]]++] = static_cast<int>(cornerTri[j]);
-      }
+      std::fill(count.begin(), count.begin() + keys + 1, 0u);
+      for (std::size_t j = c0; j < c1; ++j) ++count[cornerLow[j] + 1];
+      for (std::size_t k = 0; k < keys; ++k) count[k + 1] += count[k];  // count[k]: start of key k
+      if (corners)
+        for (std::size_t k = 0; k < keys; ++k) topo.vertexTriangleStart[k0 + k] = static_cast<int>(c0 + count[k]);
+      sorted.resize(c1 - c0);
+      for (std::size_t j = c0; j < c1; ++j) sorted[count[cornerLow[j]]++] = corner[j];
+      if (corners)
+        for (std::size_t j = 0; j < sorted.size(); ++j)
+          topo.vertexTriangles[c0 + j] = static_cast<int>(sorted[j].id / 3);
 
-      const std::size_t e0 = edgeBucket[b], e1 = edgeBucket[b + 1];
-      local.assign(half.get() + e0, half.get() + e1);
-      std::fill(count.begin(), count.begin() + keys, 0u);
-      for (std::size_t j = e0; j < e1; ++j) ++count[halfLow[j]];
-      pos = 0;
-      for (std::size_t k = 0; k < keys; ++k) {
-        vertexEdgeStart[k0 + k] = static_cast<int>(e0 + pos);
-        const u32 n = count[k];
-        count[k] = pos;
-        pos += n;
-      }
-      for (std::size_t j = e0; j < e1; ++j) half[e0 + count[halfLow[j]]++] = local[j - e0];
+      // count[k] now ends key k's corners.
+      HalfEdge* out = half.get() + edgeBucket[b];
       int edges = 0;
+      std::size_t j = 0;
       for (std::size_t k = 0; k < keys; ++k) {
-        HalfEdge* first = half.get() + vertexEdgeStart[k0 + k];
-        HalfEdge* last = half.get() + (k + 1 < keys ? vertexEdgeStart[k0 + k + 1] : static_cast<int>(e1));
-        sortByOther(first, last);
-        for (HalfEdge* h = first; h < last; ++h) edges += (h == first || h->other != (h - 1)->other);
+        const u32 v = static_cast<u32>(k0 + k);
+        vertexEdgeStart[v] = static_cast<int>(out - half.get());
+        HalfEdge* first = out;
+        for (; j < count[k]; ++j) {
+          const Corner& c = sorted[j];
+          const u32 kc = c.id % 3;
+          if (c.next > v) *out++ = HalfEdge{c.next, c.id};  // v -> next is half-edge 3t+k
+          if (c.prev > v) *out++ = HalfEdge{c.prev, kc == 0 ? c.id + 2 : c.id - 1};  // prev -> v: 3t+(k+2)%3
+        }
+        sortByOther(first, out);
+        for (HalfEdge* h = first; h < out; ++h) edges += (h == first || h->other != (h - 1)->other);
       }
       bucketEdges[b + 1] = edges;
     }

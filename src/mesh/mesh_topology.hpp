@@ -50,14 +50,16 @@ struct MeshTopology {
 };
 
 struct TopologyOptions {
-  // Build vertexTriangleStart / vertexTriangles (about a third of the work).
+  // Build vertexTriangleStart / vertexTriangles (the corner sort is done
+  // either way; this only saves writing them out).
   // Without them they stay empty and trianglesAround() must not be called;
   // Theorem 1 on edges needs only the edge tables.
   bool vertexTriangles = true;
 };
 
-// Builds the adjacency with two stable counting sorts (half-edges by their
-// smaller vertex, corners by vertex), parallel over fixed index chunks.
+// Builds the adjacency with one stable counting sort of the corners by
+// vertex, from which each vertex gathers the edges to its larger neighbours;
+// parallel over fixed index chunks, big arrays on huge pages (core/huge_pages).
 // Linear in the mesh size; no hashing. Throws InputError when the mesh fails
 // validateMesh's index checks (out of range or repeated within a triangle).
 MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options = {});
