@@ -3,6 +3,8 @@
 #define OCC_CONVERT_SIGNALS
 #include "io/cad/occt_session.hpp"
 
+#include <signal.h>
+
 #include <Standard_ErrorHandler.hxx>
 
 #include <IGESControl_Controller.hxx>
@@ -24,9 +26,15 @@ void initSession() {
   std::call_once(once, [] {
     // OCCT's handlers turn SIGSEGV/SIGFPE inside its code into exceptions
     // (a corrupted IGES file crashed the reader without them); `false`
-    // keeps floating-point traps off. Signals the program already handles
-    // (SIGINT, SIGTERM) are left alone.
+    // keeps floating-point traps off. SetSignal also takes SIGINT and
+    // SIGHUP (and then ignores them outside its own frames): the program's
+    // handlers for those and SIGTERM, which remove unfinished output files,
+    // are put back.
+    constexpr int kKept[] = {SIGINT, SIGTERM, SIGHUP};
+    struct sigaction before[3];
+    for (int i = 0; i < 3; ++i) ::sigaction(kKept[i], nullptr, &before[i]);
     OSD::SetSignal(false);
+    for (int i = 0; i < 3; ++i) ::sigaction(kKept[i], &before[i], nullptr);
     // OCCT prints transfer statistics to stdout with colour codes.
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
     STEPCAFControl_Controller::Init();
