@@ -3,13 +3,17 @@
 // with automatic camera and defaults; options override the scene's values.
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "commands.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "io/load.hpp"
@@ -83,7 +87,10 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
   CameraSpec& c = scene.camera;
   if (o.camera == "ortho") c.projection = Projection::Orthographic;
   if (o.camera == "persp") c.projection = Projection::Perspective;
-  if (!o.dir.empty()) c.direction = parseVec3(o.dir, "--dir");
+  if (!o.dir.empty()) {
+    c.direction = parseVec3(o.dir, "--dir");
+    if (!(c.direction->norm() > 0.0)) throw InputError("--dir: view direction must not be zero");
+  }
   if (!o.eye.empty()) c.eye = parseVec3(o.eye, "--eye");
   if (!o.target.empty()) c.target = parseVec3(o.target, "--target");
   if (!o.up.empty()) c.up = parseVec3(o.up, "--up");
@@ -157,8 +164,21 @@ int runRender(const RenderCliOptions& o) {
   ro.progress = [&bar](std::string_view stage, double f) { bar(stage, f); };
   const RenderResult r = renderScene(scene, ro);
   bar("writing", 1.0);
-  writeDrawing(r.drawing, o.output);
-  if (!o.linesJson.empty()) writeLinesJson(o.linesJson, r.camera, r.strokes, r.pieces);
+  if (o.linesJson.empty()) {
+    writeDrawing(r.drawing, o.output);
+  } else {
+    // Both files or neither: the lines JSON goes to its temporary first (a
+    // bad path fails before the picture is written) and is renamed only
+    // once the picture is in place.
+    writeAtomically(o.linesJson, [&](const std::string& tmp) {
+      std::ofstream out(tmp, std::ios::binary);
+      if (!out) throw InputError(o.linesJson + ": cannot open for writing (" + std::strerror(errno) + ")");
+      out << linesJson(r.camera, r.strokes, r.pieces);
+      out.close();
+      if (!out) throw InputError(o.linesJson + ": write failed");
+      writeDrawing(r.drawing, o.output);
+    });
+  }
   bar.finish();
   if (!o.common.quiet) {
     std::size_t visible = 0;

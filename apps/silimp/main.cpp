@@ -38,7 +38,7 @@ CommandRegistration::CommandRegistration(int order, std::string name, std::strin
 
 void addThreadsOption(CLI::App& sub, CommonOptions& o) {
   sub.add_option("--threads", o.threads, "Worker threads (0: all cores); output does not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
 }
 
 }  // namespace silimp::cli
