@@ -1,0 +1,282 @@
+// `silimp render` as a user meets it: the asked picture size in every
+// format, --lines-json beside the picture, byte-identical output on 1 and 2
+// threads, no output (nor temporary) after SIGINT/SIGTERM, and bad input
+// answered with one line, exit status 2 and nothing written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "support/test_support.hpp"
+
+extern char** environ;
+
+namespace silimp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string scenePath(const std::string& rel) { return sourcePath("scenes/" + rel); }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+// Everything in the folder except `keep`.
+std::vector<std::string> othersIn(const std::string& dir, const std::vector<std::string>& keep = {}) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (std::find(keep.begin(), keep.end(), name) == keep.end()) out.push_back(name);
+  }
+  return out;
+}
+
+// The small dinner render used for determinism (a few hundred strokes).
+std::vector<std::string> smallDinner(const std::string& out, const std::string& lines, int threads, int seed) {
+  return {"render", scenePath("dinner/dinner.json"), "-o", out, "--lines-json", lines,
+          "--width", "200", "--height", "160", "--isoclines", "250", "--orthoclines", "250",
+          "--curvature", "60", "--seed", std::to_string(seed), "--threads", std::to_string(threads), "--quiet"};
+}
+
+TEST(RenderCli, EachFormatHasTheAskedSize) {
+  TempDir t;
+  for (const char* ext : {"svg", "pdf", "png"}) {
+    SCOPED_TRACE(ext);
+    const std::string out = t.file(std::string("glass.") + ext);
+    const RunResult r = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", out, "--width", "150",
+                                   "--height", "110", "--isoclines", "100", "--orthoclines", "100", "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << "--quiet: " << r.err;
+    const std::string bytes = slurp(out);
+    if (std::string(ext) == "svg") {
+      EXPECT_NE(bytes.find("<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"150\" height=\"110\""),
+                std::string::npos);
+    } else if (std::string(ext) == "pdf") {
+      EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
+      EXPECT_NE(bytes.find("/MediaBox [ 0 0 150 110 ]"), std::string::npos);
+    } else {
+      EXPECT_EQ(pngSize(out), std::make_pair(150, 110));
+    }
+  }
+  // Only the three pictures: no temporaries left.
+  EXPECT_EQ(othersIn(t.path(), {"glass.svg", "glass.pdf", "glass.png"}), std::vector<std::string>{});
+}
+
+TEST(RenderCli, SummaryAndLinesJsonBesideThePicture) {
+  TempDir t;
+  const std::string svg = t.file("glass.svg"), js = t.file("glass.json");
+  const RunResult r = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--lines-json", js,
+                                 "--width", "160", "--height", "200", "--isoclines", "120", "--orthoclines", "120"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;  // not a terminal: no progress bar, one summary line
+  EXPECT_NE(r.err.find("glass.svg (160x200)"), std::string::npos) << r.err;
+  const json j = json::parse(slurp(js));
+  EXPECT_EQ(j["view"]["projection"], "orthographic");  // the scene's camera
+  ASSERT_GT(j["strokes"].size(), 10u);
+  for (const json& s : j["strokes"]) {
+    EXPECT_EQ(s["object"], 0);
+    EXPECT_EQ(s["face"], 0);  // the glass is one surface
+    for (const json& p : s["points2d"]) {
+      EXPECT_GE(p[0].get<double>(), 0.0);
+      EXPECT_LE(p[0].get<double>(), 160.0);
+      EXPECT_GE(p[1].get<double>(), 0.0);
+      EXPECT_LE(p[1].get<double>(), 200.0);
+    }
+  }
+}
+
+TEST(RenderCli, SameSeedSameBytesOnOneAndTwoThreads) {
+  TempDir t;
+  const RunResult a = runSilimp(smallDinner(t.file("a.svg"), t.file("a.json"), 1, 7));
+  ASSERT_EQ(a.status, 0) << a.err;
+  const RunResult b = runSilimp(smallDinner(t.file("b.svg"), t.file("b.json"), 2, 7));
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::string svgA = slurp(t.file("a.svg")), jsA = slurp(t.file("a.json"));
+  ASSERT_GT(svgA.size(), 1000u);
+  EXPECT_TRUE(svgA == slurp(t.file("b.svg"))) << "SVG differs between 1 and 2 threads";
+  EXPECT_TRUE(jsA == slurp(t.file("b.json"))) << "lines JSON differs between 1 and 2 threads";
+  // The seed matters (so equality above is not for want of randomness).
+  const RunResult c = runSilimp(smallDinner(t.file("c.svg"), t.file("c.json"), 2, 8));
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_FALSE(jsA == slurp(t.file("c.json"))) << "--seed has no effect";
+}
+
+// A running render, signalled.
+struct Spawned {
+  pid_t pid = -1;
+  int status = -1;  // exit status, 128 + signal when killed by one
+  bool finishedEarly = false;
+};
+
+Spawned spawnSilimp(const std::vector<std::string>& args, const std::string& errFile) {
+  std::vector<std::string> argv{binaryPath("bin/silimp")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargv;
+  for (auto& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  Spawned s;
+  if (posix_spawn(&s.pid, cargv[0], &fa, nullptr, cargv.data(), environ) != 0) s.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return s;
+}
+
+bool stillRunning(Spawned& s) {
+  int raw = 0;
+  if (::waitpid(s.pid, &raw, WNOHANG) == s.pid) {
+    s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    s.finishedEarly = true;
+    return false;
+  }
+  return true;
+}
+
+void signalAndWait(Spawned& s, int sig) {
+  ::kill(s.pid, sig);
+  int raw = 0;
+  ::waitpid(s.pid, &raw, 0);
+  s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+}
+
+enum class When { Computing, Writing };
+struct Kill {
+  const char* name;
+  int signal;
+  When when;
+};
+
+class RenderKilled : public ::testing::TestWithParam<Kill> {};
+
+// Killed while computing (after 0.3 s of a render that takes seconds) or
+// as soon as the picture's temporary appears (the PDF of tens of thousands
+// of strokes takes ~0.5 s to write): no output, no temporary, and an older
+// picture of the same name is left as it was.
+TEST_P(RenderKilled, LeavesNoOutputNorTemporary) {
+  TempDir t;
+  const std::string pdf = t.file("dinner.pdf"), js = t.file("dinner.json");
+  const bool writing = GetParam().when == When::Writing;
+  if (writing) std::ofstream(pdf) << "older picture";
+  const std::string err = t.file("err.txt");
+  Spawned s = spawnSilimp({"render", scenePath("dinner/dinner.json"), "-o", pdf, "--lines-json", js,
+                           "--isoclines", writing ? "30000" : "60000", "--orthoclines", writing ? "30000" : "60000",
+                           "--width", "512", "--height", "512", "--threads", "2", "--quiet"},
+                          err);
+  ASSERT_GT(s.pid, 0);
+  const auto start = std::chrono::steady_clock::now();
+  bool sawTemporary = false;
+  while (stillRunning(s)) {
+    if (writing) {
+      for (const std::string& name : othersIn(t.path()))
+        if (name.rfind(".dinner.tmp-", 0) == 0 && name.size() > 4 && name.substr(name.size() - 4) == ".pdf")
+          sawTemporary = true;
+      if (sawTemporary) break;
+    } else if (std::chrono::steady_clock::now() - start > std::chrono::milliseconds(300)) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(s.finishedEarly) << "the render ended (status " << s.status << ") before it could be interrupted: "
+                                << slurp(err);
+  signalAndWait(s, GetParam().signal);
+  EXPECT_EQ(s.status, 128 + GetParam().signal) << slurp(err);
+  EXPECT_FALSE(fs::exists(js));
+  if (writing) {
+    EXPECT_TRUE(sawTemporary);
+    EXPECT_EQ(slurp(pdf), "older picture");
+    EXPECT_EQ(othersIn(t.path(), {"dinner.pdf", "err.txt"}), std::vector<std::string>{});
+  } else {
+    EXPECT_EQ(othersIn(t.path(), {"err.txt"}), std::vector<std::string>{});
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, RenderKilled,
+                         ::testing::Values(Kill{"sigint_computing", SIGINT, When::Computing},
+                                           Kill{"sigterm_computing", SIGTERM, When::Computing},
+                                           Kill{"sigint_writing", SIGINT, When::Writing},
+                                           Kill{"sigterm_writing", SIGTERM, When::Writing}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+struct BadRender {
+  const char* name;
+  std::vector<std::string> args;  // "@x": the temp file x; "%scene": the wine glass scene
+  const char* expect;             // in the one line on stderr
+  const char* output;             // the picture the command was asked for
+};
+
+class RenderBadInput : public ::testing::TestWithParam<BadRender> {};
+
+TEST_P(RenderBadInput, OneLineStatusTwoNothingWritten) {
+  TempDir t;
+  t.write("broken.json", "{\"objects\": [{\"file\": ");
+  t.write("noobjects.json", "{\"objects\": []}");
+  std::vector<std::string> args{"render"};
+  for (const std::string& a : GetParam().args)
+    args.push_back(a == "%scene" ? scenePath("wineglass/wineglass.json") : a[0] == '@' ? t.file(a.substr(1)) : a);
+  if (std::find(args.begin(), args.end(), "--lines-json") == args.end())
+    args.insert(args.end(), {"--lines-json", t.file("lines.json")});
+  args.insert(args.end(), {"--width", "64", "--height", "64", "--quiet"});
+  const std::vector<std::string> before = othersIn(t.path());
+  const RunResult r = runSilimp(args);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("silimp: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(GetParam().expect), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_FALSE(fs::exists(t.file(GetParam().output)));
+  EXPECT_EQ(othersIn(t.path()), before) << "files appeared";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, RenderBadInput,
+    ::testing::Values(BadRender{"missing", {"@nothing.json", "-o", "@a.svg"}, "nothing.json", "a.svg"},
+                      BadRender{"brokenjson", {"@broken.json", "-o", "@a.svg"}, "broken.json", "a.svg"},
+                      BadRender{"noobjects", {"@noobjects.json", "-o", "@a.png"}, "noobjects.json", "a.png"},
+                      BadRender{"camera", {"%scene", "-o", "@a.svg", "--camera", "foo"}, "--camera", "a.svg"},
+                      BadRender{"zerodir", {"%scene", "-o", "@a.svg", "--dir", "0,0,0"}, "--dir", "a.svg"},
+                      BadRender{"shortdir", {"%scene", "-o", "@a.svg", "--dir", "1,2"}, "--dir", "a.svg"},
+                      BadRender{"bmp", {"%scene", "-o", "@a.bmp"}, "a.bmp", "a.bmp"},
+                      BadRender{"kinds", {"%scene", "-o", "@a.svg", "--kinds", "silhouette,hatching"}, "hatching",
+                                "a.svg"},
+                      BadRender{"threads", {"%scene", "-o", "@a.svg", "--threads", "-1"}, "--threads", "a.svg"},
+                      // The picture could be written, the lines JSON cannot: neither is.
+                      BadRender{"linesdir", {"%scene", "-o", "@a.svg", "--lines-json", "/nonexistent/l.json"},
+                                "/nonexistent/l.json", "a.svg"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// A failed render leaves an existing picture (and lines JSON) untouched.
+TEST(RenderCli, FailureKeepsTheExistingOutput) {
+  TempDir t;
+  const std::string svg = t.write("a.svg", "old picture"), js = t.write("a.json", "old lines");
+  t.write("broken.json", "{\"objects\": [");
+  const RunResult r = runSilimp({"render", t.file("broken.json"), "-o", svg, "--lines-json", js, "--quiet"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(slurp(svg), "old picture");
+  EXPECT_EQ(slurp(js), "old lines");
+  // The picture's folder is fine but the lines JSON's is not.
+  const RunResult q = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--lines-json",
+                                 t.file("no/such/dir/l.json"), "--width", "64", "--height", "64", "--quiet"});
+  EXPECT_EQ(q.status, 2) << q.err;
+  EXPECT_EQ(slurp(svg), "old picture");
+  EXPECT_EQ(othersIn(t.path(), {"a.svg", "a.json", "broken.json"}), std::vector<std::string>{});
+}
+
+}  // namespace
+}  // namespace silimp::test
