@@ -3,11 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdlib>
-#include <new>
-#include <type_traits>
-
-#include <sys/mman.h>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -35,32 +30,7 @@ bool planeThrough(const Vec3& p0, const Vec3& p1, const Vec3& p2, double q0, dou
   return true;
 }
 
-// Uninitialised storage for n T's. Arrays of megabytes are aligned to 2 MB
-// and marked for transparent huge pages: a fresh 2048 x 2048 buffer is then
-// a few dozen page faults instead of thousands, and first-touch faults were
-// most of the rasterisation's time in a fresh process.
-template <class T>
-T* uninitialised(std::size_t n) {
-  static_assert(std::is_trivially_destructible_v<T>);
-  constexpr std::size_t kHuge = std::size_t(2) << 20;
-  std::size_t bytes = std::max<std::size_t>(1, n * sizeof(T));
-  void* p = nullptr;
-  if (bytes >= kHuge) {
-    bytes = (bytes + kHuge - 1) / kHuge * kHuge;
-    p = std::aligned_alloc(kHuge, bytes);
-#ifdef MADV_HUGEPAGE
-    if (p) ::madvise(p, bytes, MADV_HUGEPAGE);  // advice only: failure leaves normal pages
-#endif
-  } else {
-    p = std::malloc(bytes);
-  }
-  if (!p) throw std::bad_alloc();
-  return static_cast<T*>(p);
-}
-
 }  // namespace
-
-void DepthBuffer::FreeDelete::operator()(void* p) const { std::free(p); }
 
 DepthBuffer::DepthBuffer(const SceneTessellation& scene, const Camera& camera, int scale)
     : camera_(camera), scale_(scale) {
@@ -210,7 +180,7 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   // from outside means clockwise on the y-down screen when the outside
   // faces the viewer.
   perspective_ = persp;
-  planes_.reset(uninitialised<PrimPlanes>(tris_.size()));
+  planes_ = HugeArray<PrimPlanes>(tris_.size());
   parallelFor(tris_.size(), 4096, [&](std::size_t b, std::size_t e) {
     for (std::size_t t = b; t < e; ++t) {
       const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
@@ -280,8 +250,8 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   });
 
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
-  depth_.reset(uninitialised<float>(pixels));
-  prim_.reset(uninitialised<std::int32_t>(pixels));
+  depth_ = HugeArray<float>(pixels);
+  prim_ = HugeArray<std::int32_t>(pixels);
   parallelFor(bands, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t band = b0; band < b1; ++band) {
       const int y0 = static_cast<int>(band) * kBandRows, y1 = std::min(height_, y0 + kBandRows) - 1;

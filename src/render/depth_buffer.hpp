@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "render/camera.hpp"
 #include "render/scene_tessellation.hpp"
 
@@ -81,14 +82,10 @@ class DepthBuffer {
   int scale_ = 1, width_ = 0, height_ = 0;
   // Pixels and per-primitive data are allocated without initialisation and
   // first written by the parallel passes (so page faults are spread), on
-  // huge pages where the system offers them (depth_buffer.cpp).
-  struct FreeDelete {
-    void operator()(void* p) const;
-  };
-  template <class T>
-  using Array = std::unique_ptr<T[], FreeDelete>;
-  Array<float> depth_;
-  Array<std::int32_t> prim_;
+  // huge pages where the system offers them (first-touch faults of 4 KiB
+  // pages were most of the rasterisation's time in a fresh process).
+  HugeArray<float> depth_;
+  HugeArray<std::int32_t> prim_;
   // Projected geometry: vertices (x, y in buffer pixels; depth) and their
   // (u,v); triangles with their part, source triangle and depth slope.
   std::vector<Vec3> verts_;
@@ -105,7 +102,7 @@ class DepthBuffer {
     double slope;  // HUGE_VAL: degenerate on screen, never drawn
     std::uint8_t front;
   };
-  Array<PrimPlanes> planes_;
+  HugeArray<PrimPlanes> planes_;
   bool perspective_ = false;
   std::vector<int> partObject_, partFace_;
   std::vector<double> partTol_;

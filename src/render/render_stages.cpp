@@ -36,12 +36,15 @@ SceneView prepareView(const Scene& scene, const RenderOptions& options) {
   // Coarse pass for framing: vertices lie on the surfaces, so the frame is
   // right up to the coarse chord error; the fine pass corrects it. Each
   // face is then tessellated for the pixel size at its nearest point.
-  const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
   const CameraSpec spec = cameraSpecFor(scene);
-  const Camera cam = Camera::frame(spec, coarse.vertices(), scene.width, scene.height);
-  std::vector<double> tol(coarse.parts.size());
-  for (std::size_t i = 0; i < tol.size(); ++i)
-    tol[i] = std::max(options.tessellationPixels * finestPixel(cam, coarse.parts[i].positions()), 1e-6 * diag);
+  std::vector<double> tol;
+  {  // the coarse pass is freed before the fine one, which reuses its memory
+    const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
+    const Camera cam = Camera::frame(spec, coarse.vertices(), scene.width, scene.height);
+    tol.resize(coarse.parts.size());
+    for (std::size_t i = 0; i < tol.size(); ++i)
+      tol[i] = std::max(options.tessellationPixels * finestPixel(cam, coarse.parts[i].positions()), 1e-6 * diag);
+  }
   SceneView v;
   v.tessellation = tessellateScene(scene, tol);
   v.camera = Camera::frame(spec, v.tessellation.vertices(), scene.width, scene.height);

@@ -210,9 +210,30 @@ class Splitter {
   }
 
  private:
+  // The visibility test needs only the position and normal: at()'s
+  // (u,v), importance and tone are not interpolated for each sample.
   bool test(double g) const {
-    const StrokeVertex v = at(g);
-    return sampleVisible(buf_, {v.p, v.n, st_.kind, st_.object, st_.face});
+    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.object, st_.face};
+    const auto& P = st_.points;
+    const int last = static_cast<int>(P.size()) - 1;
+    const StrokeParam q = paramAt(g, std::max(last, 1));
+    if (last <= 0 || q.t <= 0.0) {
+      s.p = P[last <= 0 ? 0 : q.i].p;
+      s.n = P[last <= 0 ? 0 : q.i].n;
+    } else if (q.t >= 1.0) {
+      s.p = P[q.i + 1].p;
+      s.n = P[q.i + 1].n;
+    } else {
+      blend(P[q.i], P[q.i + 1], q.t, s.p, s.n);
+    }
+    return sampleVisible(buf_, s);
+  }
+
+  // Position and unit normal a fraction t in (0, 1) from a to b.
+  static void blend(const StrokeVertex& a, const StrokeVertex& b, double t, Vec3& p, Vec3& n) {
+    p = a.p + t * (b.p - a.p);
+    const Vec3 nn = a.n + t * (b.n - a.n);
+    n = nn.norm() > 1e-12 ? Vec3(nn.normalized()) : a.n;
   }
 
   // Interior runs shorter than minRunSamples take their neighbours' state.
@@ -252,9 +273,7 @@ class Splitter {
     if (q.t >= 1.0) return b;
     StrokeVertex v = a;
     const double t = q.t;
-    v.p = a.p + t * (b.p - a.p);
-    const Vec3 nn = a.n + t * (b.n - a.n);
-    v.n = nn.norm() > 1e-12 ? Vec3(nn.normalized()) : a.n;
+    blend(a, b, t, v.p, v.n);
     if (a.triangle >= 0 || b.triangle >= 0) {  // meshes: barycentric (u,v) of the nearer vertex's triangle
       const StrokeVertex& near = t < 0.5 ? a : b;
       v.triangle = near.triangle;
