@@ -234,6 +234,13 @@ FaceTessellation tessellateFace(const Face& face, const TessellationOptions& opt
   }
 
   std::vector<int> remap(d1.size(), -1);
+  // Room for the untrimmed grid up front: growing by doubling touched about
+  // twice the final memory (fresh pages) and copied it.
+  out.positions.reserve(d1.size());
+  out.normals.reserve(d1.size());
+  out.uv.reserve(d1.size());
+  out.triangles.reserve(2 * static_cast<std::size_t>(cu) * cv);
+  out.crossesTrim.reserve(2 * static_cast<std::size_t>(cu) * cv);
   auto vertex = [&](int a, int b) {
     const int g = b * rowLen + a;
     if (remap[g] < 0) {
