@@ -32,21 +32,22 @@ const TriMesh& bigMesh() {
   return m;
 }
 
-// Theorem 1 from scratch: adjacency, face normals, alpha/pi per edge.
+// Theorem 1 from scratch: adjacency, face normals, alpha/pi per edge, with
+// every array allocated in the loop (as meshImportance does).
 void BM_MeshEdgeImportance(benchmark::State& state) {
   const TriMesh& m = bigMesh();
   ThreadLimit limit(static_cast<int>(state.range(0)));
-  std::vector<Vec3> fn(m.triangles.size());
   const long faults = bench::minorFaults();
   for (auto _ : state) {
     const MeshTopology topo = buildTopology(m);
-    faceNormals(m, fn);
+    HugeArray<Vec3> fn(m.triangles.size());  // as meshImportance allocates it
+    faceNormals(m, {fn.get(), fn.size()});
     // The output on huge pages, as meshImportance allocates it.
     std::vector<float> edge;
     std::vector<std::uint8_t> info;
     resizeHuge(edge, topo.edgeCount());
     resizeHuge(info, topo.edgeCount());
-    edgeImportance(m, topo, fn, edge, info);
+    edgeImportance(m, topo, {fn.get(), fn.size()}, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
   state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);
@@ -71,6 +72,7 @@ void BM_MeshEdgesOnly(benchmark::State& state) {
   std::vector<Vec3> fn(m.triangles.size());
   std::vector<float> edge(topo.edgeCount());
   std::vector<std::uint8_t> info(topo.edgeCount());
+  faceNormals(m, fn);  // first touch of fn outside the timing
   const long faults = bench::minorFaults();
   for (auto _ : state) {
     faceNormals(m, fn);

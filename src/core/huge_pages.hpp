@@ -18,7 +18,9 @@ inline constexpr std::size_t kHugeArrayMinBytes = std::size_t(1) << 20;
 
 // Uninitialised storage of `bytes`: its own 2 MiB-aligned mapping advised for
 // huge pages when at least kHugeArrayMinBytes, else operator new. Throws
-// std::bad_alloc. Release with freeHuge(p, bytes), the same `bytes`.
+// std::bad_alloc. Release with freeHuge(p, bytes), the same `bytes`; the last
+// few mappings freed are kept (MADV_FREE, reclaimable by the kernel) for the
+// next allocation of the same size.
 void* allocateHuge(std::size_t bytes);
 void freeHuge(void* p, std::size_t bytes) noexcept;
 

@@ -34,6 +34,25 @@ INSTANTIATE_TEST_SUITE_P(Sizes, HugeArraySizes,
                          ::testing::Values(0, 1, 1000, kHugeArrayMinBytes / 4 - 1, kHugeArrayMinBytes / 4,
                                            3 * kHugePageBytes / 4 + 12345));
 
+// A freed mapping serves the next array of the same size; its old contents
+// may or may not survive (MADV_FREE), so only writing through it is checked.
+TEST(HugeArray, FreedMappingIsReusedForTheSameSize) {
+  const std::size_t n = 3 * kHugePageBytes / sizeof(double);
+  const void* first = nullptr;
+  {
+    HugeArray<double> a(n);
+    first = a.get();
+    a[n - 1] = 1.0;
+  }
+  HugeArray<double> b(n);
+  EXPECT_EQ(b.get(), first);
+  b[0] = 2.0;
+  b[n - 1] = 3.0;
+  EXPECT_EQ(b[0] + b[n - 1], 5.0);
+  HugeArray<double> c(n);  // b still holds that one
+  EXPECT_NE(c.get(), b.get());
+}
+
 class ResizeHuge : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(ResizeHuge, ValueInitialisesLikeResize) {
