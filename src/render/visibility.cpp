@@ -32,15 +32,22 @@ struct Probe {
     if (centre >= 0 &&
         occludedBy(centre, bx, by, buf.depth(x, y), buf.covers(centre, bx, by) || buf.depthSlope(centre) < 4.0 * pix))
       return true;
-    int seen[9], nseen = 0;
+    // The neighbours' other primitives gathered first (in scan order): most
+    // often every neighbour shows the centre's primitive or nothing.
+    int around[9], n = 0;
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!buf.inside(x + dx, y + dy)) continue;
-        const int prim = buf.primitive(x + dx, y + dy);
-        if (prim < 0 || prim == centre || std::find(seen, seen + nseen, prim) != seen + nseen) continue;
-        seen[nseen++] = prim;
-        if (buf.covers(prim, bx, by) && occludedBy(prim, bx, by, -HUGE_VAL, true)) return true;
-      }
+      for (int dx = -1; dx <= 1; ++dx)
+        if (buf.inside(x + dx, y + dy)) {
+          const int prim = buf.primitive(x + dx, y + dy);
+          if (prim >= 0 && prim != centre) around[n++] = prim;
+        }
+    int seen[9], nseen = 0;
+    for (int k = 0; k < n; ++k) {
+      const int prim = around[k];
+      if (std::find(seen, seen + nseen, prim) != seen + nseen) continue;
+      seen[nseen++] = prim;
+      if (buf.covers(prim, bx, by) && occludedBy(prim, bx, by, -HUGE_VAL, true)) return true;
+    }
     return false;
   }
 
