@@ -76,6 +76,19 @@ void adviseHugePages(void* p, std::size_t bytes) noexcept {
 #endif
 }
 
+void adviseHugeBlock(void* p, std::size_t bytes) noexcept {
+  adviseHugePages(p, bytes);
+#if defined(MADV_HUGEPAGE) && defined(__linux__)
+  // The allocator has written its header on the block's first 4 KiB page, so
+  // the first 2 MiB would fault 4 KiB at a time: collapse it into a huge page
+  // now (Linux >= 6.1; elsewhere the call fails and nothing changes).
+  constexpr int kMadvCollapse = 25;  // MADV_COLLAPSE, not in older headers
+  const std::uintptr_t head = reinterpret_cast<std::uintptr_t>(p) & ~(std::uintptr_t(kHugePageBytes) - 1);
+  if (head + kHugePageBytes <= reinterpret_cast<std::uintptr_t>(p) + bytes)
+    (void)madvise(reinterpret_cast<void*>(head), kHugePageBytes, kMadvCollapse);
+#endif
+}
+
 void* allocateHuge(std::size_t bytes) {
   if (bytes < kHugeArrayMinBytes) return ::operator new(bytes);
   // Map 2 MiB more than needed and trim to a 2 MiB boundary, so every block

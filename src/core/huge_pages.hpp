@@ -4,6 +4,7 @@
 // pages it pays ~50. Every step falls back silently to ordinary pages.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <type_traits>
@@ -27,6 +28,11 @@ void freeHuge(void* p, std::size_t bytes) noexcept;
 // Asks for huge pages on the pages of [p, p + bytes) (a hint: failures are
 // ignored). Only 2 MiB blocks that lie wholly in one mapping can use them.
 void adviseHugePages(void* p, std::size_t bytes) noexcept;
+
+// adviseHugePages for a block fresh from malloc (std::vector storage not yet
+// written), whose first 4 KiB page holds the allocator's header; that first
+// 2 MiB is made a huge page at once, else it could only fault in 4 KiB pages.
+void adviseHugeBlock(void* p, std::size_t bytes) noexcept;
 
 // An owned array of n default-initialised T: for ints, structs of them and
 // Eigen vectors that leaves the values unset (scratch that every user fully
@@ -63,11 +69,14 @@ class HugeArray {
 };
 
 // Gives an empty std::vector room for n elements laid out for huge pages, so
-// the resize(n) that follows faults 2 MiB at a time. glibc serves a large
-// request with its own mapping of the request plus a 16-byte header rounded
-// up to 4 KiB; asking for a whole number of 2 MiB blocks less one 4 KiB page
-// makes that mapping a multiple of 2 MiB, which Linux (>= 6.7) places on a
-// 2 MiB boundary. Elsewhere only the aligned interior gets huge pages.
+// the resize(n) that follows faults 2 MiB at a time. glibc serves a request
+// of at least its mmap threshold (at most 32 MiB, however it has adapted)
+// with its own mapping of the request plus a 16-byte header rounded up to
+// 4 KiB; asking for at least that, a whole number of 2 MiB blocks less one
+// 4 KiB page, makes the mapping a multiple of 2 MiB, which Linux (>= 6.7)
+// places on a 2 MiB boundary. The capacity beyond n is address space only
+// (never touched, so never backed). Elsewhere only the aligned interior of
+// the block gets huge pages.
 template <class T>
 void reserveHuge(std::vector<T>& v, std::size_t n) {
   const std::size_t bytes = n * sizeof(T);
@@ -75,9 +84,11 @@ void reserveHuge(std::vector<T>& v, std::size_t n) {
     v.reserve(n);
     return;
   }
-  const std::size_t mapped = (bytes + 4096 + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  constexpr std::size_t kGlibcMmapThresholdMax = std::size_t(32) << 20;
+  const std::size_t wanted = std::max(bytes, kGlibcMmapThresholdMax) + 4096;
+  const std::size_t mapped = (wanted + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
   v.reserve((mapped - 4096) / sizeof(T));
-  adviseHugePages(v.data(), v.capacity() * sizeof(T));
+  adviseHugeBlock(v.data(), v.capacity() * sizeof(T));
 }
 
 // reserveHuge, then resize (value-initialised, as std::vector::resize).

@@ -164,8 +164,11 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   auto vertexEdgeStart = HugeArray<int>(nv + 1);  // first half-edge of each smaller vertex
   std::vector<int> bucketEdges(L.buckets + 1, 0);
   parallelFor(L.buckets, 1, [&](std::size_t b0, std::size_t b1) {
-    std::vector<u32> count((std::size_t(1) << L.shift) + 1);
-    std::vector<Corner> sorted;
+    // Per-thread scratch, kept between calls: buckets are separate tasks,
+    // and fresh ~150 KB blocks would each be a new mapping to fault in.
+    thread_local std::vector<u32> count;
+    thread_local std::vector<Corner> sorted;
+    count.resize((std::size_t(1) << L.shift) + 1);
     for (std::size_t b = b0; b < b1; ++b) {
       const std::size_t k0 = b << L.shift;
       if (k0 >= nv) continue;
