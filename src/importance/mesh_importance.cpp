@@ -65,8 +65,20 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
   // consecutive triangles (near each other in most meshes) read nearby
   // normals instead of the scattered pairs an edge-order loop would gather.
   const std::size_t nt = mesh.triangles.size();
+  constexpr std::size_t kAhead = 16;  // triangles: prefetch the scattered reads and writes to come
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
+      if (t + kAhead < t1) {
+        const Eigen::Vector3i& na = topo.neighbors[t + kAhead];
+        const Eigen::Vector3i& ea = topo.triangleEdges[t + kAhead];
+        for (int k = 0; k < 3; ++k) {
+          if (na[k] > static_cast<int>(t + kAhead)) {
+            __builtin_prefetch(fn.data() + na[k]);
+            __builtin_prefetch(out.data() + ea[k], 1);
+            __builtin_prefetch(informative.data() + ea[k], 1);
+          }
+        }
+      }
       const Vec3& a = fn[t];
       const bool aValid = a.squaredNorm() > 0.0;
       for (int k = 0; k < 3; ++k) {

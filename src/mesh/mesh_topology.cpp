@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <initializer_list>
 #include <string>
 
 #include "core/error.hpp"
@@ -58,6 +60,14 @@ void sortByOther(HalfEdge* first, HalfEdge* last) {
     for (; j > first && (j - 1)->other > x.other; --j) *j = *(j - 1);
     *j = x;
   }
+}
+
+// Runs independent jobs (here: allocations) possibly in parallel.
+void inParallel(std::initializer_list<std::function<void()>> jobs) {
+  const std::function<void()>* job = jobs.begin();
+  parallelFor(jobs.size(), 1, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i) job[i]();
+  });
 }
 
 struct Layout {
@@ -157,8 +167,8 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   //    vertex, half-edge), into the bucket's stretch of `half`; the unique
   //    edges of the bucket are counted.
   if (corners) {
-    resizeHuge(topo.vertexTriangleStart, nv + 1);
-    resizeHuge(topo.vertexTriangles, nh);
+    inParallel({[&] { resizeHuge(topo.vertexTriangleStart, nv + 1); },
+                [&] { resizeHuge(topo.vertexTriangles, nh); }});
   }
   auto half = HugeArray<HalfEdge>(nh);
   auto vertexEdgeStart = HugeArray<int>(nv + 1);  // first half-edge of each smaller vertex
@@ -212,13 +222,14 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   const int ne = bucketEdges[L.buckets];
 
   // 4. Number the edges bucket by bucket and fill the edge and triangle tables.
-  // The output arrays on huge pages: fresh 4 KiB pages would fault ~20k times.
-  resizeHuge(topo.edges, ne);
-  resizeHuge(topo.edgeFaceStart, std::size_t(ne) + 1);
-  resizeHuge(topo.edgeKind, ne);
-  resizeHuge(topo.edgeFaces, nh);
-  resizeHuge(topo.triangleEdges, nt);
-  resizeHuge(topo.neighbors, nt);
+  // The output arrays on huge pages (fresh 4 KiB pages would fault ~20k
+  // times), zeroed by std::vector two at a time rather than one.
+  inParallel({[&] { resizeHuge(topo.edges, ne); }, [&] { resizeHuge(topo.edgeFaces, nh); },
+              [&] { resizeHuge(topo.triangleEdges, nt); }, [&] { resizeHuge(topo.neighbors, nt); },
+              [&] {
+                resizeHuge(topo.edgeFaceStart, std::size_t(ne) + 1);
+                resizeHuge(topo.edgeKind, ne);
+              }});
   int* triEdge = nt ? topo.triangleEdges[0].data() : nullptr;
   int* nbr = nt ? topo.neighbors[0].data() : nullptr;
   std::vector<int> bucketBoundary(L.buckets, 0), bucketNonManifold(L.buckets, 0);
