@@ -75,8 +75,9 @@ class HugeArray {
 // 4 KiB; asking for at least that, a whole number of 2 MiB blocks less one
 // 4 KiB page, makes the mapping a multiple of 2 MiB, which Linux (>= 6.7)
 // places on a 2 MiB boundary. The capacity beyond n is address space only
-// (never touched, so never backed). Elsewhere only the aligned interior of
-// the block gets huge pages.
+// (never touched, so never backed), at most 4x n. When glibc uses its heap
+// instead (a small array after it raised its threshold), only the aligned
+// interior of the block gets huge pages.
 template <class T>
 void reserveHuge(std::vector<T>& v, std::size_t n) {
   const std::size_t bytes = n * sizeof(T);
@@ -84,8 +85,9 @@ void reserveHuge(std::vector<T>& v, std::size_t n) {
     v.reserve(n);
     return;
   }
+  // At most 4x the array in address space (strict-overcommit systems count it).
   constexpr std::size_t kGlibcMmapThresholdMax = std::size_t(32) << 20;
-  const std::size_t wanted = std::max(bytes, kGlibcMmapThresholdMax) + 4096;
+  const std::size_t wanted = std::max(bytes, std::min(kGlibcMmapThresholdMax, 4 * bytes)) + 4096;
   const std::size_t mapped = (wanted + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
   v.reserve((mapped - 4096) / sizeof(T));
   adviseHugeBlock(v.data(), v.capacity() * sizeof(T));
