@@ -4,7 +4,6 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -13,20 +12,13 @@
 #include "io/mesh_reader.hpp"
 #include "io/scene_json.hpp"
 #include "io/surface_json.hpp"
+#include "io/text_file.hpp"
 #include "io/teapot_reader.hpp"
 #include "io/units.hpp"
 #include "mesh/subdivision.hpp"
 
 namespace silimp {
 namespace {
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Newell's format: a line with one integer (the patch count), then lines
 // of 16 comma-separated integers.
@@ -78,7 +70,7 @@ FileKind detectFileKind(const std::string& path) {
   if (first != std::string::npos && head[first] == '{') {
     // JSON: a scene has "objects" at the top level, a surface file "faces".
     try {
-      const auto j = nlohmann::json::parse(readAll(path));
+      const auto j = nlohmann::json::parse(readTextFile(path));
       if (j.is_object() && j.contains("objects")) return FileKind::SceneJson;
       return FileKind::SurfaceJson;
     } catch (const nlohmann::json::exception&) {

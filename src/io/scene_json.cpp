@@ -6,11 +6,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "io/text_file.hpp"
 #include "io/load.hpp"
 #include "io/surface_json.hpp"
 #include "io/units.hpp"
@@ -309,11 +308,7 @@ Scene parseScene(const std::string& text, const std::string& path) {
 }
 
 Scene readSceneFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScene(ss.str(), path);
+  return parseScene(readTextFile(path), path);
 }
 
 }  // namespace silimp

@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "io/text_file.hpp"
 #include "nurbs/construct.hpp"
 
 namespace silimp {
@@ -254,11 +253,7 @@ SurfaceFile parseSurfaceFile(const std::string& text, const std::string& path) {
 }
 
 SurfaceFile readSurfaceFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSurfaceFile(ss.str(), path);
+  return parseSurfaceFile(readTextFile(path), path);
 }
 
 namespace {
