@@ -17,11 +17,6 @@ namespace {
 // balance 40 faces over 2 cores.
 constexpr int kTexelsPerTask = 8192;
 
-struct Task {
-  std::size_t job;
-  int r0, r1;
-};
-
 // Corner coordinate k of n cells over [a, b], exactly b at the end.
 double cornerAt(double a, double b, int k, int n) { return k == n ? b : a + (b - a) * k / n; }
 
@@ -117,7 +112,9 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
       if (f.coverage[i] <= 0.0f) continue;
       const double u = S.us[c - colLo];
       const SurfaceDerivs& dd = S.d[static_cast<std::size_t>(r - r0) * cols + (c - colLo)];
-      const NormalFrame fr = s.frameAt(u, v, dd);
+      // frameAt's own first step, inlined; it is called only where that fails.
+      NormalFrame fr = normalFrame(dd);
+      if (fr.degenerate) fr = s.frameAt(u, v, dd);
       f.area[i] = static_cast<float>(fr.area * du * dv);
       float paper = 0.0f, exact = 0.0f, sigma = 0.0f;
       if (wantPaper) paper = static_cast<float>(paperCellProbability(fr, du, dv));
@@ -205,8 +202,9 @@ void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double
                  std::span<float> out) {
   std::fill(out.begin(), out.begin() + width, 0.0f);
   const double du = D.width() / width;
-  std::vector<std::pair<double, double>> spans;
-  std::vector<double> acc(width, 0.0);
+  thread_local std::vector<std::pair<double, double>> spans;
+  thread_local std::vector<double> acc;
+  acc.assign(width, 0.0);
   for (int k = 0; k < samples; ++k) {
     trim.spans(v0 + (k + 0.5) * (v1 - v0) / samples, spans);
     for (auto [a, b] : spans) {
@@ -231,31 +229,37 @@ void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double
 
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out) {
-  // Allocated face by face in parallel: the first touch of fresh memory
-  // (page faults) is a large part of the cost.
+  // Face by face: a face's arrays are allocated (zeroed: the first touch of
+  // fresh pages) just before its rows fill them, while they are still in
+  // cache; its row chunks run in parallel (nested) for scenes of few faces.
   parallelFor(jobs.size(), 1, [&](std::size_t k0, std::size_t k1) {
-    for (std::size_t k = k0; k < k1; ++k) resizeOutputs(jobs[k], channels, out[k]);
-  });
-  std::vector<Task> tasks;
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (jobs[k].width <= 0 || jobs[k].height <= 0) continue;
-    const int rows = std::max(1, kTexelsPerTask / jobs[k].width);
-    for (int r = 0; r < jobs[k].height; r += rows) tasks.push_back({k, r, std::min(jobs[k].height, r + rows)});
-  }
-  std::vector<int> wide(tasks.size(), 0);
-  parallelFor(tasks.size(), 1, [&](std::size_t t0, std::size_t t1) {
-    for (std::size_t t = t0; t < t1; ++t) {
-      const Task& T = tasks[t];
-      wide[t] = mapRows(jobs[T.job], channels, method, trimSamples, T.r0, T.r1, out[T.job]);
+    for (std::size_t k = k0; k < k1; ++k) {
+      const MapJob& job = jobs[k];
+      resizeOutputs(job, channels, out[k]);
+      if (job.width <= 0 || job.height <= 0) continue;
+      const int rows = std::max(1, kTexelsPerTask / job.width);
+      const std::size_t tasks = static_cast<std::size_t>((job.height + rows - 1) / rows);
+      std::vector<int> wide(tasks, 0);
+      parallelFor(tasks, 1, [&](std::size_t t0, std::size_t t1) {
+        for (std::size_t t = t0; t < t1; ++t) {
+          const int r0 = static_cast<int>(t) * rows;
+          wide[t] = mapRows(job, channels, method, trimSamples, r0, std::min(job.height, r0 + rows), out[k]);
+        }
+      });
+      for (int w : wide) out[k].wideTexels += w;
     }
   });
-  for (std::size_t t = 0; t < tasks.size(); ++t) out[tasks[t].job].wideTexels += wide[t];
 }
 
 double normalizeFaces(std::span<FaceImportance* const> faces, double q) {
   std::vector<std::span<const float>> v(faces.size()), w(faces.size());
   for (std::size_t k = 0; k < faces.size(); ++k) v[k] = faces[k]->value;
-  const double floor = kNegligible * largest(v);
+  // The largest value, face by face in parallel (a maximum does not depend on the order).
+  std::vector<double> top(faces.size(), 0.0);
+  parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
+    for (std::size_t k = k0; k < k1; ++k) top[k] = largest({&v[k], 1});
+  });
+  const double floor = kNegligible * (top.empty() ? 0.0 : *std::max_element(top.begin(), top.end()));
   // The quantile's weights go where the seed weights will: the importance-
   // bearing area of each texel.
   parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {

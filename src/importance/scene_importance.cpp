@@ -79,7 +79,9 @@ SceneImportance computeImportance(const Scene& scene, const ImportanceOptions& o
     }
   }
   std::vector<FaceImportance> maps(jobs.size());
-  const unsigned channels = options.allChannels ? (kMapPaper | kMapExact | kMapIntrinsic) : channelOf(options.method);
+  // Without allChannels only `value` is filled (a copy of it in the chosen
+  // method's channel would cost a map's worth of fresh pages per face).
+  const unsigned channels = options.allChannels ? (kMapPaper | kMapExact | kMapIntrinsic) : 0u;
   computeFaceMaps(jobs, channels, options.method, options.trimSamples, maps);
   for (std::size_t j = 0; j < jobs.size(); ++j) out.objects[where[j].first].faces[where[j].second] = std::move(maps[j]);
 

@@ -134,11 +134,6 @@ double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisph
   return std::min(1.0, perimeter / (2.0 * M_PI));
 }
 
-double paperCellProbability(const NormalFrame& centre, double du, double dv) {
-  const double p = (centre.nu.norm() * std::abs(du) + centre.nv.norm() * std::abs(dv)) / M_PI;
-  return std::isfinite(p) ? std::min(1.0, p) : 1.0;
-}
-
 double intrinsicDensity(double k1, double k2) {
   double a = std::abs(k1), b = std::abs(k2);
   if (a < b) std::swap(a, b);

@@ -2,6 +2,8 @@
 // (paper §2.2): Eq. 3, the exact Theorem 2 value, and the intrinsic density.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <span>
 
 #include "core/vec.hpp"
@@ -26,7 +28,11 @@ double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisph
 
 // Eq. 3: (|N_u| du + |N_v| dv) / pi from the analytic partials at the cell's
 // centre (first order in the cell size), clamped to 1.
-double paperCellProbability(const NormalFrame& centre, double du, double dv);
+// Inline: maps evaluate it per texel.
+inline double paperCellProbability(const NormalFrame& centre, double du, double dv) {
+  const double p = (centre.nu.norm() * std::abs(du) + centre.nv.norm() * std::abs(dv)) / M_PI;
+  return std::isfinite(p) ? std::min(1.0, p) : 1.0;
+}
 
 // MATH.md §3: sigma = (1/4pi) Int sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt, the
 // expected silhouette length per unit area (parametrisation-free, 1/length):
