@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 #include "core/parallel.hpp"
 #include "importance/mesh_importance.hpp"
@@ -41,11 +44,34 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
 
 // Per-thread scratch, kept between tasks (fresh memory costs page faults).
 struct Scratch {
-  std::vector<double> us, vs, cu, cv;
+  std::vector<double> us, vs, cu, cv, nu2, nv2;
   std::vector<SurfaceDerivs> d, cd;
   std::vector<Vec3> corner;
   std::vector<int> lo, hi;
 };
+
+// Eq. 3 (paperCellProbability) for n texels from |N_u|^2 and |N_v|^2; 0
+// where the coverage is 0. The same operations in the same order, so the
+// same values, but free of branches: the compiler vectorises it.
+// Square roots in place: std::sqrt's errno keeps GCC from vectorising them,
+// so AVX does four at a time (IEEE square roots: the same values).
+void sqrtInPlace(double* x, int n) {
+  int c = 0;
+#if defined(__AVX__)
+  for (; c + 4 <= n; c += 4) _mm256_storeu_pd(x + c, _mm256_sqrt_pd(_mm256_loadu_pd(x + c)));
+#endif
+  for (; c < n; ++c) x[c] = std::sqrt(x[c]);
+}
+
+void paperRow(double* nu2, double* nv2, const float* cov, double du, double dv, int n, float* out) {
+  sqrtInPlace(nu2, n);
+  sqrtInPlace(nv2, n);
+  const double au = std::abs(du), av = std::abs(dv);
+  for (int c = 0; c < n; ++c) {
+    const double p = paperProbability(nu2[c], nv2[c], au, av);
+    out[c] = cov[c] > 0.0f ? static_cast<float>(p) : 0.0f;
+  }
+}
 
 // One chunk of rows of one face. Returns the number of wide texels.
 int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trimSamples, int r0, int r1,
@@ -56,7 +82,6 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
   const Domain& D = job.domain;
   const int W = job.width, H = job.height, rows = r1 - r0;
   const double du = D.width() / W, dv = D.height() / H;
-  const bool wantPaper = (channels & kMapPaper) || method == SurfaceMethod::Paper;
   const bool wantExact = (channels & kMapExact) || method == SurfaceMethod::Exact;
   const bool wantSigma = (channels & kMapIntrinsic) || method == SurfaceMethod::Intrinsic;
 
@@ -104,11 +129,20 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
   S.d.resize(static_cast<std::size_t>(cols) * rows);
   s.derivsGrid(S.us, S.vs, S.d, 2);
 
+  // Eq. 3 goes in a second, vectorised pass over each row: the frame pass
+  // leaves |N_u|^2, |N_v|^2 per texel (its square roots and the division
+  // would otherwise be one latency chain per texel).
+  S.nu2.resize(cols);
+  S.nv2.resize(cols);
+  float* const paperOut = !f.paper.empty() ? f.paper.data() : method == SurfaceMethod::Paper ? f.value.data() : nullptr;
+  float* const paperCopy = !f.paper.empty() && method == SurfaceMethod::Paper ? f.value.data() : nullptr;
   int wide = 0;
   for (int r = r0; r < r1; ++r) {
     const double v = S.vs[r - r0];
-    for (int c = S.lo[r - r0]; c <= S.hi[r - r0]; ++c) {
+    const int lo = S.lo[r - r0], hi = S.hi[r - r0];
+    for (int c = lo; c <= hi; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * W + c;
+      S.nu2[c - colLo] = S.nv2[c - colLo] = 0.0;
       if (f.coverage[i] <= 0.0f) continue;
       const double u = S.us[c - colLo];
       const SurfaceDerivs& dd = S.d[static_cast<std::size_t>(r - r0) * cols + (c - colLo)];
@@ -116,8 +150,9 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
       NormalFrame fr = normalFrame(dd);
       if (fr.degenerate) fr = s.frameAt(u, v, dd);
       f.area[i] = static_cast<float>(fr.area * du * dv);
-      float paper = 0.0f, exact = 0.0f, sigma = 0.0f;
-      if (wantPaper) paper = static_cast<float>(paperCellProbability(fr, du, dv));
+      S.nu2[c - colLo] = fr.nu.squaredNorm();
+      S.nv2[c - colLo] = fr.nv.squaredNorm();
+      float exact = 0.0f, sigma = 0.0f;
       if (wantExact) {
         const std::size_t j = static_cast<std::size_t>(r - r0) * cw + (c - colLo);
         const std::array<Vec3, 4> n4 = {S.corner[j], S.corner[j + 1], S.corner[j + cw + 1], S.corner[j + cw]};
@@ -130,10 +165,16 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
         sigma =
             static_cast<float>(fr.degenerate ? intrinsicDensity(s.curvatureAt(u, v)) : intrinsicDensity(k.x(), k.y()));
       }
-      if (!f.paper.empty()) f.paper[i] = paper;
       if (!f.exact.empty()) f.exact[i] = exact;
       if (!f.intrinsic.empty()) f.intrinsic[i] = sigma;
-      f.value[i] = method == SurfaceMethod::Paper ? paper : method == SurfaceMethod::Exact ? exact : sigma;
+      if (method == SurfaceMethod::Exact) f.value[i] = exact;
+      if (method == SurfaceMethod::Intrinsic) f.value[i] = sigma;
+    }
+    if (paperOut && lo <= hi) {
+      const std::size_t row = static_cast<std::size_t>(r) * W;
+      paperRow(S.nu2.data() + (lo - colLo), S.nv2.data() + (lo - colLo), f.coverage.data() + row + lo, du, dv,
+               hi - lo + 1, paperOut + row + lo);
+      if (paperCopy) std::copy(paperOut + row + lo, paperOut + row + hi + 1, paperCopy + row + lo);
     }
   }
   return wide;

@@ -28,10 +28,14 @@ double exactCellProbability(std::span<const Vec3> cornerNormals, bool* inHemisph
 
 // Eq. 3: (|N_u| du + |N_v| dv) / pi from the analytic partials at the cell's
 // centre (first order in the cell size), clamped to 1.
-// Inline: maps evaluate it per texel.
+// Its arithmetic from |N_u|, |N_v| and |du|, |dv| (maps evaluate it a row at
+// a time); the fused multiply-add is explicit so that every caller rounds alike.
+inline double paperProbability(double nu, double nv, double adu, double adv) {
+  const double p = std::fma(nu, adu, nv * adv) / M_PI;
+  return p <= 1.0 ? p : 1.0;  // also 1 for NaN and infinity
+}
 inline double paperCellProbability(const NormalFrame& centre, double du, double dv) {
-  const double p = (centre.nu.norm() * std::abs(du) + centre.nv.norm() * std::abs(dv)) / M_PI;
-  return std::isfinite(p) ? std::min(1.0, p) : 1.0;
+  return paperProbability(centre.nu.norm(), centre.nv.norm(), std::abs(du), std::abs(dv));
 }
 
 // MATH.md §3: sigma = (1/4pi) Int sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt, the
