@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/parallel.hpp"
+#include "render/mesh_reach.hpp"
 
 namespace silimp {
 namespace {
@@ -16,6 +18,7 @@ struct Probe {
   double tolPerp;  // distance from a buffer surface within which the point lies on it, beyond its tessellation's
   int object, face;
   int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
+  double ownReach;  // depth gap up to which the point's own mesh does not hide it
 
   // True when the buffer at buffer coordinates (bx, by) holds a surface
   // nearer than the point, which the point does not lie on: the pixel's
@@ -73,6 +76,7 @@ struct Probe {
     if (!(dz > tolZ)) return false;
     // The own surface, the other sheet of a fold: whatever the distance.
     const int part = buf.partOf(prim);
+    if (dz < ownReach && face < 0 && buf.partObject(part) == object && buf.partFace(part) < 0) return false;
     if (facing != 0 && buf.partObject(part) == object && buf.partFace(part) == face &&
         (buf.frontFacing(prim) ? 1 : -1) != facing)
       return true;
@@ -107,7 +111,7 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
   // rasterised, and their interpolated normals need not match those.
   const int facing = kind == StrokeKind::Silhouette || sample.face < 0 ? 0 : (cosView > 0.0 ? 1 : -1);
   const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.object,
-                    sample.face, facing};
+                    sample.face, facing, sample.ownReach};
   // The image of the normal: outward across the outline at a fold.
   Vec2 out = Vec2::Zero();
   if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
@@ -155,8 +159,9 @@ StrokeParam paramAt(double g, int last) {
 
 class Splitter {
  public:
-  Splitter(const Stroke& stroke, int index, const Scene& scene, const DepthBuffer& buf, const VisibilityOptions& o)
-      : st_(stroke), index_(index), buf_(buf), o_(o) {
+  Splitter(const Stroke& stroke, int index, const Scene& scene, const DepthBuffer& buf, const VisibilityOptions& o,
+           const MeshReach* reach)
+      : st_(stroke), index_(index), buf_(buf), o_(o), reach_(reach) {
     if (st_.face >= 0 && st_.object >= 0 && st_.object < static_cast<int>(scene.objects.size()) &&
         st_.face < static_cast<int>(scene.objects[st_.object].faces.size())) {
       const auto& surf = scene.objects[st_.object].faces[st_.face].surface;
@@ -220,10 +225,14 @@ class Splitter {
   // The visibility test needs only the position and normal: at()'s
   // (u,v), importance and tone are not interpolated for each sample.
   bool test(double g) const {
-    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.object, st_.face};
+    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.object, st_.face, 0.0};
     const auto& P = st_.points;
     const int last = static_cast<int>(P.size()) - 1;
     const StrokeParam q = paramAt(g, std::max(last, 1));
+    if (reach_) {  // the larger reach of the segment's two vertices' triangles
+      const int a = last <= 0 ? 0 : q.i, b = last <= 0 ? 0 : q.i + 1;
+      s.ownReach = std::max(reach_->of(P[a].triangle), reach_->of(P[b].triangle));
+    }
     if (last <= 0 || q.t <= 0.0) {
       s.p = P[last <= 0 ? 0 : q.i].p;
       s.n = P[last <= 0 ? 0 : q.i].n;
@@ -329,21 +338,39 @@ class Splitter {
   int index_;
   const DepthBuffer& buf_;
   const VisibilityOptions& o_;
+  const MeshReach* reach_;  // mesh silhouettes: their mesh's reach
   const ParametricSurface* surface_ = nullptr;  // surface strokes: their face's surface
   double wrapU_ = 0.0, wrapV_ = 0.0, u0_ = 0.0, v0_ = 0.0;
   std::vector<double> arc_;
   double total_ = 0.0;
 };
 
+// A silhouette on an object's mesh whose points name their triangles.
+bool isMeshSilhouette(const Stroke& s, const Scene& scene) {
+  return s.kind == StrokeKind::Silhouette && s.face < 0 && s.object >= 0 &&
+         s.object < static_cast<int>(scene.objects.size()) && scene.objects[s.object].mesh && !s.points.empty() &&
+         s.points.front().triangle >= 0;
+}
+
 }  // namespace
 
 std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
                                            const DepthBuffer& buffer, const VisibilityOptions& options) {
+  // The reach of every mesh that has silhouette strokes.
+  std::vector<std::unique_ptr<MeshReach>> reach(scene.objects.size());
+  std::vector<char> wanted(scene.objects.size(), 0);
+  for (const Stroke& s : strokes)
+    if (isMeshSilhouette(s, scene)) wanted[s.object] = 1;
+  parallelFor(scene.objects.size(), 1, [&](std::size_t b, std::size_t e) {
+    for (std::size_t o = b; o < e; ++o)
+      if (wanted[o]) reach[o] = std::make_unique<MeshReach>(*scene.objects[o].mesh);
+  });
   std::vector<std::vector<StrokePiece>> per(strokes.size());
   parallelFor(strokes.size(), 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       if (strokes[i].points.size() < 2) continue;
-      Splitter(strokes[i], static_cast<int>(i), scene, buffer, options).run(per[i]);
+      const MeshReach* own = isMeshSilhouette(strokes[i], scene) ? reach[strokes[i].object].get() : nullptr;
+      Splitter(strokes[i], static_cast<int>(i), scene, buffer, options, own).run(per[i]);
     }
   });
   std::vector<StrokePiece> out;

@@ -28,11 +28,14 @@ struct StrokePiece {
 };
 
 // A point of a stroke to test: position, outward normal, the stroke's kind
-// and the object and face (-1: the object's mesh) it lies on.
+// and the object and face (-1: the object's mesh) it lies on. Mesh
+// silhouettes also give `ownReach`: the depth gap up to which their own mesh
+// does not hide them (MeshReach::of the point's triangle), 0 elsewhere.
 struct StrokeSample {
   Vec3 p = Vec3::Zero(), n = Vec3::UnitZ();
   StrokeKind kind = StrokeKind::Isocline;
   int object = -1, face = -1;
+  double ownReach = 0.0;
 };
 
 // Whether a stroke point is seen. The depth of whatever the buffer holds at
@@ -46,14 +49,18 @@ struct StrokeSample {
 // outward across the outline (along the normal's image), boundaries and
 // creases at the 8 neighbouring pixels: those lines lie where the buffer's
 // own surface is grazing or ends, so a point is seen if the buffer just
-// beside it shows nothing nearer. Points behind a perspective camera's near
+// beside it shows nothing nearer. A mesh silhouette is not hidden by its own
+// mesh less than ownReach nearer (on a coarse mesh the smooth outline runs
+// inside the polygonal one, behind the own facets there), only by other
+// objects and the own mesh farther in front. Points behind a perspective camera's near
 // depth are hidden; points off the picture are visible (the writers clip).
 bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample);
 
 // Splits every stroke into visible (and, with keepHidden, hidden) pieces.
 // Parallel over strokes; the order of the result (by stroke, then along it)
 // does not depend on the thread count. `scene` gives the faces' domains
-// (interpolating (u,v) across periodic seams).
+// (interpolating (u,v) across periodic seams) and the meshes (the reach of
+// their silhouettes).
 std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
                                            const DepthBuffer& buffer, const VisibilityOptions& options);
 
