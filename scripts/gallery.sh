@@ -16,6 +16,7 @@ if [ ! -d "$here/../shared/data/mesh" ]; then
   exit 2
 fi
 mkdir -p "$out"
+out=$(cd "$out" && pwd)  # absolute: the renders run from scenes/
 cd "$here/scenes"
 
 render() {  # OUTPUT-NAME SCENE [silimp render options...]
