@@ -34,12 +34,21 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
   f.periodicV = s.periodicV() && job.domain.v0 <= sd.v0 && job.domain.v1 >= sd.v1;
   const std::size_t n =
       static_cast<std::size_t>(std::max(job.width, 0)) * static_cast<std::size_t>(std::max(job.height, 0));
-  f.value.assign(n, 0.0f);
-  f.coverage.assign(n, 0.0f);
-  f.area.assign(n, 0.0f);
-  if (channels & kMapPaper) f.paper.assign(n, 0.0f);
-  if (channels & kMapExact) f.exact.assign(n, 0.0f);
-  if (channels & kMapIntrinsic) f.intrinsic.assign(n, 0.0f);
+  // Unset (TexelArray): mapRows writes every texel, zeros included.
+  f.value.resize(n);
+  f.coverage.resize(n);
+  f.area.resize(n);
+  if (channels & kMapPaper) f.paper.resize(n);
+  if (channels & kMapExact) f.exact.resize(n);
+  if (channels & kMapIntrinsic) f.intrinsic.resize(n);
+}
+
+// The channels mapRows writes beside the coverage (those allocated).
+int outputChannels(FaceImportance& f, std::array<float*, 5>& out) {
+  int n = 0;
+  for (TexelArray* a : {&f.value, &f.area, &f.paper, &f.exact, &f.intrinsic})
+    if (!a->empty()) out[n++] = a->data();
+  return n;
 }
 
 // Per-thread scratch, kept between tasks (fresh memory costs page faults).
@@ -104,7 +113,13 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
     S.hi[r - r0] = b;
     if (a <= b) colLo = std::min(colLo, a), colHi = std::max(colHi, b);
   }
-  if (colLo > colHi) return 0;
+  std::array<float*, 5> outs;
+  const int nOuts = outputChannels(f, outs);
+  if (colLo > colHi) {
+    const std::size_t a = static_cast<std::size_t>(r0) * W, b = static_cast<std::size_t>(r1) * W;
+    for (int k = 0; k < nOuts; ++k) std::fill(outs[k] + a, outs[k] + b, 0.0f);
+    return 0;
+  }
   const int cols = colHi - colLo + 1;
 
   // Corner normals of the rows [r0, r1] and columns [colLo, colHi + 1].
@@ -140,10 +155,26 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
   for (int r = r0; r < r1; ++r) {
     const double v = S.vs[r - r0];
     const int lo = S.lo[r - r0], hi = S.hi[r - r0];
+    // Outside [lo, hi] every channel is 0 (an empty row: all of it).
+    {
+      const std::size_t row = static_cast<std::size_t>(r) * W;
+      const int a = lo <= hi ? lo : W, b = lo <= hi ? hi + 1 : W;
+      for (int k = 0; k < nOuts; ++k) {
+        std::fill(outs[k] + row, outs[k] + row + a, 0.0f);
+        std::fill(outs[k] + row + b, outs[k] + row + W, 0.0f);
+      }
+    }
     for (int c = lo; c <= hi; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * W + c;
       S.nu2[c - colLo] = S.nv2[c - colLo] = 0.0;
-      if (f.coverage[i] <= 0.0f) continue;
+      if (f.coverage[i] <= 0.0f) {
+        // Paper channels get their 0 from paperRow.
+        f.area[i] = 0.0f;
+        if (!f.exact.empty()) f.exact[i] = 0.0f;
+        if (!f.intrinsic.empty()) f.intrinsic[i] = 0.0f;
+        if (method != SurfaceMethod::Paper) f.value[i] = 0.0f;
+        continue;
+      }
       const double u = S.us[c - colLo];
       const SurfaceDerivs& dd = S.d[static_cast<std::size_t>(r - r0) * cols + (c - colLo)];
       // frameAt's own first step, inlined; it is called only where that fails.

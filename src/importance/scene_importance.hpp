@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/block_pool.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "nurbs/parametric.hpp"
 #include "scene/scene.hpp"
@@ -34,20 +35,24 @@ struct ImportanceOptions {
   bool allChannels = false;
 };
 
+// One channel of a face's map: pooled storage that resize() leaves unset
+// (the map code writes every texel; core/block_pool.hpp).
+using TexelArray = PoolVector<float>;
+
 // A face's map: width x height texels over its domain, row r at
 // v = v0 + (r + 0.5) * dv, column c at u = u0 + (c + 0.5) * du.
 struct FaceImportance {
   int width = 0, height = 0;
   Domain domain;                  // the surface's domain, narrowed to the trim's extent
   bool periodicU = false, periodicV = false;  // sample() wraps across these seams
-  std::vector<float> value;       // the chosen method's raw value per texel (0 outside the trim)
-  std::vector<float> normalized;  // value / the scene's normaliser, clamped to [0, 1]
-  std::vector<float> seedWeight;  // normalized x the texel's 3-D area, 0 outside the trim
-  std::vector<float> coverage;    // fraction of the texel inside the trim, in [0, 1] (the "mask" channel)
-  std::vector<float> area;        // |S_u x S_v| du dv at the texel's centre (whole texel, before coverage)
+  TexelArray value;       // the chosen method's raw value per texel (0 outside the trim)
+  TexelArray normalized;  // value / the scene's normaliser, clamped to [0, 1]
+  TexelArray seedWeight;  // normalized x the texel's 3-D area, 0 outside the trim
+  TexelArray coverage;    // fraction of the texel inside the trim, in [0, 1] (the "mask" channel)
+  TexelArray area;        // |S_u x S_v| du dv at the texel's centre (whole texel, before coverage)
   // All three methods (filled when ImportanceOptions::allChannels is set;
   // the chosen method's channel always equals `value`).
-  std::vector<float> paper, exact, intrinsic;
+  TexelArray paper, exact, intrinsic;
   // Texels whose corner normals do not lie in an open hemisphere (the exact
   // method then gives 1: the map is too coarse there).
   int wideTexels = 0;
