@@ -272,7 +272,6 @@ std::pair<int, int> automaticSize(const Face& face, const Domain& domain, double
 
 void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double v1, int samples,
                  std::span<float> out) {
-  std::fill(out.begin(), out.begin() + width, 0.0f);
   const double du = D.width() / width;
   thread_local std::vector<std::pair<double, double>> spans;
   thread_local std::vector<double> acc;
@@ -285,9 +284,12 @@ void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double
       if (!(b > a)) continue;
       const int c0 = std::clamp(static_cast<int>(std::floor((a - D.u0) / du)), 0, width - 1);
       const int c1 = std::clamp(static_cast<int>(std::floor((b - D.u0) / du)), 0, width - 1);
+      // Branch-free so that it vectorises (adding +0 changes nothing).
+      double* const row = acc.data();
+      const double u0 = D.u0;
       for (int c = c0; c <= c1; ++c) {
-        const double x0 = std::max(a, D.u0 + c * du), x1 = std::min(b, D.u0 + (c + 1) * du);
-        if (x1 > x0) acc[c] += (x1 - x0) / du;
+        const double x0 = std::max(a, u0 + c * du), x1 = std::min(b, u0 + (c + 1) * du);
+        row[c] += x1 > x0 ? (x1 - x0) / du : 0.0;
       }
     }
   }
