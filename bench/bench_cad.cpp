@@ -3,7 +3,9 @@
 // and transfer), and point-in-trim classification, Trim::inside against
 // BRepTopAdaptor_FClass2d (target: at most 200 ns a query).
 //
-//   bench_cad --benchmark_filter=Import     import of each shared file
+//   bench_cad --benchmark_filter=Import     import of each shared file (and
+//                                           its two halves, ReadDocument and
+//                                           ConvertFaces)
 //   bench_cad --benchmark_filter=Classify   queries per second
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
@@ -76,6 +78,11 @@ void BM_ReadCad(benchmark::State& state, const std::string& path) {
   std::size_t faces = 0;
   for (auto _ : state) faces = occt::readCad(path).faces.size();
   state.counters["faces"] = static_cast<double>(faces);
+}
+
+// Its first half alone: OCCT's reading, the free shapes and the styles.
+void BM_ReadDocument(benchmark::State& state, const std::string& path) {
+  for (auto _ : state) benchmark::DoNotOptimize(occt::readDocument(path).styles.size());
 }
 
 // Its second half alone.
@@ -157,6 +164,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("Import/ReadCad/" + name).c_str(), BM_ReadCad, path)
         ->Arg(1)
         ->Arg(2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("Import/ReadDocument/" + name).c_str(), BM_ReadDocument, path)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
     benchmark::RegisterBenchmark(("Import/ConvertFaces/" + name).c_str(), BM_ConvertFaces, path)

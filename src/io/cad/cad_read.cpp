@@ -85,18 +85,19 @@ void readIges(const std::string& path, Document& d, CadDocument& out, bool attri
 // Which other trim curve each trim curve meets across its edge: the faces
 // that share a file edge (TopTools_ShapeMapHasher: same edge, same
 // location) in the order we converted them.
-void linkNeighbours(std::vector<Face>& faces, const std::vector<std::vector<TopoDS_Edge>>& edges) {
+// `trims[f]`: face f's trim (null: none).
+void linkNeighbours(const std::vector<Trim*>& trims, const std::vector<std::vector<TopoDS_Edge>>& edges) {
   TopTools_IndexedMapOfShape ids;
   std::vector<std::vector<std::pair<int, int>>> uses;
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+  for (int f = 0; f < static_cast<int>(trims.size()); ++f)
     for (int c = 0; c < static_cast<int>(edges[f].size()); ++c) {
       const int id = ids.Add(edges[f][c]);
       if (id > static_cast<int>(uses.size())) uses.resize(id);
       uses[id - 1].emplace_back(f, c);
     }
-  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
-    if (!faces[f].trim) continue;
-    Trim trim = *faces[f].trim;  // Faces hold const trims: edit a copy
+  for (int f = 0; f < static_cast<int>(trims.size()); ++f) {
+    if (!trims[f]) continue;
+    Trim& trim = *trims[f];
     for (int c = 0; c < static_cast<int>(edges[f].size()); ++c) {
       const auto& u = uses[ids.FindIndex(edges[f][c]) - 1];
       TrimCurve& tc = trim.curveAt(c);
@@ -114,7 +115,6 @@ void linkNeighbours(std::vector<Face>& faces, const std::vector<std::vector<Topo
             break;
           }
     }
-    faces[f].trim = std::make_shared<Trim>(std::move(trim));
   }
 }
 
@@ -240,6 +240,7 @@ CadModel convertDocument(const std::string& path, const CadDocument& doc, const 
   });
 
   std::vector<std::vector<TopoDS_Edge>> edges;
+  std::vector<Trim*> trims;  // the faces' trims, ours alone until returned
   for (std::size_t i = 0; i < all.size(); ++i) {
     const FaceStyle* style = doc.styles.find(all[i]);
     std::string label = "face " + std::to_string(i);
@@ -262,9 +263,10 @@ CadModel convertDocument(const std::string& path, const CadDocument& doc, const 
     }
     model.faces.push_back(std::move(f));
     edges.push_back(std::move(r.face->edges));
+    trims.push_back(r.face->trim.get());
   }
   if (model.faces.empty()) throw InputError(path + ": no faces could be converted (" + model.warnings.back() + ")");
-  guarded(path, "linking faces", [&] { linkNeighbours(model.faces, edges); });
+  guarded(path, "linking faces", [&] { linkNeighbours(trims, edges); });
   return model;
 }
 

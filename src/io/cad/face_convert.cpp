@@ -205,8 +205,7 @@ ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const 
       fileEdge.Bind(fs.conversion->ModifiedShape(e.Current()), e.Current());
 
   // Tolerances from the face's size (its trim's (u, v) box on the surface).
-  double u0, u1, v0, v1;
-  BRepTools::UVBounds(fs.pcurveFace, u0, u1, v0, v1);
+  double u0 = fs.uvBounds.u0, u1 = fs.uvBounds.u1, v0 = fs.uvBounds.v0, v1 = fs.uvBounds.v1;
   if (fs.map) {
     u0 = fs.map->mapU(u0);
     u1 = fs.map->mapU(u1);
@@ -262,7 +261,10 @@ ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const 
   if (!shiftIntoDomain(loops, *native)) out.warning = "its trim crosses the periodic seam of its surface";
   for (auto& edges : loopEdges) out.edges.insert(out.edges.end(), edges.begin(), edges.end());
   out.face.surface = native;
-  if (!loops.empty()) out.face.trim = std::make_shared<Trim>(std::move(loops), tol3d);
+  if (!loops.empty()) {
+    out.trim = std::make_shared<Trim>(std::move(loops), tol3d);
+    out.face.trim = out.trim;
+  }
   out.face.reversed = face.Orientation() == TopAbs_REVERSED;
   return out;
 }

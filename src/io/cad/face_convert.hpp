@@ -23,6 +23,9 @@ struct ConvertedFace {
   Face face;  // surface, trim, orientation (name, colour, index: the caller's)
   // The file's edge behind each trim curve, by Trim::flatIndex.
   std::vector<TopoDS_Edge> edges;
+  // face.trim (null with it), writable: the caller links neighbours in
+  // place instead of copying the trim.
+  std::shared_ptr<Trim> trim;
   SurfaceRoute route = SurfaceRoute::BSpline;
   std::string warning;  // converted, but with a caveat (empty: none)
 };

@@ -24,14 +24,14 @@ namespace {
 // approximation or reparametrisation: B-spline and Bezier surfaces (also
 // behind rectangular trimming, which keeps the basis' parameters) and
 // planes over the face's (u, v) bounds (bilinear, as GeomConvert makes them).
-Handle(Geom_BSplineSurface) sameParameterBSpline(const Handle(Geom_Surface)& s, const TopoDS_Face& face) {
+// `uv`: the face's BRepTools::UVBounds.
+Handle(Geom_BSplineSurface) sameParameterBSpline(const Handle(Geom_Surface)& s, const Domain& uv) {
   Handle(Geom_Surface) b = s;
   while (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(b)) b = t->BasisSurface();
   if (auto bs = Handle(Geom_BSplineSurface)::DownCast(b)) return bs;
   if (auto bz = Handle(Geom_BezierSurface)::DownCast(b)) return GeomConvert::SurfaceToBSplineSurface(bz);
   if (auto pl = Handle(Geom_Plane)::DownCast(b)) {
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    const double u0 = uv.u0, u1 = uv.u1, v0 = uv.v0, v1 = uv.v1;
     if (!(u1 > u0) || !(v1 > v0) || Precision::IsInfinite(u0) || Precision::IsInfinite(u1) ||
         Precision::IsInfinite(v0) || Precision::IsInfinite(v1))
       throw InputError("plane without finite (u, v) bounds");
@@ -52,13 +52,18 @@ Handle(Geom_BSplineSurface) sameParameterBSpline(const Handle(Geom_Surface)& s, 
   return {};
 }
 
+Domain uvBounds(const TopoDS_Face& face) {
+  Domain d;
+  BRepTools::UVBounds(face, d.u0, d.u1, d.v0, d.v1);
+  return d;
+}
+
 }  // namespace
 
-Handle(Geom_BSplineSurface) nurbsConvertSurface(const TopoDS_Face& face) {
+Handle(Geom_BSplineSurface) nurbsConvertSurface(const TopoDS_Face& face, const Domain& uv) {
   TopLoc_Location loc;
   Handle(Geom_Surface) s = BRep_Tool::Surface(face, loc);
-  double cu0, cu1, cv0, cv1;
-  BRepTools::UVBounds(face, cu0, cu1, cv0, cv1);
+  const double cu0 = uv.u0, cu1 = uv.u1, cv0 = uv.v0, cv1 = uv.v1;
   const double tol = BRep_Tool::Tolerance(face), tolPar = 0.1 * tol;
   double su0, su1, sv0, sv1;
   s->Bounds(su0, su1, sv0, sv1);
@@ -106,18 +111,17 @@ FaceSurface faceSurface(const TopoDS_Face& face, bool alwaysNurbsConvert) {
   Handle(Geom_Surface) s = BRep_Tool::Surface(face, out.location);
   if (s.IsNull()) throw InputError("has no surface");
   if (!alwaysNurbsConvert) {
-    if (Handle(Geom_BSplineSurface) bs = sameParameterBSpline(s, face)) {
+    out.pcurveFace = face;
+    out.uvBounds = uvBounds(face);
+    const Domain& uv = out.uvBounds;
+    if (Handle(Geom_BSplineSurface) bs = sameParameterBSpline(s, uv)) {
       out.bspline = bs;
-      out.pcurveFace = face;
       out.route = SurfaceRoute::BSpline;
       return out;
     }
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
-    Handle(Geom_BSplineSurface) bs = nurbsConvertSurface(face);
-    if (auto map = ParamMap::build(s, bs, u0, u1, v0, v1)) {
+    Handle(Geom_BSplineSurface) bs = nurbsConvertSurface(face, uv);
+    if (auto map = ParamMap::build(s, bs, uv.u0, uv.u1, uv.v0, uv.v1)) {
       out.bspline = bs;
-      out.pcurveFace = face;
       out.map = std::move(map);
       out.route = SurfaceRoute::Reparametrized;
       return out;
@@ -126,9 +130,10 @@ FaceSurface faceSurface(const TopoDS_Face& face, bool alwaysNurbsConvert) {
   out.conversion = std::make_shared<BRepBuilderAPI_NurbsConvert>(face, Standard_False);
   if (!out.conversion->IsDone()) throw InputError("BRepBuilderAPI_NurbsConvert did not finish");
   out.pcurveFace = TopoDS::Face(out.conversion->Shape().Oriented(TopAbs_FORWARD));
+  out.uvBounds = uvBounds(out.pcurveFace);
   Handle(Geom_Surface) cs = BRep_Tool::Surface(out.pcurveFace, out.location);
   if (cs.IsNull()) throw InputError("has no surface after BRepBuilderAPI_NurbsConvert");
-  out.bspline = sameParameterBSpline(cs, out.pcurveFace);
+  out.bspline = sameParameterBSpline(cs, out.uvBounds);
   if (out.bspline.IsNull())
     throw InputError(std::string("no B-spline after BRepBuilderAPI_NurbsConvert (") + cs->DynamicType()->Name() + ")");
   out.route = SurfaceRoute::NurbsConvert;

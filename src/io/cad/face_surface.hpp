@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "io/cad/param_map.hpp"
+#include "nurbs/parametric.hpp"
 
 namespace silimp::occt {
 
@@ -29,6 +30,9 @@ struct FaceSurface {
   // The face whose edges carry pcurves in the (u, v) of `bspline` (or, for
   // Reparametrized, in the (u, v) that `map` carries to it). FORWARD.
   TopoDS_Face pcurveFace;
+  // pcurveFace's (u, v) box (BRepTools::UVBounds, which bounds every
+  // pcurve: found once, it is not cheap).
+  Domain uvBounds;
   std::optional<ParamMap> map;
   // NurbsConvert route: the conversion, to find the file's edge behind
   // each converted one.
@@ -45,6 +49,7 @@ FaceSurface faceSurface(const TopoDS_Face& face, bool alwaysNurbsConvert = false
 // The surface BRepBuilderAPI_NurbsConvert gives a face whose surface is not
 // a B-spline (BRepTools_NurbsConvertModification::NewSurface: restricted to
 // the face's (u, v) bounds, GeomConvert, knots rescaled to those bounds).
-Handle(Geom_BSplineSurface) nurbsConvertSurface(const TopoDS_Face& face);
+// `uv`: BRepTools::UVBounds of the face.
+Handle(Geom_BSplineSurface) nurbsConvertSurface(const TopoDS_Face& face, const Domain& uv);
 
 }  // namespace silimp::occt

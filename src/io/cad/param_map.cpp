@@ -32,10 +32,14 @@ double ParamMap::solve(bool alongU, double s, double guess) const {
   double t = guess, residual = 1e300;
   Vec3 d[2];
   for (int it = 0; it < kMaxNewton; ++it) {
-    to.derivs(t, 1, d);
+    // The guess nearly always needs a step and a step's result nearly never
+    // does: the derivative first at the guess, later only when the point
+    // (the same either way) is not the answer.
+    to.derivs(t, it == 0 ? 1 : 0, d);
     const Vec3 r = d[0] - p;
     residual = r.norm();
     if (residual <= 1e-3 * tol_) break;  // converged (quadratically: one step from tol_)
+    if (it > 0) to.derivs(t, 1, d);
     const double dd = d[1].squaredNorm();
     if (!(dd > 0.0)) break;
     // Gauss-Newton on |to - p|^2: quadratic convergence, the residual is 0.
@@ -114,12 +118,18 @@ std::optional<ParamMap> ParamMap::build(const Handle(Geom_Surface)& from, const 
       for (std::size_t k = 1; k < ys.size(); ++k)
         if (!(ys[k] > ys[k - 1])) return std::nullopt;  // not monotone: not a reparametrisation
     }
-    // Separable: the product of the two 1-D maps reproduces the surface.
-    for (int i = 0; i <= 4; ++i)
-      for (int j = 0; j <= 4; ++j) {
-        const double u = u0 + (u1 - u0) * (i + 0.37) / 5, v = v0 + (v1 - v0) * (j + 0.61) / 5;
-        if (!(to->Value(m.mapU(u), m.mapV(v)).Distance(from->Value(u, v)) <= m.tol_)) return std::nullopt;
-      }
+    // Separable: the product of the two 1-D maps reproduces the surface
+    // (on a 5 x 5 grid: five images per direction).
+    double us[5], vs[5], usT[5], vsT[5];
+    for (int k = 0; k < 5; ++k) {
+      us[k] = u0 + (u1 - u0) * (k + 0.37) / 5;
+      vs[k] = v0 + (v1 - v0) * (k + 0.61) / 5;
+      usT[k] = m.mapU(us[k]);
+      vsT[k] = m.mapV(vs[k]);
+    }
+    for (int i = 0; i < 5; ++i)
+      for (int j = 0; j < 5; ++j)
+        if (!(to->Value(usT[i], vsT[j]).Distance(from->Value(us[i], vs[j])) <= m.tol_)) return std::nullopt;
   } catch (const ParamMapFailure&) {
     return std::nullopt;
   }
