@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::size_t kGrain = 4096;                          // block sizes round up to pages
 constexpr std::size_t kArenaBytes = std::size_t(32) << 20;    // one huge-page arena
-constexpr std::size_t kMaxArenaBytes = std::size_t(1) << 30;  // all arenas together
+constexpr std::size_t kMaxArenaBytes = std::size_t(256) << 20;  // all arenas together (then malloc)
 
 std::size_t rounded(std::size_t bytes) { return (bytes + kGrain - 1) / kGrain * kGrain; }
 
