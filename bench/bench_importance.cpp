@@ -194,9 +194,5 @@ BENCHMARK(BM_SceneMaps)
 }  // namespace silimp
 
 int main(int argc, char** argv) {
-  return silimp::bench::benchmarkMain(argc, argv, [](const char* arg) {
-    if (std::strncmp(arg, "--scene=", 8) != 0) return false;
-    silimp::gScenePath = arg + 8;
-    return true;
-  });
+  return silimp::bench::benchmarkMain(argc, argv, silimp::bench::sceneOption(silimp::gScenePath));
 }

@@ -274,9 +274,5 @@ BENCHMARK(BM_OcctExactHlr)->Name("Occt/ExactHlr")->Iterations(1)->Unit(benchmark
 }  // namespace silimp
 
 int main(int argc, char** argv) {
-  return silimp::bench::benchmarkMain(argc, argv, [](const char* arg) {
-    if (std::strncmp(arg, "--scene=", 8) != 0) return false;
-    silimp::g_scenePath = arg + 8;
-    return true;
-  });
+  return silimp::bench::benchmarkMain(argc, argv, silimp::bench::sceneOption(silimp::g_scenePath));
 }

@@ -11,7 +11,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cstring>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -88,13 +87,6 @@ Scene syntheticScene() {
   return s;
 }
 
-// scenes/dinner/dinner.json beside the build folder (build/bin/..).
-std::filesystem::path exeDinner() {
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : exe.parent_path() / ".." / ".." / "scenes" / "dinner" / "dinner.json";
-}
-
 struct Fixture {
   Scene scene;
   SceneImportance importance;
@@ -107,9 +99,7 @@ const Fixture& fixture() {
     Fixture x;
     std::string path = g_scenePath;
     if (path == "synthetic") path.clear();
-    else if (path.empty())
-      for (const auto& guess : {exeDinner(), std::filesystem::path("scenes/dinner/dinner.json")})
-        if (path.empty() && std::filesystem::exists(guess)) path = guess.string();
+    else if (path.empty()) path = bench::sceneFile("dinner");
     if (!path.empty()) {
       x.scene = loadScene(path);
       x.name = path;
@@ -191,9 +181,5 @@ BENCHMARK(BM_BoundariesAndCreases)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond
 }  // namespace silimp
 
 int main(int argc, char** argv) {
-  return silimp::bench::benchmarkMain(argc, argv, [](const char* arg) {
-    if (std::strncmp(arg, "--scene=", 8) != 0) return false;
-    silimp::g_scenePath = arg + 8;
-    return true;
-  });
+  return silimp::bench::benchmarkMain(argc, argv, silimp::bench::sceneOption(silimp::g_scenePath));
 }

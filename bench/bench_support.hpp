@@ -104,6 +104,15 @@ inline const TriMesh& millionTriangleBunny() {
   return mesh;
 }
 
+// The `own` flag parser of the scene benchmarks: --scene=FILE sets `path`.
+inline std::function<bool(const char*)> sceneOption(std::string& path) {
+  return [&path](const char* arg) {
+    if (std::strncmp(arg, "--scene=", 8) != 0) return false;
+    path = arg + 8;
+    return true;
+  };
+}
+
 // A benchmark program's main: takes --keep-freed-memory (glibc keeps freed
 // blocks for reuse instead of returning them, so build-and-free loops stop
 // paying page faults each iteration; see bench_mesh.cpp) and the flags `own`
