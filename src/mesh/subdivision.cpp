@@ -109,7 +109,7 @@ std::unique_ptr<Far::TopologyRefiner> makeRefiner(const PolygonMesh& control, co
 
 // Nearest point of the ptex domain: the unit square, or the triangle
 // u, v >= 0, u + v <= 1.
-Vec2 clampToDomain(double u, double v, bool triangle) {
+Vec2 clampIntoPatch(double u, double v, bool triangle) {
   u = std::clamp(u, 0.0, 1.0);
   v = std::clamp(v, 0.0, 1.0);
   if (triangle && u + v > 1.0) {
@@ -123,7 +123,7 @@ Vec2 clampToDomain(double u, double v, bool triangle) {
 }  // namespace
 
 SurfaceDerivs SubdivisionSurface::Impl::evaluate(int face, double u, double v, int order) const {
-  const Vec2 c = clampToDomain(u, v, triangular());
+  const Vec2 c = clampIntoPatch(u, v, triangular());
   const Far::PatchTable::PatchHandle* h = patchMap->FindPatch(face, c.x(), c.y());
   SurfaceDerivs d;
   if (!h) return d;  // every ptex face has patches (no holes are made); kept finite regardless

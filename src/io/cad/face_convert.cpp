@@ -157,7 +157,7 @@ double boxDiagonal(const NurbsSurface& s, double u0, double u1, double v0, doubl
 // Periodic surfaces: pcurves may sit a whole period away from the
 // surface's domain; bring them in. Returns false when the trim straddles
 // the domain's ends (it then stays where the file put it).
-bool shiftIntoDomain(std::vector<TrimLoop>& loops, const NurbsSurface& s) {
+bool shiftLoopsByPeriods(std::vector<TrimLoop>& loops, const NurbsSurface& s) {
   const Domain d = s.domain();
   Domain box{1e300, -1e300, 1e300, -1e300};
   for (const TrimLoop& l : loops)
@@ -258,7 +258,7 @@ ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const 
 
   ConvertedFace out;
   out.route = fs.route;
-  if (!shiftIntoDomain(loops, *native)) out.warning = "its trim crosses the periodic seam of its surface";
+  if (!shiftLoopsByPeriods(loops, *native)) out.warning = "its trim crosses the periodic seam of its surface";
   for (auto& edges : loopEdges) out.edges.insert(out.edges.end(), edges.begin(), edges.end());
   out.face.surface = native;
   if (!loops.empty()) {
