@@ -146,17 +146,24 @@ INSTANTIATE_TEST_SUITE_P(Families, DerivativeTest, testing::ValuesIn(test::allFa
 namespace silimp {
 namespace {
 
+// Random first and second derivatives: tangents of length in [lo, hi],
+// second derivatives of length in [0, hi].
+SurfaceDerivs randomDerivs(Rng& rng, double lo, double hi) {
+  SurfaceDerivs d;
+  d.su = rng.direction() * rng.uniform(lo, hi);
+  d.sv = rng.direction() * rng.uniform(lo, hi);
+  d.suu = rng.direction() * rng.uniform(0, hi);
+  d.suv = rng.direction() * rng.uniform(0, hi);
+  d.svv = rng.direction() * rng.uniform(0, hi);
+  return d;
+}
+
 // normalFrame is written out in scalars for speed: it must equal the
 // vector formulas of MATH.md §2 to rounding.
 TEST(NormalFrame, EqualsTheVectorFormulas) {
   Rng rng(24);
   for (int i = 0; i < 2000; ++i) {
-    SurfaceDerivs d;
-    d.su = rng.direction() * rng.uniform(0.1, 10);
-    d.sv = rng.direction() * rng.uniform(0.1, 10);
-    d.suu = rng.direction() * rng.uniform(0, 10);
-    d.suv = rng.direction() * rng.uniform(0, 10);
-    d.svv = rng.direction() * rng.uniform(0, 10);
+    const SurfaceDerivs d = randomDerivs(rng, 0.1, 10);
     const NormalFrame f = normalFrame(d);
     const Vec3 n = d.su.cross(d.sv);
     if (isDegenerate(n.norm(), d.su.norm(), d.sv.norm())) {
@@ -175,12 +182,7 @@ TEST(NormalFrame, EqualsTheVectorFormulas) {
   // Scaling S scales n by c^2 but leaves N, N_u, N_v alone: also where |n|^2
   // would under- or overflow (|n| ~ 1e-150, 1e150: the guarded branch).
   for (int i = 0; i < 200; ++i) {
-    SurfaceDerivs d;
-    d.su = rng.direction() * rng.uniform(0.5, 2);
-    d.sv = rng.direction() * rng.uniform(0.5, 2);
-    d.suu = rng.direction() * rng.uniform(0, 2);
-    d.suv = rng.direction() * rng.uniform(0, 2);
-    d.svv = rng.direction() * rng.uniform(0, 2);
+    const SurfaceDerivs d = randomDerivs(rng, 0.5, 2);
     const NormalFrame f = normalFrame(d);
     if (f.degenerate) continue;
     for (double c : {1e-75, 1e75}) {
