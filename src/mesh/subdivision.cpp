@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "nurbs/bounds.hpp"
 
 namespace silimp {
 
@@ -78,9 +79,13 @@ struct SubdivisionSurface::Impl {
   std::vector<int> edgeUserStart;
   std::vector<std::pair<int, int>> edgeUsers;  // (ptex face, edge)
   std::vector<bool> edgeManifold;
+  // Per ptex face (Catmull-Clark): its patches' bounds and the breaks between them.
+  std::vector<std::vector<PatchBounds>> ptexPatches;
+  std::vector<std::vector<double>> ptexBreaksU, ptexBreaksV;
 
   bool triangular() const { return scheme == SubdivisionScheme::Loop; }
   SurfaceDerivs evaluate(int face, double u, double v, int order) const;
+  void boundPatches();
 };
 
 namespace {
@@ -163,6 +168,93 @@ SurfaceDerivs SubdivisionSurface::Impl::evaluate(int face, double u, double v, i
   }
   if (order < 2) d.suu = d.suv = d.svv = Vec3::Zero();
   return d;
+}
+
+namespace {
+
+// Bernstein basis functions of degree 3 at t.
+std::array<double, 4> bernstein3(double t) {
+  const double s = 1.0 - t;
+  return {s * s * s, 3.0 * s * s * t, 3.0 * s * t * t, t * t * t};
+}
+
+// Local parameters of the samples a regular patch's Bézier form is solved
+// from: interior points (so that the patch map finds that very patch).
+constexpr std::array<double, 4> kSampleAt = {0.125, 0.375, 0.625, 0.875};
+
+// Inverse of the matrix taking the 4 Bézier coefficients of a cubic to its
+// values at the samples; the bicubic case is its tensor product.
+const Eigen::Matrix4d& bezierFromSamples() {
+  static const Eigen::Matrix4d inverse = [] {
+    Eigen::Matrix4d m;
+    for (int a = 0; a < 4; ++a) {
+      const auto b = bernstein3(kSampleAt[a]);
+      for (int i = 0; i < 4; ++i) m(a, i) = b[i];
+    }
+    return Eigen::Matrix4d(m.inverse());
+  }();
+  return inverse;
+}
+
+void addBreak(std::vector<double>& breaks, double x) {
+  if (x > 0.0 && x < 1.0) breaks.push_back(x);
+}
+
+void sortUnique(std::vector<double>& xs) {
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+}
+
+}  // namespace
+
+void SubdivisionSurface::Impl::boundPatches() {
+  const int ptex = patches->GetNumPtexFaces();
+  ptexPatches.assign(ptex, {});
+  ptexBreaksU.assign(ptex, {});
+  ptexBreaksV.assign(ptex, {});
+  if (triangular()) return;
+  const Far::PatchTable& table = *patches;
+  for (int a = 0; a < table.GetNumPatchArrays(); ++a) {
+    const Far::PatchDescriptor::Type type = table.GetPatchArrayDescriptor(a).GetType();
+    for (int i = 0; i < table.GetNumPatches(a); ++i) {
+      const Far::PatchParam param = table.GetPatchParam(a, i);
+      const int face = param.GetFaceId();
+      double u0 = 0.0, v0 = 0.0, u1 = 1.0, v1 = 1.0;
+      param.Unnormalize(u0, v0);
+      param.Unnormalize(u1, v1);
+      PatchBounds pb;
+      pb.domain = {u0, u1, v0, v1};
+      if (type == Far::PatchDescriptor::REGULAR) {
+        std::array<Vec3, 16> samples;  // 4 a + b at (kSampleAt[a], kSampleAt[b])
+        for (int sa = 0; sa < 4; ++sa)
+          for (int sb = 0; sb < 4; ++sb) {
+            const double u = u0 + (u1 - u0) * kSampleAt[sa], v = v0 + (v1 - v0) * kSampleAt[sb];
+            samples[4 * sa + sb] = evaluate(face, u, v, 0).p;
+          }
+        const Eigen::Matrix4d& inv = bezierFromSamples();
+        std::vector<Vec3> poles(16, Vec3::Zero());  // 4 i + j, i along u
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) {
+            for (int a = 0; a < 4; ++a)
+              for (int b = 0; b < 4; ++b) poles[4 * i + j] += inv(i, a) * inv(j, b) * samples[4 * a + b];
+            pb.box.add(poles[4 * i + j]);
+          }
+        pb.cone = normalCone(NurbsSurface(3, 3, {u0, u0, u0, u0, u1, u1, u1, u1}, {v0, v0, v0, v0, v1, v1, v1, v1},
+                                          4, 4, poles));
+      } else {
+        for (const int cv : table.GetPatchVertices(a, i)) pb.box.add(Vec3(points[cv].x, points[cv].y, points[cv].z));
+      }
+      ptexPatches[face].push_back(pb);
+      addBreak(ptexBreaksU[face], u0);
+      addBreak(ptexBreaksU[face], u1);
+      addBreak(ptexBreaksV[face], v0);
+      addBreak(ptexBreaksV[face], v1);
+    }
+  }
+  for (int f = 0; f < ptex; ++f) {
+    sortUnique(ptexBreaksU[f]);
+    sortUnique(ptexBreaksV[f]);
+  }
 }
 
 SubdivisionSurface::SubdivisionSurface(const PolygonMesh& control, const SubdivisionOptions& options) {
@@ -285,6 +377,7 @@ SubdivisionSurface::SubdivisionSurface(const PolygonMesh& control, const Subdivi
       }
     }
   }
+  impl->boundPatches();
   impl_ = std::move(impl);
 }
 
@@ -297,6 +390,11 @@ SurfaceDerivs SubdivisionSurface::derivs(int ptexFace, double u, double v, int o
 }
 
 Box3 SubdivisionSurface::bounds(int ptexFace) const { return impl_->ptexBounds[ptexFace]; }
+const std::vector<PatchBounds>& SubdivisionSurface::patches(int ptexFace) const {
+  return impl_->ptexPatches[ptexFace];
+}
+const std::vector<double>& SubdivisionSurface::breaksU(int ptexFace) const { return impl_->ptexBreaksU[ptexFace]; }
+const std::vector<double>& SubdivisionSurface::breaksV(int ptexFace) const { return impl_->ptexBreaksV[ptexFace]; }
 
 PtexEdgePoint SubdivisionSurface::across(int ptexFace, int edge, double t) const {
   const Impl& m = *impl_;
@@ -343,6 +441,9 @@ class SubdivisionPatch : public ParametricSurface {
     return surface_.derivs(face_, u, v, order);
   }
   Box3 bounds() const override { return surface_.bounds(face_); }
+  std::vector<double> breaksU() const override { return surface_.breaksU(face_); }
+  std::vector<double> breaksV() const override { return surface_.breaksV(face_); }
+  std::vector<PatchBounds> patches() const override { return surface_.patches(face_); }
 
  private:
   SubdivisionSurface surface_;  // shares the tables

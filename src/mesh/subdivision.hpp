@@ -72,6 +72,16 @@ class SubdivisionSurface {
   // combinations, so the exact limit stays in their hull) joined with the
   // control points of its end-cap patches (which approximate the limit).
   Box3 bounds(int ptexFace) const;
+  // Catmull-Clark: the patches OpenSubdiv made for the ptex face, over their
+  // parts of its domain (the finer ones around extraordinary vertices), and
+  // the lines between them. A regular patch is a bicubic polynomial: its box
+  // and normal cone come from its Bézier form (sampled and solved for, which
+  // also covers boundary patches). An end-cap Gregory patch lies in its
+  // control points' box and gets a cone that says nothing. Loop: none (its
+  // patches are triangles).
+  const std::vector<PatchBounds>& patches(int ptexFace) const;
+  const std::vector<double>& breaksU(int ptexFace) const;
+  const std::vector<double>& breaksV(int ptexFace) const;
 
   // One Face per ptex face, in ptex order, sharing this surface's tables
   // read-only (safe across threads). Named "ptex N"; sourceIndex is the

@@ -172,6 +172,8 @@ NormalCone normalCone(const NurbsSurface& bezierPatch) {
   return coneAround(all);
 }
 
+std::vector<PatchBounds> NurbsSurface::patches() const { return patchBounds(*this); }
+
 std::vector<PatchBounds> patchBounds(const NurbsSurface& s) {
   std::vector<PatchBounds> out;
   for (const BezierPatch& b : bezierPatches(s)) {

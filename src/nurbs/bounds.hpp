@@ -6,31 +6,17 @@
 
 #include <vector>
 
+#include "nurbs/patch_bounds.hpp"
 #include "nurbs/refine.hpp"
 
 namespace silimp {
-
-// A cone of directions: every normal n satisfies angle(n, axis) <= halfAngle.
-// halfAngle >= pi/2 means the cone says nothing.
-struct NormalCone {
-  Vec3 axis = Vec3::UnitZ();
-  double halfAngle = M_PI;
-  // True when some direction in the cone is orthogonal to d (unit).
-  bool maySilhouette(const Vec3& d) const;
-};
-
-struct PatchBounds {
-  Domain domain;  // the patch's part of the parameter domain
-  Box3 box;       // contains the patch
-  NormalCone cone;
-};
 
 // A conservative normal cone of a Bézier patch from the control net of
 // S_u x S_v (computed from the hodographs' Bézier forms; weights handled
 // through the homogeneous form's sign-definite numerator).
 NormalCone normalCone(const NurbsSurface& bezierPatch);
 
-// Bounds and cones per Bézier patch of s.
+// Bounds and cones per Bézier patch of s (NurbsSurface::patches()).
 std::vector<PatchBounds> patchBounds(const NurbsSurface& s);
 
 }  // namespace silimp

@@ -4,23 +4,14 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "core/vec.hpp"
 #include "nurbs/differential.hpp"
+#include "nurbs/domain.hpp"
+#include "nurbs/patch_bounds.hpp"
 
 namespace silimp {
-
-// Rectangular parameter domain [u0,u1] x [v0,v1].
-struct Domain {
-  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
-  double width() const { return u1 - u0; }
-  double height() const { return v1 - v0; }
-  Vec2 center() const { return {0.5 * (u0 + u1), 0.5 * (v0 + v1)}; }
-  bool contains(double u, double v) const { return u >= u0 && u <= u1 && v >= v0 && v <= v1; }
-  Vec2 clamp(Vec2 p) const {
-    return {std::min(std::max(p.x(), u0), u1), std::min(std::max(p.y(), v0), v1)};
-  }
-};
 
 class ParametricSurface {
  public:
@@ -43,6 +34,17 @@ class ParametricSurface {
 
   // A box containing the whole surface (control-hull bounds for NURBS).
   virtual Box3 bounds() const = 0;
+
+  // Parameter values strictly inside the domain where derivatives may jump
+  // (NURBS knots, joints of subdivision patches), increasing, no repeats:
+  // tessellation and silhouette grids put lines there.
+  virtual std::vector<double> breaksU() const { return {}; }
+  virtual std::vector<double> breaksV() const { return {}; }
+  // Pieces covering the domain, each with a box and a normal cone, on the
+  // grid of the breaks (each piece's domain a union of its cells). Empty:
+  // the surface cannot bound its pieces, and every part of it may hold a
+  // silhouette.
+  virtual std::vector<PatchBounds> patches() const { return {}; }
 
   // Derivatives plus N, N_u, N_v. At degenerate points (S_u x S_v = 0, e.g.
   // a pole) N is the limit approached from the domain's interior and N_u,

@@ -305,6 +305,21 @@ Box3 NurbsSurface::bounds() const {
   return b;
 }
 
+namespace {
+
+// The distinct knots strictly inside [lo, hi].
+std::vector<double> innerKnots(const std::vector<double>& knots, double lo, double hi) {
+  std::vector<double> out;
+  for (double k : knots)
+    if (k > lo && k < hi && (out.empty() || k > out.back())) out.push_back(k);
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> NurbsSurface::breaksU() const { return innerKnots(ku_, ku_[pu_], ku_[nu_]); }
+std::vector<double> NurbsSurface::breaksV() const { return innerKnots(kv_, kv_[pv_], kv_[nv_]); }
+
 NurbsSurface NurbsSurface::transformed(const Eigen::Affine3d& xf) const {
   NurbsSurface s = *this;
   for (Vec4& h : s.hp_) {

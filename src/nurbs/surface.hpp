@@ -45,6 +45,9 @@ class NurbsSurface : public ParametricSurface {
   void derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
                   int order = 2) const override;
   Box3 bounds() const override;
+  std::vector<double> breaksU() const override;
+  std::vector<double> breaksV() const override;
+  std::vector<PatchBounds> patches() const override;
 
   // The same surface with every pole mapped by an affine transform (exact:
   // affine maps commute with the rational combination).

@@ -36,7 +36,7 @@ struct FaceTessellation {
   int triangleCount() const { return static_cast<int>(triangles.size()); }
 };
 
-// Grid lines follow the knots; each span is split so that the interpolation
+// Grid lines follow the surface's breaks (knots, patch joints); each span is split so that the interpolation
 // error bound (h^2 |S_uu| + 2 h k |S_uv| + k^2 |S_vv|) / 8, with the second
 // derivatives' maxima sampled densely over the span's band (plus a safety
 // factor), stays under the tolerance. Throws InputError for a non-positive

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "nurbs/bounds.hpp"
 #include "strokes/chain.hpp"
 #include "strokes/fields.hpp"
 
@@ -35,10 +34,10 @@ struct CurvePoint {
   SurfacePoint sp;
 };
 
-// Parameter values of the knots inside the domain, without repeats.
-std::vector<double> breaks(const std::vector<double>& knots, double a, double b) {
+// The domain's ends with the surface's breaks between them.
+std::vector<double> spanEnds(const std::vector<double>& breaks, double a, double b) {
   std::vector<double> out{a};
-  for (double k : knots)
+  for (double k : breaks)
     if (k > out.back() && k < b) out.push_back(k);
   out.push_back(b);
   return out;
@@ -53,9 +52,10 @@ int nearestIndex(const std::vector<double>& xs, double x) {
 
 class SilhouetteFinder {
  public:
-  SilhouetteFinder(const Face& face, const ViewSpec& view, const SilhouetteOptions& o)
-      : face_(face), s_(*face.surface), view_(view), o_(o), dom_(s_.domain()), pu_(s_.periodicU()),
-        pv_(s_.periodicV()) {}
+  SilhouetteFinder(const Face& face, std::span<const PatchBounds> patches, const ViewSpec& view,
+                   const SilhouetteOptions& o)
+      : face_(face), s_(*face.surface), patches_(patches), view_(view), o_(o), dom_(s_.domain()),
+        pu_(s_.periodicU()), pv_(s_.periodicV()) {}
 
   std::vector<std::vector<StrokeVertex>> run() {
     buildGrid();
@@ -76,27 +76,34 @@ class SilhouetteFinder {
  private:
   // --- the grid -----------------------------------------------------------
   void buildGrid() {
+    // Spans between the surface's breaks; with patch bounds, only spans of
+    // patches that may hold a silhouette are searched, each as finely as
+    // its normal cone asks.
     std::vector<double> bu{dom_.u0, dom_.u1}, bv{dom_.v0, dom_.v1};
     std::vector<int> cellsU{16}, cellsV{16};
     std::vector<std::vector<char>> active{{1}};
-    if (const NurbsSurface* n = face_.nurbs()) {
-      bu = breaks(n->knotsU(), dom_.u0, dom_.u1);
-      bv = breaks(n->knotsV(), dom_.v0, dom_.v1);
+    if (!patches_.empty()) {
+      bu = spanEnds(s_.breaksU(), dom_.u0, dom_.u1);
+      bv = spanEnds(s_.breaksV(), dom_.v0, dom_.v1);
       const int su = static_cast<int>(bu.size()) - 1, sv = static_cast<int>(bv.size()) - 1;
       cellsU.assign(su, 1);
       cellsV.assign(sv, 1);
       active.assign(su, std::vector<char>(sv, 0));
-      for (const PatchBounds& pb : patchBounds(*n)) {
-        const int iu = std::min(nearestIndex(bu, pb.domain.u0), su - 1);
-        const int iv = std::min(nearestIndex(bv, pb.domain.v0), sv - 1);
+      for (const PatchBounds& pb : patches_) {
         if (!maySilhouette(pb)) continue;
-        active[iu][iv] = 1;
+        const int iu0 = std::min(nearestIndex(bu, pb.domain.u0), su - 1);
+        const int iv0 = std::min(nearestIndex(bv, pb.domain.v0), sv - 1);
+        const int iu1 = std::max(nearestIndex(bu, pb.domain.u1), iu0 + 1);
+        const int iv1 = std::max(nearestIndex(bv, pb.domain.v1), iv0 + 1);
         const int k = o_.cells > 0 ? o_.cells
                       : pb.cone.halfAngle >= 0.5 * M_PI
                           ? 16
                           : std::clamp(int(std::ceil(2.0 * pb.cone.halfAngle / 0.2)), 3, 24);
-        cellsU[iu] = std::max(cellsU[iu], k);
-        cellsV[iv] = std::max(cellsV[iv], k);
+        for (int iu = iu0; iu < iu1; ++iu) {
+          cellsU[iu] = std::max(cellsU[iu], k);
+          for (int iv = iv0; iv < iv1; ++iv) active[iu][iv] = 1;
+        }
+        for (int iv = iv0; iv < iv1; ++iv) cellsV[iv] = std::max(cellsV[iv], k);
       }
     } else if (o_.cells > 0) {
       cellsU = cellsV = {o_.cells};
@@ -367,6 +374,7 @@ class SilhouetteFinder {
 
   const Face& face_;
   const ParametricSurface& s_;
+  std::span<const PatchBounds> patches_;
   const ViewSpec& view_;
   const SilhouetteOptions& o_;
   Domain dom_;
@@ -382,9 +390,14 @@ class SilhouetteFinder {
 
 }  // namespace
 
+std::vector<std::vector<StrokeVertex>> surfaceSilhouettes(const Face& face, std::span<const PatchBounds> patches,
+                                                          const ViewSpec& view, const SilhouetteOptions& options) {
+  return SilhouetteFinder(face, patches, view, options).run();
+}
+
 std::vector<std::vector<StrokeVertex>> surfaceSilhouettes(const Face& face, const ViewSpec& view,
                                                           const SilhouetteOptions& options) {
-  return SilhouetteFinder(face, view, options).run();
+  return surfaceSilhouettes(face, face.surface->patches(), view, options);
 }
 
 }  // namespace silimp

@@ -3,6 +3,7 @@
 // in parameter space, found on a grid guided by Bézier normal cones.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "nurbs/face.hpp"
@@ -23,16 +24,21 @@ struct SilhouetteOptions {
 
 // Silhouette polylines of the face (p, outward n, uv per vertex; closed loops
 // repeat their first vertex). Method: a grid over the domain whose lines
-// include every knot; Bézier patches whose normal cone cannot hold a
-// silhouette from the view (NormalCone::maySilhouette; in perspective the
-// cone is widened by the angle the patch's box subtends from the eye) are
-// skipped. Marching squares on the signs of the function at grid nodes
+// include every break of the surface (knots, patch joints); `patches` (the
+// surface's ParametricSurface::patches(), which a prepared scene keeps)
+// whose normal cone cannot hold a silhouette from the view
+// (NormalCone::maySilhouette; in perspective the cone is widened by the
+// angle the patch's box subtends from the eye) are skipped, and the others
+// searched as finely as their cone asks (without patches: a 16 x 16 grid). Marching squares on the signs of the function at grid nodes
 // (saddle cells decided by the centre value); each crossing solved on its
 // grid edge by safeguarded Newton to |function| <= 1e-12; crossings chained
 // across cells, patches and periodic seams; chords refined by inserting
 // midpoints pulled onto the curve (Newton along the surface gradient) until
 // they are within chordTol; finally cut at the trim, keeping the inside
 // parts, each cut point on the trim and on the curve.
+std::vector<std::vector<StrokeVertex>> surfaceSilhouettes(const Face& face, std::span<const PatchBounds> patches,
+                                                          const ViewSpec& view, const SilhouetteOptions& options = {});
+// The same with the surface's own patches, computed here.
 std::vector<std::vector<StrokeVertex>> surfaceSilhouettes(const Face& face, const ViewSpec& view,
                                                           const SilhouetteOptions& options = {});
 

@@ -434,6 +434,63 @@ TEST_P(LimitSurface, EveryPtexFaceIsFiniteAndInsideItsBounds) {
   }
 }
 
+// Catmull-Clark ptex faces come in patches that tile the domain on the grid
+// of the breaks; every limit point lies in its patch's box and every normal
+// (finite differences of the position, not the evaluator's derivatives) in
+// its cone. Regular patches' cones are informative, and boxes are tight
+// (the Bézier hull of a bicubic is close to the patch). Loop: no patches.
+TEST_P(LimitSurface, PatchesTileTheDomainAndBoundTheirPoints) {
+  const SubdivisionSurface s = make();
+  if (s.triangular()) {
+    for (int f = 0; f < s.ptexFaceCount(); ++f) EXPECT_TRUE(s.patches(f).empty());
+    return;
+  }
+  int informative = 0, total = 0;
+  for (int f = 0; f < s.ptexFaceCount(); f += std::max(1, s.ptexFaceCount() / 80)) {
+    const std::vector<PatchBounds>& patches = s.patches(f);
+    ASSERT_FALSE(patches.empty());
+    const std::vector<double>& bu = s.breaksU(f);
+    const std::vector<double>& bv = s.breaksV(f);
+    ASSERT_TRUE(std::is_sorted(bu.begin(), bu.end()) && std::is_sorted(bv.begin(), bv.end()));
+    auto onGrid = [](const std::vector<double>& b, double x) {
+      return x == 0.0 || x == 1.0 || std::find(b.begin(), b.end(), x) != b.end();
+    };
+    double area = 0.0;
+    for (const PatchBounds& p : patches) {
+      ++total;
+      area += p.domain.width() * p.domain.height();
+      EXPECT_TRUE(onGrid(bu, p.domain.u0) && onGrid(bu, p.domain.u1) && onGrid(bv, p.domain.v0) &&
+                  onGrid(bv, p.domain.v1))
+          << "ptex " << f;
+      const bool cone = p.cone.halfAngle < 0.5 * M_PI;
+      informative += cone;
+      const double size = p.box.diagonal();
+      const Vec3 slack = Vec3::Constant(1e-9 * (1.0 + size));
+      Box3 seen;
+      const double h = 1e-6 * p.domain.width();
+      for (int j = 0; j <= 4; ++j)
+        for (int i = 0; i <= 4; ++i) {
+          const double u = p.domain.u0 + (0.02 + 0.96 * i / 4.0) * p.domain.width();
+          const double v = p.domain.v0 + (0.02 + 0.96 * j / 4.0) * p.domain.height();
+          auto P = [&](double a, double b) { return s.derivs(f, a, b, 1).p; };
+          const Vec3 x = P(u, v);
+          seen.add(x);
+          EXPECT_TRUE((x.array() >= (p.box.lo - slack).array()).all() && (x.array() <= (p.box.hi + slack).array()).all())
+              << "ptex " << f << " at " << u << ", " << v;
+          if (!cone) continue;
+          const Vec3 n = ((P(u + h, v) - P(u - h, v)).cross(P(u, v + h) - P(u, v - h))).normalized();
+          EXPECT_LE(std::acos(std::clamp(n.dot(p.cone.axis), -1.0, 1.0)), p.cone.halfAngle + 1e-4)
+              << "ptex " << f << " at " << u << ", " << v;
+        }
+      if (cone) {
+        EXPECT_LT((p.box.hi - p.box.lo - (seen.hi - seen.lo)).maxCoeff(), 0.5 * size) << "ptex " << f;
+      }
+    }
+    EXPECT_NEAR(area, 1.0, 1e-12) << "ptex " << f;
+  }
+  EXPECT_GT(informative, total / 2);
+}
+
 TEST_P(LimitSurface, AcrossMapsToTheSameLimitPoint) {
   const SubdivisionSurface s = make();
   int boundary = 0, inner = 0;

@@ -7,6 +7,7 @@
 #include "families.hpp"
 #include "nurbs/bounds.hpp"
 #include "nurbs/construct.hpp"
+#include "nurbs/transformed_surface.hpp"
 
 namespace silimp {
 namespace {
@@ -19,9 +20,8 @@ double angleBetween(const Vec3& a, const Vec3& b) {
 
 class BoundsTest : public testing::TestWithParam<Family> {};
 
-void checkBounds(const NurbsSurface& s, Rng& rng, int* informative, int* total) {
-  const std::vector<PatchBounds> bounds = patchBounds(s);
-  ASSERT_EQ(bounds.size(), bezierPatches(s).size());
+void checkBounds(const ParametricSurface& s, const std::vector<PatchBounds>& bounds, Rng& rng, int* informative,
+                 int* total) {
   const double scale = s.bounds().diagonal();
   for (const PatchBounds& b : bounds) {
     ++*total;
@@ -67,6 +67,12 @@ void checkBounds(const NurbsSurface& s, Rng& rng, int* informative, int* total) 
   }
 }
 
+void checkBounds(const NurbsSurface& s, Rng& rng, int* informative, int* total) {
+  const std::vector<PatchBounds> bounds = s.patches();
+  ASSERT_EQ(bounds.size(), bezierPatches(s).size());
+  checkBounds(s, bounds, rng, informative, total);
+}
+
 TEST_P(BoundsTest, BoxesAndConesContainThePatch) {
   const NurbsSurface s = GetParam().make();
   Rng rng(81);
@@ -83,6 +89,33 @@ TEST_P(BoundsTest, BoxesAndConesContainThePatch) {
   int fineInformative = 0, fineTotal = 0;
   checkBounds(fine, rng, &fineInformative, &fineTotal);
   EXPECT_GT(fineInformative, fineTotal / 2) << fineInformative << " of " << fineTotal;
+}
+
+// A moved surface keeps its breaks; its boxes move with it; its cones turn
+// with a similarity (a mirror included) and say nothing under a shear.
+TEST_P(BoundsTest, MovedSurfacesKeepTheirBounds) {
+  const auto inner = std::make_shared<const NurbsSurface>(GetParam().make());
+  Eigen::Affine3d similar = Eigen::Affine3d::Identity();
+  similar.rotate(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  similar.scale(Vec3(-2.5, 2.5, 2.5));
+  similar.translation() = Vec3(3, -1, 2);
+  Eigen::Affine3d shear = Eigen::Affine3d::Identity();
+  shear.linear() << 1, 0.8, 0, 0, 1, 0, 0.3, 0, 2;
+  Rng rng(82);
+  int informative = 0, total = 0;
+  const TransformedSurface moved(inner, similar);
+  EXPECT_EQ(moved.breaksU(), inner->breaksU());
+  EXPECT_EQ(moved.breaksV(), inner->breaksV());
+  checkBounds(moved, moved.patches(), rng, &informative, &total);
+  int innerInformative = 0, innerTotal = 0;
+  checkBounds(*inner, rng, &innerInformative, &innerTotal);
+  EXPECT_EQ(informative, innerInformative);
+  const TransformedSurface sheared(inner, shear);
+  int shearedInformative = 0;
+  total = 0;
+  checkBounds(sheared, sheared.patches(), rng, &shearedInformative, &total);
+  EXPECT_EQ(shearedInformative, 0);
+  EXPECT_EQ(total, innerTotal);
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, BoundsTest, testing::ValuesIn(test::allFamilies()),
