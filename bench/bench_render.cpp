@@ -6,7 +6,9 @@
 //
 //   bench_render [--scene=FILE] [--keep-freed-memory] [benchmark flags]
 //
-//   Render/...       in-process, from the loaded Scene (1 and 2 threads)
+//   Render/...       in-process, from the loaded Scene (1 and 2 threads);
+//                    Render/SecondView draws another view with a kept
+//                    SceneRenderer (no importance, no fixed strokes again)
 //   Load/...         loadScene (the STEP through the OCCT module)
 //   Process/...      `silimp render FILE -o OUT.svg --quiet` as a child process
 //   Occt/...         the baseline (silhouettes and sharp edges only)
@@ -58,25 +60,32 @@ std::string svgOut() { return (std::filesystem::temp_directory_path() / "bench_r
 struct Fixture {
   Scene scene;
   RenderOptions options;
+  std::shared_ptr<const PreparedScene> prepared;
+  FixedStrokes fixed;
   SceneView view;
-  SceneImportance importance;
   std::vector<Stroke> strokes;
   std::vector<StrokePiece> pieces;
 };
+
+ViewRequest sceneView(const Scene& s) { return ViewRequest{s.camera, s.width, s.height}; }
 
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
     x.scene = loadScene(scenePath());
-    x.view = prepareView(x.scene, x.options);
-    x.importance = computeImportance(x.scene, x.options.importance);
-    x.strokes = generateStrokes(x.scene, x.importance, x.view.camera.view());
+    PrepareOptions po;
+    po.importance = x.options.importance;
+    x.prepared = std::make_shared<const PreparedScene>(x.scene, po);
+    x.fixed = fixedStrokes(*x.prepared);
+    x.view = prepareView(*x.prepared, sceneView(x.scene), x.options);
+    x.strokes = generateStrokes(*x.prepared, x.fixed, x.view.camera.view());
     VisibilityOptions vo;
     vo.spacing = x.options.sampleSpacing;
     vo.keepHidden = x.scene.style.hidden == HiddenStyle::Dashed;
-    x.pieces = splitByVisibility(x.strokes, x.scene, *x.view.buffer, vo);
+    x.pieces = splitByVisibility(x.strokes, *x.prepared, *x.view.buffer, vo);
     std::cerr << "scene: " << scenePath() << ", " << x.scene.faceCount() << " faces, "
-              << x.view.tessellation.triangleCount() << " triangles, " << x.strokes.size() << " strokes\n";
+              << x.view.tessellation.triangleCount() << " triangles, " << x.strokes.size() << " strokes ("
+              << x.fixed.strokes.size() << " view-independent)\n";
     return x;
   }();
   return f;
@@ -91,12 +100,36 @@ void BM_RenderToSvg(benchmark::State& state) {
   }
 }
 
+// A view of a kept SceneRenderer from another direction (the scene's own
+// turned 40 degrees about the vertical): what each frame of an orbit or each
+// view of a batch costs once the scene is prepared.
+void BM_SecondView(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  const SceneRenderer renderer(f.prepared, f.options);
+  ViewRequest other = sceneView(f.scene);
+  const Vec3 d = f.view.camera.forward();
+  const Eigen::AngleAxisd turn(40.0 * M_PI / 180.0, f.view.camera.up());
+  other.camera.direction = Vec3(turn * d);
+  other.camera.eye.reset();
+  other.camera.target.reset();
+  for (auto _ : state) writeSvg(renderer.render(other).drawing, svgOut());
+}
+
+void BM_Prepare(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  PrepareOptions po;
+  po.importance = f.options.importance;
+  for (auto _ : state) benchmark::DoNotOptimize(PreparedScene(f.scene, po).partCount());
+}
+
 void BM_PrepareView(benchmark::State& state) {
   const Fixture& f = fixture();
   ThreadLimit limit(static_cast<int>(state.range(0)));
   double tess = 0, depth = 0;
   for (auto _ : state) {
-    const SceneView v = prepareView(f.scene, f.options);
+    const SceneView v = prepareView(*f.prepared, sceneView(f.scene), f.options);
     tess += v.msTessellate;
     depth += v.msDepth;
   }
@@ -113,7 +146,13 @@ void BM_Importance(benchmark::State& state) {
 void BM_Strokes(benchmark::State& state) {
   const Fixture& f = fixture();
   ThreadLimit limit(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(generateStrokes(f.scene, f.importance, f.view.camera.view()).size());
+  for (auto _ : state) benchmark::DoNotOptimize(generateStrokes(*f.prepared, f.view.camera.view()).size());
+}
+
+void BM_ViewStrokes(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(generateStrokes(*f.prepared, f.fixed, f.view.camera.view()).size());
 }
 
 void BM_Visibility(benchmark::State& state) {
@@ -122,7 +161,7 @@ void BM_Visibility(benchmark::State& state) {
   VisibilityOptions vo;
   vo.spacing = f.options.sampleSpacing;
   vo.keepHidden = f.scene.style.hidden == HiddenStyle::Dashed;
-  for (auto _ : state) benchmark::DoNotOptimize(splitByVisibility(f.strokes, f.scene, *f.view.buffer, vo).size());
+  for (auto _ : state) benchmark::DoNotOptimize(splitByVisibility(f.strokes, *f.prepared, *f.view.buffer, vo).size());
 }
 
 void BM_StyleAndSvg(benchmark::State& state) {
@@ -258,9 +297,12 @@ void BM_OcctExactHlr(benchmark::State& state) {
 }
 
 BENCHMARK(BM_RenderToSvg)->Name("Render/Full")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SecondView)->Name("Render/SecondView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Prepare)->Name("Render/Prepare")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PrepareView)->Name("Render/PrepareView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Importance)->Name("Render/Importance")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Strokes)->Name("Render/Strokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ViewStrokes)->Name("Render/ViewStrokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Visibility)->Name("Render/Visibility")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StyleAndSvg)->Name("Render/StyleAndSvg")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LoadScene)->Name("Load/Scene")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

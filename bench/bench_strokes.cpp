@@ -145,9 +145,10 @@ Scene seededOnly(int isoclines, int orthoclines) {
 void run(benchmark::State& state, const Scene& scene, bool cycleViews) {
   const Fixture& f = fixture();
   ThreadLimit limit(static_cast<int>(state.range(0)));
+  const PreparedScene prepared(scene, f.importance);
   std::size_t strokes = 0, vertices = 0, k = 0;
   for (auto _ : state) {
-    const auto out = generateStrokes(scene, f.importance, f.views[cycleViews ? k++ % f.views.size() : 0]);
+    const auto out = generateStrokes(prepared, f.views[cycleViews ? k++ % f.views.size() : 0]);
     strokes = out.size();
     vertices = 0;
     for (const Stroke& s : out) vertices += s.points.size();

@@ -1,5 +1,5 @@
 # One library per folder; dependencies flow one way (docs/architecture.md):
-# core <- nurbs <- mesh <- io, scene <- importance <- strokes <- render.
+# core <- nurbs <- mesh <- scene <- io, importance <- prepared <- strokes <- render.
 # Each folder globs its own sources so that adding a file needs no edit here.
 function(silimp_library name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -21,7 +21,8 @@ silimp_library(silimp_mesh mesh silimp_nurbs OpenSubdiv::osdCPU)
 silimp_library(silimp_scene scene silimp_mesh)
 silimp_library(silimp_io io silimp_scene assimp::assimp nlohmann_json::nlohmann_json)
 silimp_library(silimp_importance importance silimp_scene)
-silimp_library(silimp_strokes strokes silimp_importance)
+silimp_library(silimp_prepared prepared silimp_importance)
+silimp_library(silimp_strokes strokes silimp_prepared)
 silimp_library(silimp_render render silimp_strokes PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 
 # OpenCASCADE readers and writers: compiled once into a static library for

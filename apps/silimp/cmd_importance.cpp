@@ -304,10 +304,11 @@ int runSummary(const ImportanceCliOptions& o) {
 
 // -o: the colour-coded picture of paper Fig. 5 (render/importance_view.hpp).
 int runPicture(const ImportanceCliOptions& o) {
-  const Scene scene = loadScene(o.file);
-  const SceneImportance si = computeImportance(scene, importanceOptions(o));
-  renderImportancePicture(scene, si, o.picture, o.width > 0 ? o.width : scene.width,
-                          o.height > 0 ? o.height : scene.height);
+  PrepareOptions po;
+  po.importance = importanceOptions(o);
+  const PreparedScene scene(loadScene(o.file), po);
+  renderImportancePicture(scene, o.picture, o.width > 0 ? o.width : scene.scene().width,
+                          o.height > 0 ? o.height : scene.scene().height);
   return kExitOk;
 }
 

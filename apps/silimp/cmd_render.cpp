@@ -162,7 +162,10 @@ int runRender(const RenderCliOptions& o) {
   RenderOptions ro;
   ro.bufferScale = o.scale;
   ro.progress = [&bar](std::string_view stage, double f) { bar(stage, f); };
-  const RenderResult r = renderScene(scene, ro);
+  const SceneRenderer renderer(std::move(scene), ro);
+  RenderResult r = renderer.render();
+  r.ms.importance += renderer.preparation().importance;
+  r.ms.strokes += renderer.preparation().strokes;
   bar("writing", 1.0);
   if (o.linesJson.empty()) {
     writeDrawing(r.drawing, o.output);
@@ -173,7 +176,7 @@ int runRender(const RenderCliOptions& o) {
     writeAtomically(o.linesJson, [&](const std::string& tmp) {
       std::ofstream out(tmp, std::ios::binary);
       if (!out) throw InputError(o.linesJson + ": cannot open for writing (" + std::strerror(errno) + ")");
-      out << linesJson(r.camera, r.strokes, r.pieces);
+      out << linesJson(r.camera, renderer.prepared(), r.strokes, r.pieces);
       out.close();
       if (!out) throw InputError(o.linesJson + ": write failed");
       writeDrawing(r.drawing, o.output);
@@ -186,7 +189,8 @@ int runRender(const RenderCliOptions& o) {
     std::fprintf(stderr,
                  "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths; %.0f ms "
                  "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",
-                 o.output.c_str(), scene.width, scene.height, r.strokes.size(), visible, r.drawing.pathCount(),
+                 o.output.c_str(), r.camera.width(), r.camera.height(), r.strokes.size(), visible,
+                 r.drawing.pathCount(),
                  r.ms.tessellate + r.ms.depth + r.ms.importance + r.ms.strokes + r.ms.visibility + r.ms.style,
                  r.ms.tessellate, r.ms.depth, r.ms.importance, r.ms.strokes, r.ms.visibility, r.ms.style);
   }

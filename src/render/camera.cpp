@@ -18,8 +18,9 @@ Vec3 unitOrThrow(const Vec3& v, const char* what) {
 
 Vec3 defaultViewDirection() { return -Vec3(0.6, -1.0, 0.75).normalized(); }
 
-CameraSpec cameraSpecFor(const Scene& scene) {
-  CameraSpec c = scene.camera;
+CameraSpec cameraSpecFor(const Scene& scene) { return cameraSpecFor(scene, scene.camera); }
+
+CameraSpec cameraSpecFor(const Scene& scene, CameraSpec c) {
   bool meshesOnly = !scene.objects.empty();
   for (const SceneObject& o : scene.objects) meshesOnly = meshesOnly && o.faces.empty() && o.mesh;
   if (!meshesOnly || c.up) return c;

@@ -85,5 +85,7 @@ Vec3 defaultViewDirection();
 // rest as +z up (CAD); an unset view direction is then the 3/4 view from
 // above-front for that up axis. Set fields are kept.
 CameraSpec cameraSpecFor(const Scene& scene);
+// The same for another camera of the scene's (another view).
+CameraSpec cameraSpecFor(const Scene& scene, CameraSpec camera);
 
 }  // namespace silimp

@@ -58,14 +58,10 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   verts_.resize(vertexStart.back());
   uv_.resize(vertexStart.back());
   partTrim_.assign(scene.parts.size(), nullptr);
-  partObject_.assign(scene.parts.size(), -1);
-  partFace_.assign(scene.parts.size(), -1);
   partTol_.assign(scene.parts.size(), 0.0);
   for (std::size_t i = 0; i < scene.parts.size(); ++i) {
     partTol_[i] = scene.parts[i].tolerance;
     partTrim_[i] = scene.parts[i].trim.get();
-    partObject_[i] = scene.parts[i].object;
-    partFace_[i] = scene.parts[i].face;
   }
   parallelFor(scene.parts.size(), 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {

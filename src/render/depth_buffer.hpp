@@ -38,13 +38,10 @@ class DepthBuffer {
   // The primitive drawn at the pixel, -1 for background.
   int primitive(int x, int y) const { return prim_[static_cast<std::size_t>(y) * width_ + x]; }
 
-  // What a primitive is: which tessellated part (index into the
-  // SceneTessellation's parts) and which of its triangles.
+  // What a primitive is: which part (the index of its PartId, which is also
+  // its place in the SceneTessellation) and which of its triangles.
   int primitiveCount() const { return static_cast<int>(tris_.size()); }
   int partOf(int prim) const { return triPart_[prim]; }
-  // The scene object and face (-1: its mesh) a part comes from.
-  int partObject(int part) const { return partObject_[part]; }
-  int partFace(int part) const { return partFace_[part]; }
   // How far the part's triangles may be from its surface (0 for meshes).
   double partTolerance(int part) const { return partTol_[part]; }
   // Whether the primitive's outward side faces the viewer.
@@ -104,7 +101,6 @@ class DepthBuffer {
   };
   HugeArray<PrimPlanes> planes_;
   bool perspective_ = false;
-  std::vector<int> partObject_, partFace_;
   std::vector<double> partTol_;
   std::vector<const Trim*> partTrim_;
 };

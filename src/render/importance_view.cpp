@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "mesh/barycentric.hpp"
 #include "render/cairo_output.hpp"
 #include "render/render_scene.hpp"
 
@@ -24,19 +25,9 @@ Rgb mix(const Rgb& a, const Rgb& b, double t) {
   return {a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)};
 }
 
-// Barycentric weights of p's projection onto triangle abc's plane.
-Vec3 barycentric3(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e1 = b - a, e2 = c - a, d = p - a;
-  const double d11 = e1.dot(e1), d12 = e1.dot(e2), d22 = e2.dot(e2), det = d11 * d22 - d12 * d12;
-  if (!(std::abs(det) > 1e-300)) return {1.0, 0.0, 0.0};
-  const double p1 = d.dot(e1), p2 = d.dot(e2);
-  const double l1 = (d22 * p1 - d12 * p2) / det, l2 = (d11 * p2 - d12 * p1) / det;
-  return {1.0 - l1 - l2, l1, l2};
-}
-
-// Colour of one buffer sample (background: nullopt -> white by the caller).
+// Colour of one buffer sample (background: white, hit false).
 struct Shader {
-  const SceneImportance& imp;
+  const PreparedScene& scene;
   const SceneView& view;
   Vec3 light;
 
@@ -46,32 +37,29 @@ struct Shader {
     hit = prim >= 0;
     if (!hit) return {1.0, 1.0, 1.0};
     const double x = bx + 0.5, y = by + 0.5;
-    const int partIndex = B.partOf(prim);
-    const TessellatedPart& part = view.tessellation.parts[partIndex];
-    const int o = part.object;
+    const TessellatedPart& part = view.tessellation.parts[B.partOf(prim)];
     const Eigen::Vector3i tri = part.triangles()[B.sourceTriangle(prim)];
     const auto pos = part.positions();
     const Vec3 P = view.camera.unproject(x / kScale, y / kScale, B.planeDepth(prim, x, y));
-    const Vec3 w = barycentric3(P, pos[tri[0]], pos[tri[1]], pos[tri[2]]);
+    const Vec3 w = barycentricOf(P, pos[tri[0]], pos[tri[1]], pos[tri[2]]);
     Vec3 n;
     double value = -1.0;  // < 0: no importance here
-    const bool hasImp = o < static_cast<int>(imp.objects.size());
-    if (part.surface) {
+    if (part.kind == PartKind::Surface) {
       const auto& N = part.surface->normals;
       n = w[0] * N[tri[0]] + w[1] * N[tri[1]] + w[2] * N[tri[2]];
-      if (hasImp && part.face < static_cast<int>(imp.objects[o].faces.size())) {
+      if (const FaceImportance* fi = scene.surface(part.part).importance) {
         const Vec2 uv = B.planeUV(prim, x, y);
-        value = imp.objects[o].faces[part.face].sample(uv.x(), uv.y());
+        value = fi->sample(uv.x(), uv.y());
       }
     } else {
       n = (pos[tri[1]] - pos[tri[0]]).cross(pos[tri[2]] - pos[tri[0]]);
-      if (hasImp && imp.objects[o].mesh) {
-        const MeshImportance& m = *imp.objects[o].mesh;
+      if (const MeshImportance* m = scene.mesh(part.part).importance) {
         const int t = B.sourceTriangle(prim);
-        if (m.vertexNormalized.size() == pos.size())
-          value = w[0] * m.vertexNormalized[tri[0]] + w[1] * m.vertexNormalized[tri[1]] + w[2] * m.vertexNormalized[tri[2]];
-        else if (t < static_cast<int>(m.triangleNormalized.size()))
-          value = m.triangleNormalized[t];
+        if (m->vertexNormalized.size() == pos.size())
+          value = w[0] * m->vertexNormalized[tri[0]] + w[1] * m->vertexNormalized[tri[1]] +
+                  w[2] * m->vertexNormalized[tri[2]];
+        else if (t < static_cast<int>(m->triangleNormalized.size()))
+          value = m->triangleNormalized[t];
       }
     }
     const double len = n.norm();
@@ -147,19 +135,16 @@ Rgb importanceColour(double t) {
   return t < 0.5 ? mix(green, blue, 2.0 * t) : mix(blue, red, 2.0 * t - 1.0);
 }
 
-RgbImage importanceImage(const Scene& scene, const SceneImportance& importance, int width, int height) {
+RgbImage importanceImage(const PreparedScene& scene, int width, int height) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw InputError("importance picture: size must be between 1x1 and 16384x16384 pixels");
-  // Everything is shown here, glassware included.
-  Scene s = scene;
-  s.width = width;
-  s.height = height;
-  for (SceneObject& o : s.objects) o.transparent = false;
   RenderOptions opt;
   opt.bufferScale = kScale;
-  const SceneView view = prepareView(s, opt);
-  const Vec3 light = scene.lights.empty() ? Vec3(view.camera.toViewer(Vec3::Zero())) : scene.lights[0].direction.normalized();
-  const Shader shader{importance, view, light};
+  opt.opaque = true;  // everything is shown here, glassware included
+  const SceneView view = prepareView(scene, ViewRequest{scene.scene().camera, width, height}, opt);
+  const std::vector<Light>& lights = scene.scene().lights;
+  const Vec3 light = lights.empty() ? Vec3(view.camera.toViewer(Vec3::Zero())) : lights[0].direction.normalized();
+  const Shader shader{scene, view, light};
   RgbImage img;
   img.width = width;
   img.height = height;
@@ -184,12 +169,11 @@ RgbImage importanceImage(const Scene& scene, const SceneImportance& importance, 
   return img;
 }
 
-void renderImportancePicture(const Scene& scene, const SceneImportance& importance, const std::string& path, int width,
-                             int height) {
+void renderImportancePicture(const PreparedScene& scene, const std::string& path, int width, int height) {
   const PictureFormat format = pictureFormatOf(path);
   if (width < 120 || height < 60 || width > 16384 || height > 16384)
     throw InputError("importance picture: size must be between 120x60 and 16384x16384 pixels");
-  const RgbImage img = importanceImage(scene, importance, width - legendWidth(width), height);
+  const RgbImage img = importanceImage(scene, width - legendWidth(width), height);
   writeAtomically(path, [&](const std::string& tmp) {
     cairo_surface_t* s = nullptr;
     switch (format) {

@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "importance/scene_importance.hpp"
+#include "prepared/prepared_scene.hpp"
 #include "render/drawing.hpp"
-#include "scene/scene.hpp"
 
 namespace silimp {
 
@@ -23,18 +22,18 @@ struct RgbImage {
   std::vector<std::uint8_t> rgb;  // 3 bytes per pixel
 };
 
-// The shaded model alone, framed by scene.camera in width x height pixels
-// on white. Per pixel: faces sample their map (FaceImportance::sample at the
-// pixel's (u,v)); meshes interpolate vertex values (or take the triangle's
-// when the map has no vertex values); objects without importance are grey.
+// The shaded model alone, framed by the scene's camera in width x height
+// pixels on white. Per pixel: faces sample their map (FaceImportance::sample
+// at the pixel's (u,v)); meshes interpolate vertex values (or take the
+// triangle's when the map has no vertex values); parts without importance
+// are grey.
 // Shading: 0.3 + 0.7 max(0, N.L) with N turned towards the viewer and L the
 // scene's first light. Anti-aliased (2x2 samples per pixel). Deterministic.
-RgbImage importanceImage(const Scene& scene, const SceneImportance& importance, int width, int height);
+RgbImage importanceImage(const PreparedScene& scene, int width, int height);
 
 // The picture with a legend bar on the right (normalised importance 0 ... 1
 // in five labelled steps), written as PNG, PDF or SVG by the path's
 // extension, atomically. InputError for a bad size or extension.
-void renderImportancePicture(const Scene& scene, const SceneImportance& importance, const std::string& path, int width,
-                             int height);
+void renderImportancePicture(const PreparedScene& scene, const std::string& path, int width, int height);
 
 }  // namespace silimp

@@ -11,7 +11,8 @@ nlohmann::json vec3(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(),
 
 }  // namespace
 
-std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces) {
+std::string linesJson(const Camera& camera, const PreparedScene& scene, const std::vector<Stroke>& strokes,
+                      const std::vector<StrokePiece>& pieces) {
   using nlohmann::json;
   const ViewSpec view = camera.view();
   json j;
@@ -24,17 +25,28 @@ std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, 
     const Stroke& s = strokes[piece.stroke];
     json e;
     e["type"] = std::string(strokeKindName(s.kind));
-    e["object"] = s.object;
-    const bool onSurface = s.face >= 0;
-    if (onSurface) e["face"] = s.face;
-    json p3 = json::array(), uv = json::array(), p2 = json::array();
+    e["part"] = s.part.index;
+    e["object"] = scene.objectOf(s.part);
+    json p3 = json::array(), p2 = json::array();
     for (std::size_t i = 0; i < piece.points.size(); ++i) {
       p3.push_back(vec3(piece.points[i].p));
-      if (onSurface) uv.push_back(json::array({piece.points[i].uv.x(), piece.points[i].uv.y()}));
       p2.push_back(json::array({piece.screen[i].x, piece.screen[i].y}));
     }
+    if (scene.kind(s.part) == PartKind::Surface) {
+      e["face"] = scene.surface(s.part).faceIndex;
+      json uv = json::array();
+      for (const StrokeVertex& v : piece.points) uv.push_back(json::array({v.uv.x(), v.uv.y()}));
+      e["uv"] = std::move(uv);
+    } else {
+      json tri = json::array(), bary = json::array();
+      for (const StrokeVertex& v : piece.points) {
+        tri.push_back(v.mesh.triangle);
+        bary.push_back(json::array({v.mesh.bary.x(), v.mesh.bary.y()}));
+      }
+      e["triangle"] = std::move(tri);
+      e["barycentric"] = std::move(bary);
+    }
     e["points3d"] = std::move(p3);
-    if (onSurface) e["uv"] = std::move(uv);
     e["points2d"] = std::move(p2);
     list.push_back(std::move(e));
   }
@@ -42,9 +54,9 @@ std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, 
   return j.dump() + "\n";
 }
 
-void writeLinesJson(const std::string& path, const Camera& camera, const std::vector<Stroke>& strokes,
-                    const std::vector<StrokePiece>& pieces) {
-  writeFileAtomically(path, linesJson(camera, strokes, pieces));
+void writeLinesJson(const std::string& path, const Camera& camera, const PreparedScene& scene,
+                    const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces) {
+  writeFileAtomically(path, linesJson(camera, scene, strokes, pieces));
 }
 
 }  // namespace silimp

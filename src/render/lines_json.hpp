@@ -13,15 +13,19 @@ namespace silimp {
 
 // {"view": {"projection": "orthographic"|"perspective", "direction": [x,y,z],
 //   "eye": [x,y,z]},
-//  "strokes": [{"type": kind name, "object": index, "face": index,
-//   "points3d": [[x,y,z]...], "uv": [[u,v]...], "points2d": [[x,y]...]}]}
-// One entry per visible piece, in the pieces' order; "face" and "uv" only
-// for strokes on surfaces; points2d in output pixels (y down). Hidden
-// pieces are left out.
-std::string linesJson(const Camera& camera, const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces);
+//  "strokes": [{"type": kind name, "part": index, "object": index,
+//   surface parts: "face": index, "uv": [[u,v]...];
+//   mesh parts: "triangle": [t...], "barycentric": [[b1,b2]...];
+//   "points3d": [[x,y,z]...], "points2d": [[x,y]...]}]}
+// One entry per visible piece, in the pieces' order: the part (PartId) it
+// lies on, that part's object and face (the object's face index) or, per
+// point, the mesh triangle and barycentrics; points2d in output pixels (y
+// down). Hidden pieces are left out.
+std::string linesJson(const Camera& camera, const PreparedScene& scene, const std::vector<Stroke>& strokes,
+                      const std::vector<StrokePiece>& pieces);
 
 // Writes linesJson(...) atomically.
-void writeLinesJson(const std::string& path, const Camera& camera, const std::vector<Stroke>& strokes,
-                    const std::vector<StrokePiece>& pieces);
+void writeLinesJson(const std::string& path, const Camera& camera, const PreparedScene& scene,
+                    const std::vector<Stroke>& strokes, const std::vector<StrokePiece>& pieces);
 
 }  // namespace silimp

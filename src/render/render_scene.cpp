@@ -2,8 +2,6 @@
 
 #include <chrono>
 
-#include "strokes/generate.hpp"
-
 namespace silimp {
 namespace {
 
@@ -11,27 +9,59 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void report(const RenderOptions& o, std::string_view stage, double f) {
+  if (o.progress) o.progress(stage, f);
+}
+
+// The progress of a whole render: preparation up to kPrepared, the view after.
+constexpr double kPrepared = 0.35;
+
 }  // namespace
 
-RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
-  auto report = [&](std::string_view stage, double f) {
-    if (options.progress) options.progress(stage, f);
-  };
-  report("tessellation", 0.0);
-  const SceneView view = prepareView(scene, options);
-  report("importance", 0.15);
+SceneRenderer::SceneRenderer(Scene scene, const RenderOptions& options) : options_(options) {
+  report(options_, "importance", 0.0);
   auto t0 = std::chrono::steady_clock::now();
-  const SceneImportance importance = computeImportance(scene, options.importance);
-  const double impMs = msSince(t0);
-  report("strokes", 0.35);
+  PrepareOptions po;
+  po.importance = options.importance;
+  prepared_ = std::make_shared<const PreparedScene>(std::move(scene), po);
+  prepareMs_.importance = msSince(t0);
+  report(options_, "strokes", 0.2);
   t0 = std::chrono::steady_clock::now();
-  std::vector<Stroke> strokes = generateStrokes(scene, importance, view.camera.view());
+  fixed_ = silimp::fixedStrokes(*prepared_);
+  prepareMs_.strokes = msSince(t0);
+}
+
+SceneRenderer::SceneRenderer(std::shared_ptr<const PreparedScene> prepared, const RenderOptions& options)
+    : options_(options), prepared_(std::move(prepared)) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fixed_ = silimp::fixedStrokes(*prepared_);
+  prepareMs_.strokes = msSince(t0);
+}
+
+RenderResult SceneRenderer::render() const {
+  const Scene& s = prepared_->scene();
+  return render(ViewRequest{s.camera, s.width, s.height});
+}
+
+RenderResult SceneRenderer::render(const ViewRequest& request) const {
+  report(options_, "tessellation", kPrepared);
+  const SceneView view = prepareView(*prepared_, request, options_);
+  report(options_, "strokes", kPrepared + 0.1);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Stroke> strokes = generateStrokes(*prepared_, fixed_, view.camera.view());
   const double strokeMs = msSince(t0);
-  report("visibility", 0.8);
-  RenderResult r = renderStrokes(scene, view, std::move(strokes), options);
-  r.ms.importance = impMs;
+  report(options_, "visibility", 0.8);
+  RenderResult r = renderStrokes(*prepared_, view, std::move(strokes), options_);
   r.ms.strokes = strokeMs;
-  report("done", 1.0);
+  report(options_, "done", 1.0);
+  return r;
+}
+
+RenderResult renderScene(const Scene& scene, const RenderOptions& options) {
+  const SceneRenderer renderer(scene, options);
+  RenderResult r = renderer.render();
+  r.ms.importance += renderer.preparation().importance;
+  r.ms.strokes += renderer.preparation().strokes;
   return r;
 }
 

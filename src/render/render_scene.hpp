@@ -1,6 +1,7 @@
-// The render pipeline: scene -> camera -> importance -> strokes ->
-// hidden-line removal -> style -> picture (paper §3 Algorithm 1 and §4,
-// Fig. 12), with a progress callback.
+// The render pipeline: scene -> prepared scene (importance, parts) and its
+// view-independent strokes, kept; then per view: camera -> tessellation and
+// depth buffer -> silhouettes and isoclines -> hidden-line removal -> style
+// -> picture (paper §3 Algorithm 1 and §4, Fig. 12), with a progress callback.
 #pragma once
 
 #include <functional>
@@ -8,14 +9,14 @@
 #include <string_view>
 #include <vector>
 
-#include "importance/scene_importance.hpp"
+#include "prepared/prepared_scene.hpp"
 #include "render/camera.hpp"
 #include "render/depth_buffer.hpp"
 #include "render/drawing.hpp"
 #include "render/scene_tessellation.hpp"
 #include "render/style.hpp"
 #include "render/visibility.hpp"
-#include "scene/scene.hpp"
+#include "strokes/generate.hpp"
 #include "strokes/stroke.hpp"
 
 namespace silimp {
@@ -28,6 +29,7 @@ struct RenderOptions {
   int bufferScale = 2;              // depth buffer resolution / output resolution
   double tessellationPixels = 0.25; // chord tolerance of the faces, in output pixels (nearest depth)
   double sampleSpacing = 0.5;       // visibility samples along strokes, in buffer pixels
+  bool opaque = false;              // transparent objects hide too (pictures of the model itself)
   ImportanceOptions importance;
   RenderProgress progress;
 };
@@ -36,9 +38,15 @@ struct RenderTimings {  // milliseconds
   double tessellate = 0, importance = 0, strokes = 0, depth = 0, visibility = 0, style = 0;
 };
 
+// One view to draw: a camera (unset fields framed automatically) and a picture size.
+struct ViewRequest {
+  CameraSpec camera;
+  int width = 1024, height = 1024;
+};
+
 // The view-dependent but stroke-independent part: framed camera, tessellation
 // at a tolerance below a fraction of a pixel, and the depth buffer of the
-// opaque objects.
+// opaque parts.
 struct SceneView {
   Camera camera;
   SceneTessellation tessellation;
@@ -55,18 +63,45 @@ struct RenderResult {
   int triangles = 0;  // rasterised by the depth buffer's tessellation
 };
 
-// Frames the camera (scene.camera, scene.width x scene.height) on the
-// scene's tessellation, then tessellates finely and rasterises.
-SceneView prepareView(const Scene& scene, const RenderOptions& options);
+// Frames the camera on the parts' framing triangles, then tessellates each
+// face for the pixel size at its nearest point, and rasterises.
+SceneView prepareView(const PreparedScene& scene, const ViewRequest& view, const RenderOptions& options);
 
-// Hidden-line removal and styling of given strokes (the back half of the
-// pipeline; tests and tools may bring their own strokes).
-RenderResult renderStrokes(const Scene& scene, const SceneView& view, std::vector<Stroke> strokes,
+// Hidden-line removal and styling of given strokes on the scene's parts
+// (the back half of the pipeline; tests and tools may bring their own
+// strokes), drawn at the view's size.
+RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
                            const RenderOptions& options);
 
-// The whole pipeline: prepareView, computeImportance, generateStrokes with
-// the camera's ViewSpec, renderStrokes. Deterministic for the scene's seed
-// whatever the thread count.
+// What a caller keeps to draw a scene from many views: the prepared scene
+// (importance, parts) and its view-independent strokes, made once. Each
+// render() does only the view's own work: tessellation and depth buffer,
+// silhouettes and importance isoclines, visibility, style. Deterministic for
+// the scene's seed whatever the thread count; const and safe to call from
+// several threads.
+class SceneRenderer {
+ public:
+  explicit SceneRenderer(Scene scene, const RenderOptions& options = {});
+  SceneRenderer(std::shared_ptr<const PreparedScene> prepared, const RenderOptions& options = {});
+
+  const PreparedScene& prepared() const { return *prepared_; }
+  const FixedStrokes& fixedStrokes() const { return fixed_; }
+  // What making them cost (importance: the prepared scene; strokes: the fixed ones).
+  const RenderTimings& preparation() const { return prepareMs_; }
+
+  // The scene's own camera and picture size.
+  RenderResult render() const;
+  RenderResult render(const ViewRequest& view) const;
+
+ private:
+  RenderOptions options_;
+  std::shared_ptr<const PreparedScene> prepared_;
+  FixedStrokes fixed_;
+  RenderTimings prepareMs_;
+};
+
+// The whole pipeline once: SceneRenderer(scene).render(), with its
+// preparation's time in the timings.
 RenderResult renderScene(const Scene& scene, const RenderOptions& options = {});
 
 }  // namespace silimp

@@ -1,6 +1,6 @@
-// prepareView and renderStrokes (render_scene.hpp). renderScene, which also
-// calls the importance and stroke stages, lives in render_scene.cpp so that
-// programs drawing their own strokes need not link those stages.
+// prepareView and renderStrokes (render_scene.hpp): the per-view stages
+// that need no strokes of their own. SceneRenderer and renderScene, which
+// also call the importance and stroke stages, live in render_scene.cpp.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,30 +24,36 @@ double finestPixel(const Camera& cam, std::span<const Vec3> pts) {
   return cam.pixelSize(std::isfinite(zmin) ? std::max(zmin, cam.nearDepth()) : cam.nearDepth());
 }
 
+// Every part's framing vertices, in PartId order.
+std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
+  std::vector<std::span<const Vec3>> v(scene.partCount());
+  for (const SurfacePart& p : scene.surfaces())
+    if (p.framing) v[p.id.index] = p.framing->positions;
+  for (const MeshPart& m : scene.meshes()) v[m.id.index] = m.data.mesh->positions;
+  return v;
+}
+
 }  // namespace
 
-SceneView prepareView(const Scene& scene, const RenderOptions& options) {
+SceneView prepareView(const PreparedScene& scene, const ViewRequest& request, const RenderOptions& options) {
   if (!(options.tessellationPixels > 0.0)) throw InputError("render: tessellation tolerance must be positive");
   if (!(options.sampleSpacing > 0.0 && options.sampleSpacing <= 4.0))
     throw InputError("render: sample spacing must be in (0, 4] buffer pixels");
-  const double diag = scene.bounds().diagonal();
+  const double diag = scene.diagonal();
   if (!(diag > 0.0) || !std::isfinite(diag)) throw InputError("render: the scene has no geometry to draw");
   auto t0 = std::chrono::steady_clock::now();
-  // Coarse pass for framing: vertices lie on the surfaces, so the frame is
-  // right up to the coarse chord error; the fine pass corrects it. Each
-  // face is then tessellated for the pixel size at its nearest point.
-  const CameraSpec spec = cameraSpecFor(scene);
-  std::vector<double> tol;
-  {  // the coarse pass is freed before the fine one, which reuses its memory
-    const SceneTessellation coarse = tessellateScene(scene, diag / 256.0, 64);
-    const Camera cam = Camera::frame(spec, coarse.vertices(), scene.width, scene.height);
-    tol.resize(coarse.parts.size());
-    for (std::size_t i = 0; i < tol.size(); ++i)
-      tol[i] = std::max(options.tessellationPixels * finestPixel(cam, coarse.parts[i].positions()), 1e-6 * diag);
-  }
+  // The framing vertices lie on the surfaces, so the frame is right up to
+  // their chord error; the fine pass corrects it. Each face is tessellated
+  // for the pixel size at its nearest point.
+  const CameraSpec spec = cameraSpecFor(scene.scene(), request.camera);
+  const std::vector<std::span<const Vec3>> framing = framingVertices(scene);
+  const Camera coarse = Camera::frame(spec, framing, request.width, request.height);
+  std::vector<double> tol(framing.size());
+  for (std::size_t i = 0; i < tol.size(); ++i)
+    tol[i] = std::max(options.tessellationPixels * finestPixel(coarse, framing[i]), 1e-6 * diag);
   SceneView v;
-  v.tessellation = tessellateScene(scene, tol);
-  v.camera = Camera::frame(spec, v.tessellation.vertices(), scene.width, scene.height);
+  v.tessellation = tessellateScene(scene, tol, options.opaque);
+  v.camera = Camera::frame(spec, v.tessellation.vertices(), request.width, request.height);
   v.msTessellate = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   v.buffer = std::make_shared<const DepthBuffer>(v.tessellation, v.camera, options.bufferScale);
@@ -55,8 +61,9 @@ SceneView prepareView(const Scene& scene, const RenderOptions& options) {
   return v;
 }
 
-RenderResult renderStrokes(const Scene& scene, const SceneView& view, std::vector<Stroke> strokes,
+RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
                            const RenderOptions& options) {
+  const Style& style = scene.scene().style;
   RenderResult r;
   r.camera = view.camera;
   r.triangles = view.tessellation.triangleCount();
@@ -65,12 +72,12 @@ RenderResult renderStrokes(const Scene& scene, const SceneView& view, std::vecto
   auto t0 = std::chrono::steady_clock::now();
   VisibilityOptions vo;
   vo.spacing = options.sampleSpacing;
-  vo.keepHidden = scene.style.hidden == HiddenStyle::Dashed;
+  vo.keepHidden = style.hidden == HiddenStyle::Dashed;
   r.pieces = splitByVisibility(strokes, scene, *view.buffer, vo);
   r.ms.visibility = msSince(t0);
   if (options.progress) options.progress("style", 0.95);
   t0 = std::chrono::steady_clock::now();
-  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene.style), scene.width, scene.height);
+  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(style), view.camera.width(), view.camera.height());
   r.ms.style = msSince(t0);
   r.strokes = std::move(strokes);
   return r;

@@ -1,6 +1,7 @@
 #include "render/scene_tessellation.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -31,51 +32,42 @@ std::vector<std::span<const Vec3>> SceneTessellation::vertices() const {
   return v;
 }
 
-std::vector<std::pair<int, int>> sceneParts(const Scene& scene) {
-  std::vector<std::pair<int, int>> parts;
-  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
-    const SceneObject& obj = scene.objects[o];
-    for (int f = 0; f < static_cast<int>(obj.faces.size()); ++f) parts.emplace_back(o, f);
-    if (obj.mesh && obj.mesh->triangleCount() > 0) parts.emplace_back(o, -1);
-  }
-  return parts;
-}
-
-SceneTessellation tessellateScene(const Scene& scene, const std::vector<double>& tolerances, int maxCellsPerSide) {
-  const auto list = sceneParts(scene);
-  if (tolerances.size() != list.size()) throw std::invalid_argument("tessellateScene: one tolerance per part");
+SceneTessellation tessellateScene(const PreparedScene& scene, const std::vector<double>& tolerances, bool opaque,
+                                  int maxCellsPerSide) {
+  if (static_cast<int>(tolerances.size()) != scene.partCount())
+    throw std::invalid_argument("tessellateScene: one tolerance per part");
   SceneTessellation st;
-  st.parts.resize(list.size());
-  parallelFor(list.size(), 1, [&](std::size_t b, std::size_t e) {
+  st.parts.resize(tolerances.size());
+  for (const MeshPart& m : scene.meshes()) {
+    TessellatedPart& p = st.parts[m.id.index];
+    p.part = m.id;
+    p.kind = PartKind::Mesh;
+    p.transparent = m.transparent && !opaque;
+    p.mesh = m.data.mesh;
+  }
+  const auto surfaces = scene.surfaces();
+  parallelFor(surfaces.size(), 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
-      TessellatedPart& p = st.parts[i];
-      const SceneObject& obj = scene.objects[list[i].first];
-      p.object = list[i].first;
-      p.face = list[i].second;
-      p.transparent = obj.transparent;
-      if (p.face < 0) {
-        p.mesh = obj.mesh;
-        continue;
-      }
-      const Face& face = obj.faces[p.face];
-      p.trim = face.trim;
-      p.reversed = face.reversed;
-      p.tolerance = tolerances[i];
+      const SurfacePart& s = surfaces[i];
+      TessellatedPart& p = st.parts[s.id.index];
+      p.part = s.id;
+      p.kind = PartKind::Surface;
+      p.transparent = s.transparent && !opaque;
+      p.trim = s.face->trim;
+      p.reversed = s.face->reversed;
+      p.tolerance = tolerances[s.id.index];
       TessellationOptions opt;
-      opt.tolerance = tolerances[i];
+      opt.tolerance = p.tolerance;
       opt.maxCellsPerSide = maxCellsPerSide;
       try {
-        p.surface = std::make_shared<const FaceTessellation>(tessellateFace(face, opt));
+        p.surface = std::make_shared<const FaceTessellation>(tessellateFace(*s.face, opt));
       } catch (const InputError& err) {
-        throw InputError("object '" + obj.name + "' face " + std::to_string(p.face) + ": " + err.what());
+        throw InputError("object '" + scene.scene().objects[s.object].name + "' face " + std::to_string(s.faceIndex) +
+                         ": " + err.what());
       }
     }
   });
   return st;
-}
-
-SceneTessellation tessellateScene(const Scene& scene, double tolerance, int maxCellsPerSide) {
-  return tessellateScene(scene, std::vector<double>(sceneParts(scene).size(), tolerance), maxCellsPerSide);
 }
 
 }  // namespace silimp

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 
 #include "core/parallel.hpp"
-#include "render/mesh_reach.hpp"
+#include "strokes/mesh_vertex.hpp"
 
 namespace silimp {
 namespace {
@@ -16,7 +15,7 @@ struct Probe {
   double pix;      // world size of a buffer pixel at that depth
   double tolZ;     // depth difference always accepted (rounding)
   double tolPerp;  // distance from a buffer surface within which the point lies on it, beyond its tessellation's
-  int object, face;
+  int part;        // the point's part (PartId index)
   int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
   double ownReach;  // depth gap up to which the point's own mesh does not hide it
 
@@ -61,9 +60,8 @@ struct Probe {
     if (!buf.inside(x, y)) return false;
     const int prim = buf.primitive(x, y);
     if (prim < 0) return false;
-    const int part = buf.partOf(prim);
-    return buf.partObject(part) == object && buf.partFace(part) == face &&
-           (buf.frontFacing(prim) ? 1 : -1) != facing && buf.planeDepth(prim, bx, by) < z - tolZ;
+    return buf.partOf(prim) == part && (buf.frontFacing(prim) ? 1 : -1) != facing &&
+           buf.planeDepth(prim, bx, by) < z - tolZ;
   }
 
   // Whether primitive `prim` hides the point at (bx, by); `pixelDepth` is
@@ -75,11 +73,9 @@ struct Probe {
     const double dz = z - zb;
     if (!(dz > tolZ)) return false;
     // The own surface, the other sheet of a fold: whatever the distance.
-    const int part = buf.partOf(prim);
-    if (dz < ownReach && face < 0 && buf.partObject(part) == object && buf.partFace(part) < 0) return false;
-    if (facing != 0 && buf.partObject(part) == object && buf.partFace(part) == face &&
-        (buf.frontFacing(prim) ? 1 : -1) != facing)
-      return true;
+    const int primPart = buf.partOf(prim);
+    if (dz < ownReach && primPart == part) return false;
+    if (facing != 0 && primPart == part && (buf.frontFacing(prim) ? 1 : -1) != facing) return true;
     if (!reliable) return false;
     // Distance from the point to the primitive's plane: the depth gap times
     // the cosine of the plane's tilt. A point of the buffer's own surface
@@ -87,7 +83,7 @@ struct Probe {
     // is grazing (and the depth gap large); a point behind a grazing sheet
     // is a few times its distance on screen from the outline away.
     const double slope = buf.depthSlope(prim) / pix;
-    return dz / std::sqrt(1.0 + slope * slope) > tolPerp + 1.5 * buf.partTolerance(part);
+    return dz / std::sqrt(1.0 + slope * slope) > tolPerp + 1.5 * buf.partTolerance(primPart);
   }
 };
 
@@ -109,9 +105,10 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
   // Facing rules only for smooth faces (whose tessellation is off the
   // surface by up to its tolerance); mesh strokes lie on the very triangles
   // rasterised, and their interpolated normals need not match those.
-  const int facing = kind == StrokeKind::Silhouette || sample.face < 0 ? 0 : (cosView > 0.0 ? 1 : -1);
-  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.object,
-                    sample.face, facing, sample.ownReach};
+  const int facing =
+      kind == StrokeKind::Silhouette || sample.partKind == PartKind::Mesh ? 0 : (cosView > 0.0 ? 1 : -1);
+  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.part.index,
+                    facing, sample.ownReach};
   // The image of the normal: outward across the outline at a fold.
   Vec2 out = Vec2::Zero();
   if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
@@ -159,20 +156,19 @@ StrokeParam paramAt(double g, int last) {
 
 class Splitter {
  public:
-  Splitter(const Stroke& stroke, int index, const Scene& scene, const DepthBuffer& buf, const VisibilityOptions& o,
-           const MeshReach* reach)
-      : st_(stroke), index_(index), buf_(buf), o_(o), reach_(reach) {
-    if (st_.face >= 0 && st_.object >= 0 && st_.object < static_cast<int>(scene.objects.size()) &&
-        st_.face < static_cast<int>(scene.objects[st_.object].faces.size())) {
-      const auto& surf = scene.objects[st_.object].faces[st_.face].surface;
-      if (surf) {
-        surface_ = surf.get();
-        const Domain d = surf->domain();
-        wrapU_ = surf->periodicU() ? d.width() : 0.0;
-        wrapV_ = surf->periodicV() ? d.height() : 0.0;
-        u0_ = d.u0;
-        v0_ = d.v0;
-      }
+  Splitter(const Stroke& stroke, int index, const PreparedScene& scene, const DepthBuffer& buf,
+           const VisibilityOptions& o, const MeshReach* reach)
+      : st_(stroke), index_(index), kind_(scene.kind(stroke.part)), buf_(buf), o_(o), reach_(reach) {
+    if (kind_ == PartKind::Surface) {
+      const ParametricSurface& surf = *scene.surface(stroke.part).face->surface;
+      surface_ = &surf;
+      const Domain d = surf.domain();
+      wrapU_ = surf.periodicU() ? d.width() : 0.0;
+      wrapV_ = surf.periodicV() ? d.height() : 0.0;
+      u0_ = d.u0;
+      v0_ = d.v0;
+    } else {
+      mesh_ = &scene.mesh(stroke.part).data;
     }
     const auto& P = st_.points;
     arc_.assign(P.size(), 0.0);
@@ -225,13 +221,13 @@ class Splitter {
   // The visibility test needs only the position and normal: at()'s
   // (u,v), importance and tone are not interpolated for each sample.
   bool test(double g) const {
-    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.object, st_.face, 0.0};
+    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.part, kind_, 0.0};
     const auto& P = st_.points;
     const int last = static_cast<int>(P.size()) - 1;
     const StrokeParam q = paramAt(g, std::max(last, 1));
     if (reach_) {  // the larger reach of the segment's two vertices' triangles
       const int a = last <= 0 ? 0 : q.i, b = last <= 0 ? 0 : q.i + 1;
-      s.ownReach = std::max(reach_->of(P[a].triangle), reach_->of(P[b].triangle));
+      s.ownReach = std::max(reach_->of(P[a].mesh.triangle), reach_->of(P[b].mesh.triangle));
     }
     if (last <= 0 || q.t <= 0.0) {
       s.p = P[last <= 0 ? 0 : q.i].p;
@@ -290,10 +286,8 @@ class Splitter {
     StrokeVertex v = a;
     const double t = q.t;
     blend(a, b, t, v.p, v.n);
-    if (a.triangle >= 0 || b.triangle >= 0) {  // meshes: barycentric (u,v) of the nearer vertex's triangle
-      const StrokeVertex& near = t < 0.5 ? a : b;
-      v.triangle = near.triangle;
-      v.uv = near.uv;
+    if (kind_ == PartKind::Mesh) {
+      v.mesh = meshPointAt(*mesh_, v.p, a.mesh.triangle, b.mesh.triangle);
     } else {
       const double bu = unwrap(a.uv.x(), b.uv.x(), wrapU_), bv = unwrap(a.uv.y(), b.uv.y(), wrapV_);
       v.uv = Vec2(rewrap(a.uv.x() + t * (bu - a.uv.x()), u0_, wrapU_), rewrap(a.uv.y() + t * (bv - a.uv.y()), v0_, wrapV_));
@@ -336,41 +330,35 @@ class Splitter {
 
   const Stroke& st_;
   int index_;
+  PartKind kind_;
   const DepthBuffer& buf_;
   const VisibilityOptions& o_;
   const MeshReach* reach_;  // mesh silhouettes: their mesh's reach
   const ParametricSurface* surface_ = nullptr;  // surface strokes: their face's surface
+  const MeshData* mesh_ = nullptr;              // mesh strokes: their mesh
   double wrapU_ = 0.0, wrapV_ = 0.0, u0_ = 0.0, v0_ = 0.0;
   std::vector<double> arc_;
   double total_ = 0.0;
 };
 
-// A silhouette on an object's mesh whose points name their triangles.
-bool isMeshSilhouette(const Stroke& s, const Scene& scene) {
-  return s.kind == StrokeKind::Silhouette && s.face < 0 && s.object >= 0 &&
-         s.object < static_cast<int>(scene.objects.size()) && scene.objects[s.object].mesh && !s.points.empty() &&
-         s.points.front().triangle >= 0;
+// A silhouette on a mesh part whose points name their triangles: its reach.
+const MeshReach* meshSilhouetteReach(const Stroke& s, const PreparedScene& scene) {
+  if (s.kind != StrokeKind::Silhouette || scene.kind(s.part) != PartKind::Mesh || s.points.empty() ||
+      s.points.front().mesh.triangle < 0)
+    return nullptr;
+  return &scene.mesh(s.part).reach;
 }
 
 }  // namespace
 
-std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
+std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const PreparedScene& scene,
                                            const DepthBuffer& buffer, const VisibilityOptions& options) {
-  // The reach of every mesh that has silhouette strokes.
-  std::vector<std::unique_ptr<MeshReach>> reach(scene.objects.size());
-  std::vector<char> wanted(scene.objects.size(), 0);
-  for (const Stroke& s : strokes)
-    if (isMeshSilhouette(s, scene)) wanted[s.object] = 1;
-  parallelFor(scene.objects.size(), 1, [&](std::size_t b, std::size_t e) {
-    for (std::size_t o = b; o < e; ++o)
-      if (wanted[o]) reach[o] = std::make_unique<MeshReach>(*scene.objects[o].mesh);
-  });
   std::vector<std::vector<StrokePiece>> per(strokes.size());
   parallelFor(strokes.size(), 16, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       if (strokes[i].points.size() < 2) continue;
-      const MeshReach* own = isMeshSilhouette(strokes[i], scene) ? reach[strokes[i].object].get() : nullptr;
-      Splitter(strokes[i], static_cast<int>(i), scene, buffer, options, own).run(per[i]);
+      Splitter(strokes[i], static_cast<int>(i), scene, buffer, options, meshSilhouetteReach(strokes[i], scene))
+          .run(per[i]);
     }
   });
   std::vector<StrokePiece> out;

@@ -5,8 +5,8 @@
 
 #include <vector>
 
+#include "prepared/prepared_scene.hpp"
 #include "render/depth_buffer.hpp"
-#include "scene/scene.hpp"
 #include "strokes/stroke.hpp"
 
 namespace silimp {
@@ -28,13 +28,14 @@ struct StrokePiece {
 };
 
 // A point of a stroke to test: position, outward normal, the stroke's kind
-// and the object and face (-1: the object's mesh) it lies on. Mesh
-// silhouettes also give `ownReach`: the depth gap up to which their own mesh
-// does not hide them (MeshReach::of the point's triangle), 0 elsewhere.
+// and the part it lies on. Mesh silhouettes also give `ownReach`: the depth
+// gap up to which their own mesh does not hide them (MeshReach::of the
+// point's triangle), 0 elsewhere.
 struct StrokeSample {
   Vec3 p = Vec3::Zero(), n = Vec3::UnitZ();
   StrokeKind kind = StrokeKind::Isocline;
-  int object = -1, face = -1;
+  PartId part;
+  PartKind partKind = PartKind::Surface;
   double ownReach = 0.0;
 };
 
@@ -58,10 +59,10 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample);
 
 // Splits every stroke into visible (and, with keepHidden, hidden) pieces.
 // Parallel over strokes; the order of the result (by stroke, then along it)
-// does not depend on the thread count. `scene` gives the faces' domains
-// (interpolating (u,v) across periodic seams) and the meshes (the reach of
-// their silhouettes).
-std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const Scene& scene,
+// does not depend on the thread count. `scene` gives the parts: the faces'
+// domains (interpolating (u,v) across periodic seams) and the meshes' reach
+// (of their silhouettes).
+std::vector<StrokePiece> splitByVisibility(const std::vector<Stroke>& strokes, const PreparedScene& scene,
                                            const DepthBuffer& buffer, const VisibilityOptions& options);
 
 }  // namespace silimp

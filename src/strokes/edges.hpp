@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "nurbs/face.hpp"
-#include "strokes/mesh_data.hpp"
+#include "nurbs/face_adjacency.hpp"
+#include "strokes/mesh_vertex.hpp"
 #include "strokes/stroke.hpp"
 
 namespace silimp {
@@ -24,19 +25,15 @@ struct FaceEdgeLine {
   std::vector<StrokeVertex> points;  // p, outward n and uv on `face`
 };
 
-// Boundaries and creases of one object's faces. The edges of a face are its
-// trim curves (without seams and degenerate ones), or, untrimmed, the sides
-// of its domain that are not periodic seams and do not collapse to a point
-// (poles). Each edge is sampled to the chord tolerance; each segment between
-// samples is shared when its midpoint lies on another face's edge: the
-// declared neighbour (TrimCurve::neighborFace/neighborCurve), or, for edges
-// without one, any other such edge of the object within 2 chordTol + 1e-6
-// of the object's size (+ the trim tolerance) running parallel to it (so
-// untrimmed patch sets like Newell's teapot find their neighbours; edges
-// that only touch at a corner do not count). Runs of unshared segments are
-// boundaries; runs of shared ones where the angle between the two faces'
-// outward normals at the midpoint exceeds creaseAngleDegrees are creases,
-// reported once (by the lower (face, edge) of the pair).
+// Boundaries and creases of one object's faces, from their edges and what
+// is across each piece (nurbs/face_adjacency.hpp): runs of pieces with
+// nothing across are boundaries; runs of shared ones where the angle
+// between the two faces' outward normals at the piece's midpoint exceeds
+// creaseAngleDegrees are creases, reported once (by the lower (face, edge)
+// of the pair).
+std::vector<FaceEdgeLine> surfaceEdgeLines(std::span<const Face> faces, std::span<const FaceEdge> edges,
+                                           const EdgeOptions& options);
+// The same with the edges found here (faceEdges at options.chordTol).
 std::vector<FaceEdgeLine> surfaceEdgeLines(std::span<const Face> faces, const EdgeOptions& options);
 
 // Mesh boundary edges (one triangle), chained through shared vertices.

@@ -10,8 +10,8 @@ namespace {
 
 class MeshWalker {
  public:
-  MeshWalker(const MeshData& m, MeshField field, const Vec3& d, const MeshTraceOptions& o)
-      : m_(m), field_(field), d_(d), o_(o) {}
+  MeshWalker(const MeshData& m, const DirectionField& field, const MeshTraceOptions& o)
+      : m_(m), field_(field.kind), d_(field.d), o_(o) {}
 
   TracedStroke run(int t, const Vec2& uv) {
     TracedStroke out;
@@ -52,7 +52,7 @@ class MeshWalker {
   // zero at singular triangles.
   Vec3 direction(int t, const Vec3& b, const std::array<Vec3, 3>& g, const Vec3& ref) const {
     const Vec3& n = m_.faces.normals[t];
-    if (field_ == MeshField::Isocline || field_ == MeshField::Orthocline) {
+    if (field_ == FieldKind::Isocline || field_ == FieldKind::Orthocline) {
       double lo = 1e300, hi = -1e300;
       Vec3 grad = Vec3::Zero();
       for (int k = 0; k < 3; ++k) {
@@ -62,12 +62,12 @@ class MeshWalker {
         hi = std::max(hi, fk);
       }
       if (!(hi - lo > 1e-14)) return Vec3::Zero();  // f constant here: no level line, no gradient
-      const Vec3 w = field_ == MeshField::Orthocline ? grad : Vec3(n.cross(grad));
+      const Vec3 w = field_ == FieldKind::Orthocline ? grad : Vec3(n.cross(grad));
       const double len = w.norm();
       return len > 0.0 ? Vec3(w / len) : Vec3::Zero();
     }
     const MeshCurvature& c = *m_.curvature;
-    const bool first = field_ == MeshField::Curvature1;
+    const bool first = field_ == FieldKind::Curvature1;
     Vec3 w = Vec3::Zero();
     int umbilics = 0;
     for (int k = 0; k < 3; ++k) {
@@ -90,21 +90,21 @@ class MeshWalker {
     Vec3 prev = Vec3::Zero();
     int entry = -1;  // corner opposite the edge we came in through
     int stalls = 0;
-    if (field_ == MeshField::Curvature1 || field_ == MeshField::Curvature2) {
+    if (field_ == FieldKind::Curvature1 || field_ == FieldKind::Curvature2) {
       const int k = int(std::max_element(b.data(), b.data() + 3) - b.data());
       const MeshCurvature& c = *m_.curvature;
       const int v = vertex(t, k);
-      prev = sign * (field_ == MeshField::Curvature1 ? c.dir1[v] : c.dir2[v]);
+      prev = sign * (field_ == FieldKind::Curvature1 ? c.dir1[v] : c.dir2[v]);
     }
     for (int step = 0; step < o_.maxSteps && remaining > 0.0; ++step) {
       std::array<Vec3, 3> g;
       if (!baryGradients(t, g)) return;
       Vec3 w = direction(t, b, g, prev);
       if (w.squaredNorm() == 0.0) return;
-      if (field_ == MeshField::Isocline) {
+      if (field_ == FieldKind::Isocline) {
         if (entry < 0 ? false : g[entry].dot(w) < 0.0) w = -w;  // into the new triangle
         if (entry < 0) w *= sign;
-      } else if (field_ == MeshField::Orthocline) {
+      } else if (field_ == FieldKind::Orthocline) {
         w *= sign;
       }
       if (entry >= 0 && !(g[entry].dot(w) > 0.0)) return;  // the field turns back
@@ -135,7 +135,7 @@ class MeshWalker {
       e = e.cwiseMax(0.0);
       if (!(e.sum() > 0.0)) return;
       e /= e.sum();
-      if (field_ == MeshField::Isocline) {
+      if (field_ == FieldKind::Isocline) {
         // Exactly on the level set: t f_a + (1 - t) f_c = f0 on the exit edge.
         const double fa = f(vertex(t, a)), fc = f(vertex(t, c));
         if ((fa - f0_) * (fc - f0_) <= 0.0 && fa != fc) {
@@ -178,7 +178,7 @@ class MeshWalker {
   }
 
   const MeshData& m_;
-  MeshField field_;
+  FieldKind field_;
   Vec3 d_;
   const MeshTraceOptions& o_;
   double f0_ = 0.0;
@@ -186,10 +186,11 @@ class MeshWalker {
 
 }  // namespace
 
-TracedStroke traceOnMesh(const MeshData& m, int triangle, const Vec2& bary, MeshField field, const Vec3& d,
+TracedStroke traceOnMesh(const MeshData& m, const MeshPoint& seed, const DirectionField& field,
                          const MeshTraceOptions& options) {
-  if ((field == MeshField::Curvature1 || field == MeshField::Curvature2) && !m.curvature) return {};
-  return MeshWalker(m, field, d, options).run(triangle, bary);
+  if (field.kind == FieldKind::IsoU || field.kind == FieldKind::IsoV) return {};
+  if ((field.kind == FieldKind::Curvature1 || field.kind == FieldKind::Curvature2) && !m.curvature) return {};
+  return MeshWalker(m, field, options).run(seed.triangle, seed.bary);
 }
 
 }  // namespace silimp

@@ -5,12 +5,10 @@
 
 #include <span>
 
-#include "strokes/mesh_data.hpp"
+#include "strokes/mesh_vertex.hpp"
 #include "strokes/surface_tracer.hpp"
 
 namespace silimp {
-
-enum class MeshField { Isocline, Orthocline, Curvature1, Curvature2 };
 
 struct MeshTraceOptions {
   double length = 1.0;                    // whole stroke; half each way from the seed
@@ -19,9 +17,10 @@ struct MeshTraceOptions {
   int maxSteps = 100000;                  // triangles crossed per direction
 };
 
-// Traces both ways from the seed at barycentric (b1, b2) of triangle t.
-// f_i = N_i.d at the vertices (N_i the vertex normals) is interpolated
-// linearly, so inside a triangle:
+// Traces the field (isoclines, orthoclines, lines of curvature; meshes have
+// no iso-parametric lines: empty) both ways from the seed. f_i = N_i.d at
+// the vertices (N_i the vertex normals) is interpolated linearly, so inside
+// a triangle:
 //  - an isocline is the straight level segment f = f0 (f0 at the seed); on
 //    each edge (i, j) it crosses at t N_i.d + (1 - t) N_j.d = f0 (the
 //    paper's formula), so every vertex of the stroke is exactly on the
@@ -30,12 +29,12 @@ struct MeshTraceOptions {
 //  - a curvature line runs straight along the principal direction blended
 //    from the vertices' (each aligned with the stroke's last direction and
 //    projected into the triangle's plane) at the point it enters.
-// Vertices are edge crossings (uv the barycentric (b1, b2) in `triangle`).
+// Vertices are edge crossings (their mesh points on the triangle left).
 // A direction stops at boundary and non-manifold edges, where the field
 // turns back into the triangle it came from, at singular triangles (f
 // constant, umbilic or degenerate), where importance falls below the
 // threshold, and at the length (the last segment shortened to fit).
-TracedStroke traceOnMesh(const MeshData& m, int triangle, const Vec2& bary, MeshField field, const Vec3& d,
+TracedStroke traceOnMesh(const MeshData& m, const MeshPoint& seed, const DirectionField& field,
                          const MeshTraceOptions& options);
 
 }  // namespace silimp

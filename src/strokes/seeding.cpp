@@ -6,9 +6,21 @@
 #include <unordered_map>
 
 #include "core/rng.hpp"
+#include "importance/mesh_importance.hpp"
 
 namespace silimp {
 namespace {
+
+// The stream of a target for a purpose: by its object and face, meshes
+// apart from every face; -2, -2 splits the seeds among the targets.
+constexpr int kMeshStream = -1;
+std::uint64_t seedStream(std::uint64_t purpose, int object, int face) {
+  std::uint64_t x = purpose * 0x9E3779B97F4A7C15ull;
+  x ^= (std::uint64_t(std::int64_t(object) + 7) * 0xBF58476D1CE4E5B9ull);
+  x = (x ^ (x >> 31)) * 0x94D049BB133111EBull;
+  x ^= (std::uint64_t(std::int64_t(face) + 7) * 0xD6E8FEB86659FD93ull);
+  return x ^ (x >> 29);
+}
 
 bool usable(float w) { return std::isfinite(w) && w > 0.0f; }
 
@@ -176,11 +188,6 @@ std::vector<Seed> eliminate(std::vector<Candidate>& cand, int k, double mass) {
   return out;
 }
 
-double triangleArea(const TriMesh& mesh, int t) {
-  const auto& tri = mesh.triangles[t];
-  return 0.5 * (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]).norm();
-}
-
 Vec3 triangleChoose(const TriMesh& mesh, int t, const Vec2& b) {
   const auto& tri = mesh.triangles[t];
   return (1.0 - b.x() - b.y()) * mesh.positions[tri[0]] + b.x() * mesh.positions[tri[1]] + b.y() * mesh.positions[tri[2]];
@@ -195,7 +202,7 @@ Vec2 reflectIntoTriangle(double a, double b) {
 std::vector<Seed> meshSeeds(const SeedTarget& t, int k, SeedPlacement placement, std::uint64_t seed,
                             std::uint64_t purpose) {
   const TriMesh& mesh = *t.mesh;
-  const std::uint64_t stream = seedStream(purpose, t.object, -1);
+  const std::uint64_t stream = seedStream(purpose, t.object, kMeshStream);
   const int draws = placement == SeedPlacement::BlueNoise ? 4 * k : k;
   std::vector<double> w(t.weight.size());
   for (std::size_t i = 0; i < w.size(); ++i) w[i] = thresholded(t, i);
@@ -213,10 +220,9 @@ std::vector<Seed> meshSeeds(const SeedTarget& t, int k, SeedPlacement placement,
         ab = Vec2(rng.uniform(), rng.uniform());
       }
       Candidate c;
-      c.seed.object = t.object;
-      c.seed.triangle = tri;
-      c.seed.uv = reflectIntoTriangle(ab.x(), ab.y());
-      c.seed.p = triangleChoose(mesh, tri, c.seed.uv);
+      c.seed.part = t.part;
+      c.seed.mesh = MeshPoint{tri, reflectIntoTriangle(ab.x(), ab.y())};
+      c.seed.p = triangleChoose(mesh, tri, c.seed.mesh.bary);
       c.areaPerMass = triangleArea(mesh, tri) / w[tri];
       cand.push_back(c);
     }
@@ -249,8 +255,7 @@ std::vector<Seed> surfaceSeeds(const SeedTarget& t, int k, SeedPlacement placeme
     }
     if (!ok) continue;
     Candidate c;
-    c.seed.object = t.object;
-    c.seed.face = t.face;
+    c.seed.part = t.part;
     c.seed.uv = uv;
     c.seed.p = face.surface->point(uv.x(), uv.y());
     c.areaPerMass = sampler.areaPerMass(texel);
@@ -263,14 +268,6 @@ std::vector<Seed> surfaceSeeds(const SeedTarget& t, int k, SeedPlacement placeme
 }
 
 }  // namespace
-
-std::uint64_t seedStream(std::uint64_t purpose, int object, int face) {
-  std::uint64_t x = purpose * 0x9E3779B97F4A7C15ull;
-  x ^= (std::uint64_t(std::int64_t(object) + 7) * 0xBF58476D1CE4E5B9ull);
-  x = (x ^ (x >> 31)) * 0x94D049BB133111EBull;
-  x ^= (std::uint64_t(std::int64_t(face) + 7) * 0xD6E8FEB86659FD93ull);
-  return x ^ (x >> 29);
-}
 
 std::vector<int> allocateSeeds(std::span<const double> weights, int n, std::uint64_t seed, std::uint64_t stream) {
   std::vector<int> counts(weights.size(), 0);
@@ -330,8 +327,8 @@ std::vector<Seed> placeSeeds(std::span<const SeedTarget> targets, int n, SeedPla
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (counts[i] == 0) continue;
     const SeedTarget& t = targets[i];
-    const std::vector<Seed> s = t.mesh ? meshSeeds(t, counts[i], placement, seed, purpose)
-                                       : surfaceSeeds(t, counts[i], placement, seed, purpose);
+    const std::vector<Seed> s = t.kind == PartKind::Mesh ? meshSeeds(t, counts[i], placement, seed, purpose)
+                                                         : surfaceSeeds(t, counts[i], placement, seed, purpose);
     out.insert(out.end(), s.begin(), s.end());
   }
   return out;

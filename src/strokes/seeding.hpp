@@ -10,19 +10,24 @@
 #include "core/vec.hpp"
 #include "mesh/trimesh.hpp"
 #include "nurbs/face.hpp"
+#include "strokes/stroke.hpp"
 #include "scene/scene.hpp"
 
 namespace silimp {
 
-// Where seeds may go and how densely: one face's texel grid over its
-// parameter domain, or one mesh's triangles.
+// Where seeds may go and how densely: one surface part's texel grid over its
+// parameter domain, or one mesh part's triangles.
 struct SeedTarget {
-  int object = -1;
-  int face = -1;                  // -1: the object's mesh
-  const Face* surface = nullptr;  // surfaces: trims and evaluation
-  int width = 0, height = 0;      // surfaces: texel grid, laid out as FaceImportance
+  PartId part;
+  PartKind kind = PartKind::Surface;
+  // The part's place in the scene (its object, and on surface parts its face
+  // there): keys the part's random stream, so that its seeds stay put when
+  // other parts come or go.
+  int object = 0, face = 0;
+  const Face* surface = nullptr;  // surface parts: trims and evaluation
+  int width = 0, height = 0;      // surface parts: texel grid, laid out as FaceImportance
   Domain domain;
-  const TriMesh* mesh = nullptr;  // meshes
+  const TriMesh* mesh = nullptr;  // mesh parts
   // Per texel (row-major, row r at v0 + (r + 0.5) dv) or per triangle:
   std::span<const float> weight;   // seed mass: density x 3-D area (0 outside the trim)
   std::span<const float> density;  // density per unit area, for the threshold (may be empty)
@@ -30,10 +35,9 @@ struct SeedTarget {
 };
 
 struct Seed {
-  int object = -1;
-  int face = -1;      // surfaces
-  int triangle = -1;  // meshes
-  Vec2 uv = Vec2::Zero();  // (u, v), or barycentric (b1, b2): p = (1-b1-b2) V0 + b1 V1 + b2 V2
+  PartId part;
+  Vec2 uv = Vec2::Zero();  // surface parts: (u, v)
+  MeshPoint mesh;          // mesh parts: triangle and barycentrics
   Vec3 p = Vec3::Zero();
 };
 
@@ -57,12 +61,9 @@ Vec2 shiftedSobol2(std::uint32_t i, std::uint32_t shiftX, std::uint32_t shiftY);
 // 2015, from 4x candidates, in 3-D, with radii from the local expected
 // seed density weight / area, so density steps are kept approximately).
 // Surface seeds lie inside the trim. Deterministic for (seed, purpose):
-// every target draws from its own stream keyed by (purpose, object, face).
-// The result is ordered by target, then by draw.
+// every target draws from its own stream keyed by (purpose, its object and
+// face). The result is ordered by target, then by draw.
 std::vector<Seed> placeSeeds(std::span<const SeedTarget> targets, int n, SeedPlacement placement,
                              std::uint64_t seed, std::uint64_t purpose);
-
-// The stream id of a (purpose, object, face) triple (face -1 for meshes).
-std::uint64_t seedStream(std::uint64_t purpose, int object, int face);
 
 }  // namespace silimp

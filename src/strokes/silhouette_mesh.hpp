@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "scene/view.hpp"
-#include "strokes/mesh_data.hpp"
+#include "strokes/mesh_vertex.hpp"
 
 namespace silimp {
 

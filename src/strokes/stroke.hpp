@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "prepared/part.hpp"
 
 namespace silimp {
 
@@ -15,19 +16,25 @@ constexpr int kStrokeKindCount = 7;
 // "silhouette", "boundary", "crease", "isocline", "orthocline", "curvature", "isoparametric".
 std::string_view strokeKindName(StrokeKind k);
 
+// A point of a triangle mesh: p = (1 - b1 - b2) V0 + b1 V1 + b2 V2 of the
+// triangle's corners.
+struct MeshPoint {
+  int triangle = -1;  // -1: on no triangle (an isolated vertex)
+  Vec2 bary = Vec2::Zero();  // (b1, b2)
+};
+
 struct StrokeVertex {
   Vec3 p = Vec3::Zero();   // position in the scene
   Vec3 n = Vec3::UnitZ();  // outward unit normal there
-  Vec2 uv = Vec2::Zero();  // surfaces: (u, v); meshes: barycentric (b1, b2) in `triangle`
-  int triangle = -1;       // meshes: the triangle holding the vertex; -1 on surfaces
+  Vec2 uv = Vec2::Zero();  // on a surface part: (u, v) on its face
+  MeshPoint mesh;          // on a mesh part: where on the mesh
   float importance = 0.0f; // normalised silhouette importance in [0, 1]
   float tone = 0.0f;       // shading tone 1 - max(0, N.L) in [0, 1]
 };
 
 struct Stroke {
   StrokeKind kind = StrokeKind::Isocline;
-  int object = -1;  // index into Scene::objects
-  int face = -1;    // index into that object's faces; -1 on meshes
+  PartId part;  // the part it lies on (PreparedScene)
   std::vector<StrokeVertex> points;
 };
 

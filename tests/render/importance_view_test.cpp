@@ -52,15 +52,12 @@ TEST(ImportanceImage, ColoursFollowTheMap) {
   addSphere(t, Vec3(0, 0, 0), 1.0);
   t.scene.camera.direction = Vec3(-1.0, 0.0, -0.3);  // from +x: both halves in sight, either side of u = 0
   const int W = 240, H = 200;
-  const SceneImportance si = halfAndHalf(t.scene);
-  const RgbImage img = importanceImage(t.scene, si, W, H);
+  const PreparedScene prepared(t.scene, halfAndHalf(t.scene));
+  const RgbImage img = importanceImage(prepared, W, H);
   ASSERT_EQ(img.width, W);
   ASSERT_EQ(img.height, H);
   // The same framing as the picture's.
-  Scene s = t.scene;
-  s.width = W;
-  s.height = H;
-  const SceneView view = prepareView(s, RenderOptions{});
+  const SceneView view = prepareView(prepared, ViewRequest{t.scene.camera, W, H}, RenderOptions{});
   const Face& face = t.scene.objects[0].faces[0];
   int checked[2] = {0, 0};
   for (int i = 0; i < 16; ++i)
@@ -95,7 +92,7 @@ TEST(ImportanceImage, ObjectsWithoutImportanceAreGrey) {
   addSphere(t, Vec3(0, 0, 0), 1.0);
   SceneImportance none;
   none.objects.resize(1);  // importance: false -> no maps
-  const RgbImage img = importanceImage(t.scene, none, 100, 100);
+  const RgbImage img = importanceImage(PreparedScene(t.scene, none), 100, 100);
   const std::uint8_t* p = &img.rgb[(50 * 100 + 50) * 3];
   EXPECT_EQ(p[0], p[1]);
   EXPECT_EQ(p[1], p[2]);
@@ -107,19 +104,19 @@ TEST(ImportancePicture, WritesPngPdfSvgOfTheAskedSize) {
   SILIMP_NEED_TOOL("rsvg-convert");
   TestScene t;
   addSphere(t, Vec3(0, 0, 0), 1.0);
-  const SceneImportance si = halfAndHalf(t.scene);
+  const PreparedScene si(t.scene, halfAndHalf(t.scene));
   const std::filesystem::path dir = scratchDir("importance_picture");
   const std::string png = (dir / "map.png").string(), pdf = (dir / "map.pdf").string(),
                     svg = (dir / "map.svg").string();
-  renderImportancePicture(t.scene, si, png, 320, 200);
-  renderImportancePicture(t.scene, si, pdf, 320, 200);
-  renderImportancePicture(t.scene, si, svg, 320, 200);
+  renderImportancePicture(si, png, 320, 200);
+  renderImportancePicture(si, pdf, 320, 200);
+  renderImportancePicture(si, svg, 320, 200);
   EXPECT_EQ(pngSize(png), std::make_pair(320, 200));
   EXPECT_TRUE(pdfRenders(pdf));
   EXPECT_TRUE(svgRenders(svg));
-  EXPECT_THROW(renderImportancePicture(t.scene, si, (dir / "map.bmp").string(), 320, 200), InputError);
+  EXPECT_THROW(renderImportancePicture(si, (dir / "map.bmp").string(), 320, 200), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "map.bmp"));
-  EXPECT_THROW(renderImportancePicture(t.scene, si, png, 10, 10), InputError);
+  EXPECT_THROW(renderImportancePicture(si, png, 10, 10), InputError);
 }
 
 }  // namespace

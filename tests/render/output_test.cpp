@@ -69,6 +69,7 @@ std::string sceneText(bool perspective, bool dashed) {
 struct Rendered {
   TempDir dir;
   Scene scene;
+  std::unique_ptr<SceneRenderer> renderer;
   RenderResult result;
   std::string svg;
 };
@@ -86,7 +87,8 @@ const Rendered& rendered(const Case& c) {
     slot->dir.write("shapes.json", kShapes);
     slot->dir.write("box.obj", kBox);
     slot->scene = loadScene(slot->dir.write("scene.json", sceneText(c.perspective, c.dashed)));
-    slot->result = renderScene(slot->scene);
+    slot->renderer = std::make_unique<SceneRenderer>(slot->scene);
+    slot->result = slot->renderer->render();
     slot->svg = svgDocument(slot->result.drawing);
   }
   return *slot;
@@ -330,7 +332,9 @@ TEST_P(RenderOutput, PngHasTheAskedSizeAndShowsTheLines) {
 
 // --- lines JSON ------------------------------------------------------------
 
-json linesOf(const Rendered& R) { return json::parse(linesJson(R.result.camera, R.result.strokes, R.result.pieces)); }
+json linesOf(const Rendered& R) {
+  return json::parse(linesJson(R.result.camera, R.renderer->prepared(), R.result.strokes, R.result.pieces));
+}
 
 std::set<std::string> keysOf(const json& j) {
   std::set<std::string> k;
@@ -347,8 +351,9 @@ TEST_P(RenderOutput, LinesJsonHasTheDocumentedKeys) {
   EXPECT_EQ(keysOf(j.at("view")), (std::set<std::string>{"projection", "direction", "eye"}));
   EXPECT_EQ(j["view"]["projection"], GetParam().perspective ? "perspective" : "orthographic");
   EXPECT_NEAR(vec3Of(j["view"]["direction"]).norm(), 1.0, 1e-12);
-  const std::set<std::string> surfaceKeys{"type", "object", "face", "points3d", "uv", "points2d"},
-      meshKeys{"type", "object", "points3d", "points2d"};
+  const std::set<std::string> surfaceKeys{"type", "part", "object", "face", "points3d", "uv", "points2d"},
+      meshKeys{"type", "part", "object", "triangle", "barycentric", "points3d", "points2d"};
+  const PreparedScene& prepared = R.renderer->prepared();
   std::set<std::string> types;
   std::size_t visible = 0;
   for (const StrokePiece& p : R.result.pieces) visible += p.visible;
@@ -361,12 +366,21 @@ TEST_P(RenderOutput, LinesJsonHasTheDocumentedKeys) {
     const int object = s.at("object");
     ASSERT_TRUE(object == 0 || object == 1) << object;
     EXPECT_EQ(keysOf(s), object == 0 ? surfaceKeys : meshKeys);
+    const PartId part{s.at("part").get<int>()};
+    ASSERT_GE(part.index, 0);
+    ASSERT_LT(part.index, prepared.partCount());
+    EXPECT_EQ(prepared.objectOf(part), object);
+    EXPECT_EQ(prepared.kind(part), object == 0 ? PartKind::Surface : PartKind::Mesh);
     types.insert(s.at("type").get<std::string>());
     const std::size_t n = s["points3d"].size();
     EXPECT_GE(n, 2u);
     EXPECT_EQ(s["points2d"].size(), n);
     if (object == 0) {
       EXPECT_EQ(s["uv"].size(), n);
+      EXPECT_EQ(s["face"], prepared.surface(part).faceIndex);
+    } else {
+      EXPECT_EQ(s["triangle"].size(), n);
+      EXPECT_EQ(s["barycentric"].size(), n);
     }
   }
   EXPECT_EQ(types, std::set<std::string>(kKinds.begin(), kKinds.end()));
@@ -444,22 +458,32 @@ TEST_P(RenderOutput, LinesJsonPointsProjectThroughTheView) {
 
 // Surface strokes: the face of the file (loaded again here), (u, v) in its
 // domain, and the surface there is the stroke's 3-D point. Mesh strokes lie
-// on the box.
+// on the box, at their triangle's barycentric point.
 TEST_P(RenderOutput, LinesJsonPointsLieOnTheirSurfaces) {
   const Rendered& R = rendered(GetParam());
   const json j = linesOf(R);
   const SceneObject shapes = loadGeometry(R.dir.file("shapes.json"));
   ASSERT_EQ(shapes.faces.size(), 3u);
+  const SceneObject box = loadGeometry(R.dir.file("box.obj"));
   std::vector<int> perFace(3, 0);
-  double worst = 0.0, worstBox = 0.0;
+  double worst = 0.0, worstBox = 0.0, worstBary = 0.0;
   for (const json& s : j["strokes"]) {
     if (s["object"] == 1) {
-      for (const json& p : s["points3d"]) {
-        const Vec3 q = vec3Of(p);
+      for (std::size_t i = 0; i < s["points3d"].size(); ++i) {
+        const Vec3 q = vec3Of(s["points3d"][i]);
         // Distance to the box's surface: outside distance, or inside depth.
         const Vec3 out = (q - kBoxHi).cwiseMax(kBoxLo - q).cwiseMax(0.0);
         const double inside = std::min((q - kBoxLo).minCoeff(), (kBoxHi - q).minCoeff());
         worstBox = std::max(worstBox, out.norm() > 0 ? out.norm() : inside);
+        const int t = s["triangle"][i];
+        ASSERT_GE(t, 0);
+        ASSERT_LT(t, box.mesh->triangleCount());
+        const double b1 = s["barycentric"][i][0], b2 = s["barycentric"][i][1];
+        EXPECT_GE(std::min({b1, b2, 1.0 - b1 - b2}), -1e-9);
+        const Eigen::Vector3i& tri = box.mesh->triangles[t];
+        const Vec3 at = (1.0 - b1 - b2) * box.mesh->positions[tri[0]] + b1 * box.mesh->positions[tri[1]] +
+                        b2 * box.mesh->positions[tri[2]];
+        worstBary = std::max(worstBary, (at - q).norm());
       }
       continue;
     }
@@ -482,6 +506,7 @@ TEST_P(RenderOutput, LinesJsonPointsLieOnTheirSurfaces) {
   // Scene size ~7 (a pixel ~0.03): rounding only; meshes keep float vertices.
   EXPECT_LT(worst, 1e-9) << "points3d != S(uv)";
   EXPECT_LT(worstBox, 1e-6) << "mesh stroke points off the box";
+  EXPECT_LT(worstBary, 1e-9) << "mesh stroke points off their triangle's barycentric point";
 }
 
 INSTANTIATE_TEST_SUITE_P(All, RenderOutput,

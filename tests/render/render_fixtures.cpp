@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <optional>
 
 #include "nurbs/construct.hpp"
@@ -85,14 +86,23 @@ void addCurve(TestScene& t, StrokeKind kind, int object, int face, int samples,
               const std::function<StrokeVertex(double)>& vertex) {
   Stroke s;
   s.kind = kind;
-  s.object = object;
-  s.face = face;
+  s.part = partOfObject(object);
+  static_cast<void>(face);  // every test object has one face or one mesh
   for (int q = 0; q <= samples; ++q) s.points.push_back(vertex(double(q) / samples));
   t.strokes.push_back(std::move(s));
   t.ownTriangles.emplace_back();
 }
 
 }  // namespace
+
+PreparedScene prepareTestScene(const TestScene& t) {
+  PreparedScene p(t.scene, SceneImportance{});
+  if (p.partCount() != static_cast<int>(t.scene.objects.size()))
+    throw std::logic_error("test scenes have one part per object");
+  return p;
+}
+
+ViewRequest viewOf(const TestScene& t) { return ViewRequest{t.scene.camera, t.scene.width, t.scene.height}; }
 
 bool Occluder::hit(const Vec3& o, const Vec3& d, double tmin, double tmax,
                    const std::function<bool(int)>& skipTriangle) const {
@@ -305,13 +315,13 @@ void addMeshEdges(TestScene& t, StrokeKind kind) {
     for (auto& [e, tris] : edges) {
       Stroke s;
       s.kind = kind;
-      s.object = oc.object;
+      s.part = partOfObject(oc.object);
       for (int q = 0; q <= 8; ++q) {
         StrokeVertex v;
         const double a = q / 8.0;
         v.p = (1 - a) * m.positions[e.first] + a * m.positions[e.second];
         v.n = ((1 - a) * vn[e.first] + a * vn[e.second]).normalized();
-        v.triangle = tris[0];
+        v.mesh.triangle = tris[0];
         s.points.push_back(v);
       }
       t.strokes.push_back(std::move(s));
@@ -326,7 +336,7 @@ bool truthVisible(const TestScene& t, const Camera& cam, int stroke, const Vec3&
   if (cam.projection() == Projection::Perspective && cam.depthOf(p) < cam.nearDepth()) return false;
   const Stroke& s = t.strokes[stroke];
   for (const Occluder& oc : t.occluders)
-    if (oc.object == s.object) return truthVisibleFrom(t, cam, stroke, oc.snap(p), selfEps);
+    if (oc.object == s.part.index) return truthVisibleFrom(t, cam, stroke, oc.snap(p), selfEps);
   return truthVisibleFrom(t, cam, stroke, p, selfEps);
 }
 
@@ -337,7 +347,7 @@ static bool truthVisibleFrom(const TestScene& t, const Camera& cam, int stroke, 
   const auto& own = t.ownTriangles[stroke];
   for (const Occluder& oc : t.occluders) {
     if (t.scene.objects[oc.object].transparent) continue;
-    const bool self = oc.object == s.object;
+    const bool self = oc.object == s.part.index;
     auto skip = [&](int k) { return self && std::find(own.begin(), own.end(), k) != own.end(); };
     if (oc.hit(p, d, self ? selfEps : 1e-9 * selfEps, tmax, skip)) return false;
   }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/camera.hpp"
+#include "render/render_scene.hpp"
 #include "render/visibility.hpp"
 #include "scene/scene.hpp"
 #include "strokes/stroke.hpp"
@@ -34,6 +35,9 @@ struct Occluder {
   Vec3 snap(const Vec3& p) const;
 };
 
+// Every test object is one part (a face or a mesh): its part is its number.
+inline PartId partOfObject(int object) { return PartId{object}; }
+
 struct TestScene {
   std::string name;
   Scene scene;
@@ -43,6 +47,11 @@ struct TestScene {
   // the ground truth); empty for surface strokes.
   std::vector<std::vector<int>> ownTriangles;
 };
+
+// The test scene prepared for rendering (no importance: the render tests
+// bring their own strokes), and its own camera and picture size.
+PreparedScene prepareTestScene(const TestScene& t);
+ViewRequest viewOf(const TestScene& t);
 
 // Objects: each adds a face (or mesh) to the scene and an occluder.
 void addSphere(TestScene& t, const Vec3& c, double r, bool transparent = false);

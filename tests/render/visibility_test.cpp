@@ -4,7 +4,7 @@
 
 #include "render/render_scene.hpp"
 #include "render_fixtures.hpp"
-#include "strokes/mesh_data.hpp"
+#include "strokes/mesh_vertex.hpp"
 #include "strokes/silhouette_mesh.hpp"
 
 namespace silimp::test {
@@ -55,13 +55,14 @@ class VisibilityTruth : public testing::TestWithParam<VisCase> {};
 TEST_P(VisibilityTruth, AgreesWithRayCasting) {
   TestScene t = build(GetParam());
   RenderOptions opt;
-  const SceneView view = prepareView(t.scene, opt);
+  const PreparedScene prepared = prepareTestScene(t);
+  const SceneView view = prepareView(prepared, viewOf(t), opt);
   addIsoLines(t, 12, 12, 400);
   addSphereSilhouettes(t, view.camera, 1000);
   addRectangleBoundaries(t, 200);
   addMeshEdges(t, StrokeKind::Isoparametric);
   ASSERT_FALSE(t.strokes.empty());
-  const RenderResult r = renderStrokes(t.scene, view, t.strokes, opt);
+  const RenderResult r = renderStrokes(prepared, view, t.strokes, opt);
   const double diag = t.scene.bounds().diagonal();
   const Agreement a = compareWithTruth(t, view.camera, r.pieces, 200, 2e-4 * diag);
   EXPECT_GT(a.truthVisible, 0.0);
@@ -131,19 +132,20 @@ TEST_P(CoarseMeshSilhouette, OutlineSeenExceptBehindTheOccluder) {
   t.scene.camera.projection = c.projection;
   t.scene.camera.direction = dir;
   RenderOptions opt;
-  const SceneView view = prepareView(t.scene, opt);
+  const PreparedScene prepared = prepareTestScene(t);
+  const SceneView view = prepareView(prepared, viewOf(t), opt);
   const MeshData md = prepareMesh(*mesh, nullptr, false);
   for (auto& line : meshSmoothSilhouettes(md, view.camera.view(), {})) {
-    if (line.empty() || line.front().triangle >= ownTriangles) continue;  // the coarse sphere's only
+    if (line.empty() || line.front().mesh.triangle >= ownTriangles) continue;  // the coarse sphere's only
     Stroke s;
     s.kind = StrokeKind::Silhouette;
-    s.object = 0;
+    s.part = partOfObject(0);
     s.points = std::move(line);
     t.strokes.push_back(std::move(s));
     t.ownTriangles.emplace_back();
   }
   ASSERT_FALSE(t.strokes.empty());
-  const RenderResult r = renderStrokes(t.scene, view, t.strokes, opt);
+  const RenderResult r = renderStrokes(prepared, view, t.strokes, opt);
   const Agreement a = compareWithTruth(t, view.camera, r.pieces, 2000, 1e-6);
   // The occluder hides a real part of the outline.
   const double total = pictureLength(t.strokes, view.camera);

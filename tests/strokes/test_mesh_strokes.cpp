@@ -16,14 +16,14 @@ namespace {
 
 // f interpolated at a stroke vertex from the vertex normals.
 double interpolatedF(const MeshData& m, const StrokeVertex& v, const Vec3& d) {
-  const auto& tri = m.mesh->triangles[v.triangle];
-  const double b1 = v.uv.x(), b2 = v.uv.y(), b0 = 1 - b1 - b2;
+  const auto& tri = m.mesh->triangles[v.mesh.triangle];
+  const double b1 = v.mesh.bary.x(), b2 = v.mesh.bary.y(), b0 = 1 - b1 - b2;
   return b0 * m.vertexNormals[tri[0]].dot(d) + b1 * m.vertexNormals[tri[1]].dot(d) + b2 * m.vertexNormals[tri[2]].dot(d);
 }
 
 Vec3 interpolatedPosition(const MeshData& m, const StrokeVertex& v) {
-  const auto& tri = m.mesh->triangles[v.triangle];
-  const double b1 = v.uv.x(), b2 = v.uv.y(), b0 = 1 - b1 - b2;
+  const auto& tri = m.mesh->triangles[v.mesh.triangle];
+  const double b1 = v.mesh.bary.x(), b2 = v.mesh.bary.y(), b0 = 1 - b1 - b2;
   return b0 * m.mesh->positions[tri[0]] + b1 * m.mesh->positions[tri[1]] + b2 * m.mesh->positions[tri[2]];
 }
 
@@ -31,7 +31,7 @@ class MeshStrokes : public ::testing::Test {
  protected:
   MeshStrokes() : mesh(test::sphereMesh(Vec3(0.1, 0.2, -0.3), 1.5, 24)), data(prepareMesh(mesh, nullptr, true)) {}
   // Strokes from random seeds along random directions d.
-  std::vector<std::pair<Vec3, TracedStroke>> randomStrokes(MeshField field, int n, double length, std::uint64_t key,
+  std::vector<std::pair<Vec3, TracedStroke>> randomStrokes(FieldKind field, int n, double length, std::uint64_t key,
                                                            bool randomBary) const {
     Rng rng(key, 1);
     MeshTraceOptions o;
@@ -41,7 +41,7 @@ class MeshStrokes : public ::testing::Test {
       const Vec3 d = rng.direction();
       const int t = static_cast<int>(rng.below(mesh.triangleCount()));
       const Vec2 b = randomBary ? Vec2(0.3 * rng.uniform() + 0.1, 0.3 * rng.uniform() + 0.1) : Vec2(0.3, 0.3);
-      out.emplace_back(d, traceOnMesh(data, t, b, field, d, o));
+      out.emplace_back(d, traceOnMesh(data, MeshPoint{t, b}, DirectionField{field, d}, o));
     }
     return out;
   }
@@ -52,7 +52,7 @@ class MeshStrokes : public ::testing::Test {
 TEST_F(MeshStrokes, IsoclinesLieExactlyOnTheInterpolatedLevelSet) {
   const double length = 3.0;
   int strokes = 0;
-  for (const auto& [d, s] : randomStrokes(MeshField::Isocline, 40, length, 21, true)) {
+  for (const auto& [d, s] : randomStrokes(FieldKind::Isocline, 40, length, 21, true)) {
     if (s.points.size() < 3) continue;
     ++strokes;
     const double f0 = interpolatedF(data, s.points[s.seedIndex], d);
@@ -69,11 +69,11 @@ TEST_F(MeshStrokes, IsoclinesLieExactlyOnTheInterpolatedLevelSet) {
 
 TEST_F(MeshStrokes, OrthoclinesFollowTheTriangleGradient) {
   int segments = 0;
-  for (const auto& [d, s] : randomStrokes(MeshField::Orthocline, 30, 2.0, 22, false)) {
+  for (const auto& [d, s] : randomStrokes(FieldKind::Orthocline, 30, 2.0, 22, false)) {
     for (std::size_t i = 1; i < s.points.size(); ++i) {
       // Each vertex is where the stroke leaves a triangle, walking out from
       // the seed: the segment lies in the triangle of its outer end.
-      const int tri = i <= static_cast<std::size_t>(s.seedIndex) ? s.points[i - 1].triangle : s.points[i].triangle;
+      const int tri = i <= static_cast<std::size_t>(s.seedIndex) ? s.points[i - 1].mesh.triangle : s.points[i].mesh.triangle;
       const auto& c = mesh.triangles[tri];
       const Vec3 &A = mesh.positions[c[0]], &B = mesh.positions[c[1]], &C = mesh.positions[c[2]];
       // Gradient of the linear interpolant of f by solving on the triangle.
@@ -103,8 +103,8 @@ TEST(MeshCurvatureLines, CylinderLinesRunAlongAndAround) {
     const int t = 2 * 48 * 8 + static_cast<int>(rng.below(2 * 48 * 8));  // the middle third
     // Curvature2 (k2 = -1, the circle's direction with outward normals) runs
     // around: z constant; Curvature1 (k1 = 0) runs along the axis.
-    const TracedStroke around = traceOnMesh(data, t, Vec2(0.3, 0.3), MeshField::Curvature2, Vec3::UnitZ(), o);
-    const TracedStroke along = traceOnMesh(data, t, Vec2(0.3, 0.3), MeshField::Curvature1, Vec3::UnitZ(), o);
+    const TracedStroke around = traceOnMesh(data, MeshPoint{t, Vec2(0.3, 0.3)}, DirectionField{FieldKind::Curvature2, Vec3::UnitZ()}, o);
+    const TracedStroke along = traceOnMesh(data, MeshPoint{t, Vec2(0.3, 0.3)}, DirectionField{FieldKind::Curvature1, Vec3::UnitZ()}, o);
     ASSERT_GE(around.points.size(), 3u);
     ASSERT_GE(along.points.size(), 3u);
     const double z0 = around.points[around.seedIndex].p.z();
@@ -134,8 +134,8 @@ TEST_F(MeshStrokes, SmoothSilhouettesAreZeroCrossingsOnEdges) {
     EXPECT_EQ((l.front().p - l.back().p).norm(), 0.0);
     for (const StrokeVertex& v : l) {
       // g interpolated linearly along the edge from its end values vanishes.
-      const auto& tri = mesh.triangles[v.triangle];
-      const double b[3] = {1 - v.uv.x() - v.uv.y(), v.uv.x(), v.uv.y()};
+      const auto& tri = mesh.triangles[v.mesh.triangle];
+      const double b[3] = {1 - v.mesh.bary.x() - v.mesh.bary.y(), v.mesh.bary.x(), v.mesh.bary.y()};
       double g = 0.0;
       int onEdge = 0;
       for (int k = 0; k < 3; ++k) {

@@ -96,13 +96,27 @@ struct PlacementCase {
 
 class SeedDistribution : public ::testing::TestWithParam<PlacementCase> {};
 
+// A surface part's texel grid as a seed target.
+SeedTarget surfaceTarget(const Face& f, int width, int height, const Domain& domain, std::span<const float> weight,
+                         std::span<const float> density, float threshold) {
+  SeedTarget t;
+  t.surface = &f;
+  t.width = width;
+  t.height = height;
+  t.domain = domain;
+  t.weight = weight;
+  t.density = density;
+  t.threshold = threshold;
+  return t;
+}
+
 TEST_P(SeedDistribution, SurfaceSeedsFollowTheTexelWeights) {
   // A curved rational face with a random importance map; expected seeds per
   // texel ~ seedWeight (importance x area).
   const Face f = test::makeFace(test::randomRationalSurface(4));
   Rng rng(2, 1);
   const FaceImportance map = test::handMadeMap(f, 8, 8, [&](double, double) { return rng.uniform() < 0.15 ? 0.0 : rng.uniform(); });
-  SeedTarget t{0, 0, &f, map.width, map.height, map.domain, nullptr, map.seedWeight, map.normalized, 0.0f};
+  const SeedTarget t = surfaceTarget(f, map.width, map.height, map.domain, map.seedWeight, map.normalized, 0.0f);
   const int n = 20000;
   const std::vector<Seed> seeds = placeSeeds(std::span(&t, 1), n, GetParam().placement, 3, 1);
   ASSERT_EQ(static_cast<int>(seeds.size()), n);
@@ -132,7 +146,7 @@ TEST_P(SeedDistribution, MeshSeedsFollowTheTriangleWeights) {
     weight.push_back(static_cast<float>(density.back() * area));
   }
   SeedTarget t;
-  t.object = 0;
+  t.kind = PartKind::Mesh;
   t.mesh = &mesh;
   t.weight = weight;
   t.density = density;
@@ -141,11 +155,11 @@ TEST_P(SeedDistribution, MeshSeedsFollowTheTriangleWeights) {
   ASSERT_EQ(static_cast<int>(seeds.size()), n);
   std::vector<int> count(mesh.triangleCount(), 0);
   for (const Seed& s : seeds) {
-    ASSERT_GE(s.triangle, 0);
-    EXPECT_GE(s.uv.x(), 0.0);
-    EXPECT_GE(s.uv.y(), 0.0);
-    EXPECT_LE(s.uv.x() + s.uv.y(), 1.0 + 1e-12);
-    ++count[s.triangle];
+    ASSERT_GE(s.mesh.triangle, 0);
+    EXPECT_GE(s.mesh.bary.x(), 0.0);
+    EXPECT_GE(s.mesh.bary.y(), 0.0);
+    EXPECT_LE(s.mesh.bary.x() + s.mesh.bary.y(), 1.0 + 1e-12);
+    ++count[s.mesh.triangle];
   }
   double total = 0;
   for (float w : weight) total += w;
@@ -162,14 +176,14 @@ TEST_P(SeedDistribution, SeedsWithinATriangleAreUniform) {
   mesh.triangles = {Eigen::Vector3i(0, 1, 2)};
   const std::vector<float> w{1.0f};
   SeedTarget t;
-  t.object = 0;
+  t.kind = PartKind::Mesh;
   t.mesh = &mesh;
   t.weight = w;
   const int n = 8000;
   const auto seeds = placeSeeds(std::span(&t, 1), n, GetParam().placement, 5, 1);
   std::vector<int> count(4, 0);
   for (const Seed& s : seeds) {
-    const double b1 = s.uv.x(), b2 = s.uv.y(), b0 = 1 - b1 - b2;
+    const double b1 = s.mesh.bary.x(), b2 = s.mesh.bary.y(), b0 = 1 - b1 - b2;
     ++count[b0 > 0.5 ? 0 : b1 > 0.5 ? 1 : b2 > 0.5 ? 2 : 3];
   }
   expectDistribution(count, std::vector<double>(4, n / 4.0), GetParam().placement);
@@ -187,7 +201,7 @@ TEST(Seeding, TrimmedAwayPartsGetNoSeeds) {
   const Face f = test::squareWithHole(0.3);
   std::vector<float> w(100, 1.0f);
   for (SeedPlacement p : {SeedPlacement::Random, SeedPlacement::Stratified, SeedPlacement::BlueNoise}) {
-    SeedTarget t{0, 0, &f, 10, 10, f.surface->domain(), nullptr, w, {}, 0.0f};
+    const SeedTarget t = surfaceTarget(f, 10, 10, f.surface->domain(), w, {}, 0.0f);
     const auto seeds = placeSeeds(std::span(&t, 1), 5000, p, 6, 1);
     EXPECT_GT(seeds.size(), 3000u);
     for (const Seed& s : seeds) {
@@ -200,7 +214,7 @@ TEST(Seeding, TrimmedAwayPartsGetNoSeeds) {
 TEST(Seeding, ThresholdKeepsSeedsWhereImportanceIsHigh) {
   const Face f = test::makeFace(bilinear(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)));
   const FaceImportance map = test::handMadeMap(f, 16, 16, [](double u, double) { return u; });
-  SeedTarget t{0, 0, &f, map.width, map.height, map.domain, nullptr, map.seedWeight, map.normalized, 0.6f};
+  const SeedTarget t = surfaceTarget(f, map.width, map.height, map.domain, map.seedWeight, map.normalized, 0.6f);
   const auto seeds = placeSeeds(std::span(&t, 1), 2000, SeedPlacement::Random, 7, 1);
   EXPECT_EQ(seeds.size(), 2000u);
   for (const Seed& s : seeds) EXPECT_GE(s.uv.x(), 0.5625);  // texel columns with centre u >= 0.6
@@ -209,7 +223,7 @@ TEST(Seeding, ThresholdKeepsSeedsWhereImportanceIsHigh) {
 TEST(Seeding, DeterministicAndSeedDependent) {
   const Face f = test::makeFace(test::randomRationalSurface(5));
   const FaceImportance map = test::handMadeMap(f, 12, 12, [](double u, double v) { return u * v; });
-  SeedTarget t{0, 0, &f, map.width, map.height, map.domain, nullptr, map.seedWeight, map.normalized, 0.0f};
+  const SeedTarget t = surfaceTarget(f, map.width, map.height, map.domain, map.seedWeight, map.normalized, 0.0f);
   for (SeedPlacement p : {SeedPlacement::Random, SeedPlacement::Stratified, SeedPlacement::BlueNoise}) {
     const auto a = placeSeeds(std::span(&t, 1), 500, p, 8, 1), b = placeSeeds(std::span(&t, 1), 500, p, 8, 1);
     const auto c = placeSeeds(std::span(&t, 1), 500, p, 9, 1);
@@ -224,7 +238,7 @@ TEST(Seeding, BlueNoiseSpreadsSeeds) {
   // uniform plane (random ~0.5/sqrt(n), a good blue noise ~0.9/sqrt(n)).
   const Face f = test::makeFace(bilinear(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)));
   const FaceImportance map = test::handMadeMap(f, 8, 8, [](double, double) { return 1.0; });
-  SeedTarget t{0, 0, &f, 8, 8, map.domain, nullptr, map.seedWeight, map.normalized, 0.0f};
+  const SeedTarget t = surfaceTarget(f, 8, 8, map.domain, map.seedWeight, map.normalized, 0.0f);
   auto meanNearest = [&](SeedPlacement p) {
     const auto s = placeSeeds(std::span(&t, 1), 400, p, 10, 1);
     double sum = 0;

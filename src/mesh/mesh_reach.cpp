@@ -1,4 +1,4 @@
-#include "render/mesh_reach.hpp"
+#include "mesh/mesh_reach.hpp"
 
 #include <algorithm>
 

@@ -1,18 +1,11 @@
-#include "strokes/mesh_data.hpp"
+#include "strokes/mesh_vertex.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "mesh/barycentric.hpp"
 
 namespace silimp {
-
-MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology, bool withCurvature) {
-  MeshData m;
-  m.mesh = &mesh;
-  m.topology = topology ? std::move(topology) : std::make_shared<const MeshTopology>(buildTopology(mesh));
-  m.faces = faceGeometry(mesh);
-  m.vertexNormals = vertexNormals(mesh, *m.topology, m.faces);
-  if (withCurvature) m.curvature = meshCurvature(mesh, *m.topology, m.faces, m.vertexNormals);
-  return m;
-}
 
 StrokeVertex meshVertex(const MeshData& m, int t, const Vec3& b, std::span<const float> vertexImportance) {
   const Eigen::Vector3i& tri = m.mesh->triangles[t];
@@ -27,8 +20,8 @@ StrokeVertex meshVertex(const MeshData& m, int t, const Vec3& b, std::span<const
   }
   const double len = n.norm();
   v.n = len > 0.0 ? Vec3(n / len) : (m.faces.normals[t].squaredNorm() > 0.0 ? m.faces.normals[t] : Vec3::UnitZ());
-  v.uv = Vec2(b[1], b[2]);
-  v.triangle = t;
+  v.mesh.bary = Vec2(b[1], b[2]);
+  v.mesh.triangle = t;
   v.importance = static_cast<float>(std::clamp(imp, 0.0, 1.0));
   return v;
 }
@@ -57,6 +50,29 @@ StrokeVertex meshEdgeVertex(const MeshData& m, int t, int a, int b, double s, st
     if (tri[k] == b) w[k] += s;
   }
   return meshVertex(m, t, w, vertexImportance);
+}
+
+MeshPoint meshPointAt(const MeshData& m, const Vec3& p, int t0, int t1) {
+  MeshPoint best;
+  double bestDistance = HUGE_VAL;
+  for (int t : {t0, t1}) {
+    if (t < 0 || t >= m.mesh->triangleCount()) continue;
+    for (int k = 0; k < 3 && bestDistance > 0.0; ++k)
+      for (const int c : m.topology->trianglesAround(m.mesh->triangles[t][k])) {
+        const Eigen::Vector3i& tri = m.mesh->triangles[c];
+        const Vec3 &A = m.mesh->positions[tri[0]], &B = m.mesh->positions[tri[1]], &C = m.mesh->positions[tri[2]];
+        const Vec3 w = barycentricOf(p, A, B, C);
+        // How far p is from the triangle: from the point at its weights
+        // clamped into the triangle (0 exactly when p lies in it).
+        const Vec3 inside = w.cwiseMax(0.0) / std::max(w.cwiseMax(0.0).sum(), 1e-300);
+        const double distance = (inside[0] * A + inside[1] * B + inside[2] * C - p).norm();
+        if (distance < bestDistance) {
+          bestDistance = distance;
+          best = MeshPoint{c, Vec2(w[1], w[2])};
+        }
+      }
+  }
+  return best;
 }
 
 }  // namespace silimp

@@ -1,0 +1,175 @@
+#include "nurbs/face_adjacency.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <unordered_map>
+
+#include "nurbs/construct.hpp"
+
+namespace silimp {
+namespace {
+
+struct SampledEdge {
+  FaceEdge edge;
+  bool declared = false;  // the trim names its neighbour
+  int nbFace = -1, nbIndex = -1;
+};
+
+std::vector<Vec2> samplePolyline(const NurbsCurve2& c, const ParametricSurface& s, double tol) {
+  std::vector<TrimCurve> one(1);
+  one[0].curve = c;
+  std::vector<Vec2> poly = loopPolyline(one, s, tol);
+  poly.push_back(c.point(c.domain().second));
+  return poly;
+}
+
+double polylineLength(const std::vector<Vec3>& p) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) len += (p[i] - p[i - 1]).norm();
+  return len;
+}
+
+// Closest point of segment [a, b] to q: parameter and squared distance.
+std::pair<double, double> closestOnSegment(const Vec3& a, const Vec3& b, const Vec3& q) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return {t, (a + t * ab - q).squaredNorm()};
+}
+
+// Pieces of the edges without declared neighbours in a uniform 3-D grid.
+class SegmentGrid {
+ public:
+  SegmentGrid(const std::vector<SampledEdge>& edges, double cell, double pad) : cell_(cell) {
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+      if (edges[e].declared) continue;
+      const auto& p = edges[e].edge.p;
+      for (int s = 0; s + 1 < static_cast<int>(p.size()); ++s) {
+        const Vec3 lo = p[s].cwiseMin(p[s + 1]).array() - pad, hi = p[s].cwiseMax(p[s + 1]).array() + pad;
+        const auto a = cellOf(lo), b = cellOf(hi);
+        for (auto x = a[0]; x <= b[0]; ++x)
+          for (auto y = a[1]; y <= b[1]; ++y)
+            for (auto z = a[2]; z <= b[2]; ++z) cells_[key(x, y, z)].emplace_back(e, s);
+      }
+    }
+  }
+  const std::vector<std::pair<int, int>>* at(const Vec3& q) const {
+    const auto c = cellOf(q);
+    const auto it = cells_.find(key(c[0], c[1], c[2]));
+    return it == cells_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  std::array<std::int64_t, 3> cellOf(const Vec3& p) const {
+    return {std::int64_t(std::floor(p.x() / cell_)), std::int64_t(std::floor(p.y() / cell_)),
+            std::int64_t(std::floor(p.z() / cell_))};
+  }
+  static std::int64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
+    const std::uint64_t m = (1u << 21) - 1;
+    return std::int64_t(((std::uint64_t(x) & m) << 42) | ((std::uint64_t(y) & m) << 21) | (std::uint64_t(z) & m));
+  }
+  double cell_;
+  std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> cells_;
+};
+
+// The edges of every face, sampled; keyed by (face, index).
+std::vector<SampledEdge> sampleEdges(std::span<const Face> faces, double chordTol, double size,
+                                     std::map<std::pair<int, int>, int>& byKey) {
+  std::vector<SampledEdge> edges;
+  for (int fi = 0; fi < static_cast<int>(faces.size()); ++fi) {
+    const Face& f = faces[fi];
+    const ParametricSurface& s = *f.surface;
+    auto add = [&](SampledEdge e, const NurbsCurve2& c) {
+      e.edge.face = fi;
+      e.edge.uv = samplePolyline(c, s, chordTol);
+      for (const Vec2& q : e.edge.uv) e.edge.p.push_back(s.point(q.x(), q.y()));
+      if (polylineLength(e.edge.p) <= 1e-9 * size) return;  // collapses to a point
+      byKey[{fi, e.edge.index}] = static_cast<int>(edges.size());
+      edges.push_back(std::move(e));
+    };
+    if (f.trim && !f.trim->empty()) {
+      for (int k = 0; k < f.trim->curveCount(); ++k) {
+        const TrimCurve& tc = f.trim->curveAt(k);
+        if (tc.seam || tc.degenerate || tc.curve.empty()) continue;
+        SampledEdge e;
+        e.edge.index = k;
+        e.declared = tc.neighborFace >= 0;
+        e.nbFace = tc.neighborFace;
+        e.nbIndex = tc.neighborCurve;
+        add(std::move(e), tc.curve);
+      }
+    } else {
+      const Domain d = s.domain();
+      const Vec2 c00(d.u0, d.v0), c10(d.u1, d.v0), c11(d.u1, d.v1), c01(d.u0, d.v1);
+      const Vec2 ends[4][2] = {{c00, c10}, {c10, c11}, {c11, c01}, {c01, c00}};
+      for (int side = 0; side < 4; ++side) {
+        const bool alongU = side % 2 == 0;  // v constant
+        if ((alongU && s.periodicV()) || (!alongU && s.periodicU())) continue;
+        SampledEdge e;
+        e.edge.index = side;
+        add(std::move(e), lineSegment2(ends[side][0], ends[side][1]));
+      }
+    }
+  }
+  // Declared neighbours that were dropped (degenerate, collapsed): fall back
+  // to the geometric search.
+  for (SampledEdge& e : edges)
+    if (e.declared && !byKey.count({e.nbFace, e.nbIndex})) e.declared = false;
+  return edges;
+}
+
+}  // namespace
+
+std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
+  Box3 box;
+  for (const Face& f : faces) box.add(f.surface->bounds());
+  const double size = std::max(box.diagonal(), 1e-300);
+  std::map<std::pair<int, int>, int> byKey;
+  std::vector<SampledEdge> edges = sampleEdges(faces, chordTol, size, byKey);
+
+  double trimTol = 0.0;
+  for (const Face& f : faces)
+    if (f.trim) trimTol = std::max(trimTol, f.trim->tolerance());
+  const double tol = 2.0 * chordTol + 1e-6 * size + trimTol;
+  const SegmentGrid grid(edges, std::max(16.0 * tol, size / 256.0), tol);
+
+  for (int ei = 0; ei < static_cast<int>(edges.size()); ++ei) {
+    SampledEdge& se = edges[ei];
+    FaceEdge& e = se.edge;
+    const std::size_t segs = e.p.size() - 1;
+    e.across.assign(segs, std::nullopt);
+    for (std::size_t i = 0; i < segs; ++i) {
+      const Vec3 q = 0.5 * (e.p[i] + e.p[i + 1]);
+      double best = tol * tol;
+      auto consider = [&](int other, int s) {
+        const FaceEdge& x = edges[other].edge;
+        const auto [t, d2] = closestOnSegment(x.p[s], x.p[s + 1], q);
+        if (!(d2 <= best)) return;
+        best = d2;
+        e.across[i] = EdgeAcross{other, (1.0 - t) * x.uv[s] + t * x.uv[s + 1]};
+      };
+      if (se.declared) {
+        const int other = byKey.at({se.nbFace, se.nbIndex});
+        best = 1e300;  // declared: the nearest point, however far
+        for (int s = 0; s + 1 < static_cast<int>(edges[other].edge.p.size()); ++s) consider(other, s);
+      } else if (const auto* cands = grid.at(q)) {
+        const Vec3 t = (e.p[i + 1] - e.p[i]).normalized();
+        for (auto [other, s] : *cands) {
+          if (other == ei) continue;
+          const Vec3 ts = (edges[other].edge.p[s + 1] - edges[other].edge.p[s]).normalized();
+          if (std::abs(ts.dot(t)) < 0.9) continue;  // crosses, does not run along
+          consider(other, s);
+        }
+      }
+    }
+  }
+  std::vector<FaceEdge> out;
+  out.reserve(edges.size());
+  for (SampledEdge& e : edges) out.push_back(std::move(e.edge));
+  return out;
+}
+
+}  // namespace silimp

@@ -1,0 +1,44 @@
+// Which faces meet along which parts of their edges: the edges of a set of
+// faces, sampled, with what lies across each piece (paper §3: boundaries and
+// creases are drawn where faces end or meet at an angle).
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "nurbs/face.hpp"
+
+namespace silimp {
+
+// What lies across one piece of an edge: another edge of the set and the
+// (u, v) on that edge's face facing the piece's midpoint.
+struct EdgeAcross {
+  int edge = 0;  // index into the same list of edges
+  Vec2 uv = Vec2::Zero();
+};
+
+// One edge of a face: a trim curve, or a side of an untrimmed domain,
+// sampled to a chord tolerance.
+struct FaceEdge {
+  int face = 0;   // index into the faces given
+  int index = 0;  // the trim curve (flat index), or side 0 v=v0, 1 u=u1, 2 v=v1, 3 u=u0
+  std::vector<Vec2> uv;  // samples on the face
+  std::vector<Vec3> p;   // S(uv)
+  // Per piece between consecutive samples: what is across, if anything.
+  std::vector<std::optional<EdgeAcross>> across;
+};
+
+// The edges of a set of faces (one object's) and what is across each piece.
+// A face's edges are its trim curves (without seams and degenerate ones),
+// or, untrimmed, the sides of its domain that are not periodic seams; edges
+// that collapse to a point (poles) are left out. Each piece between samples
+// is judged at its midpoint (so that edges merely touching at a corner do
+// not count): across it is the declared neighbour (TrimCurve::neighborFace
+// / neighborCurve, at its nearest point), or, for edges without one, the
+// nearest piece of any other such edge within 2 chordTol + 1e-6 of the set's
+// size (+ the largest trim tolerance) running parallel to it (so untrimmed
+// patch sets like Newell's teapot find their neighbours).
+std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol);
+
+}  // namespace silimp

@@ -1,0 +1,114 @@
+#include "prepared/prepared_scene.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace silimp {
+namespace {
+
+// Framing triangles: chords within a 256th of the scene's diagonal, at most
+// 64 cells a side (the vertices lie on the surface, so a frame fitted to
+// them is right up to that error).
+constexpr double kFramingFraction = 1.0 / 256.0;
+constexpr int kFramingCells = 64;
+// Silhouettes, boundaries and creases stay within this fraction of the
+// scene's diagonal of the true curves (0.1 px in a 1024 px picture).
+constexpr double kLineFraction = 1e-4;
+
+}  // namespace
+
+PreparedScene::PreparedScene(Scene scene, const PrepareOptions& options) : scene_(std::move(scene)) {
+  importance_ = computeImportance(scene_, options.importance);
+  build();
+}
+
+PreparedScene::PreparedScene(Scene scene, SceneImportance importance)
+    : scene_(std::move(scene)), importance_(std::move(importance)) {
+  build();
+}
+
+int PreparedScene::objectOf(PartId id) const {
+  return kind(id) == PartKind::Surface ? surface(id).object : mesh(id).object;
+}
+
+bool PreparedScene::transparent(PartId id) const { return scene_.objects[objectOf(id)].transparent; }
+
+std::optional<PartId> PreparedScene::meshPart(int object) const {
+  const int last = object + 1 < static_cast<int>(firstPart_.size()) ? firstPart_[object + 1] : partCount();
+  if (last > firstPart_[object] && kinds_[last - 1] == PartKind::Mesh) return PartId{last - 1};
+  return std::nullopt;
+}
+
+void PreparedScene::build() {
+  diagonal_ = scene_.bounds().diagonal();
+  lineTolerance_ = kLineFraction * diagonal_;
+  const int nObj = static_cast<int>(scene_.objects.size());
+  importance_.objects.resize(scene_.objects.size());
+
+  // The parts, in order; what each needs is filled in below.
+  for (int o = 0; o < nObj; ++o) {
+    const SceneObject& obj = scene_.objects[o];
+    firstPart_.push_back(partCount());
+    const ObjectImportance* oi = obj.importance ? &importance_.objects[o] : nullptr;
+    for (int f = 0; f < static_cast<int>(obj.faces.size()); ++f) {
+      const Face& face = obj.faces[f];
+      if (!face.surface) throw InputError("object \"" + obj.name + "\" face " + std::to_string(f) + ": no surface");
+      SurfacePart p;
+      p.id = PartId{partCount()};
+      p.object = o;
+      p.faceIndex = f;
+      p.face = &face;
+      p.transparent = obj.transparent;
+      if (oi && f < static_cast<int>(oi->faces.size()) && oi->faces[f].width > 0) p.importance = &oi->faces[f];
+      kinds_.push_back(PartKind::Surface);
+      slots_.push_back(static_cast<int>(surfaces_.size()));
+      surfaces_.push_back(std::move(p));
+    }
+    if (obj.mesh && obj.mesh->triangleCount() > 0) {
+      kinds_.push_back(PartKind::Mesh);
+      slots_.push_back(static_cast<int>(meshes_.size()));
+      meshes_.push_back(MeshPart{PartId{partCount() - 1}, o, obj.transparent, MeshData{},
+                                 oi && oi->mesh ? &*oi->mesh : nullptr, MeshReach(*obj.mesh)});
+    }
+  }
+
+  // A scene without extent has no tolerances to work to (the stages that
+  // need them say so).
+  const bool sized = diagonal_ > 0.0 && std::isfinite(diagonal_);
+  parallelFor(surfaces_.size(), 1, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      SurfacePart& p = surfaces_[i];
+      p.patches = p.face->surface->patches();
+      if (!sized) continue;
+      TessellationOptions opt;
+      opt.tolerance = kFramingFraction * diagonal_;
+      opt.maxCellsPerSide = kFramingCells;
+      try {
+        p.framing = std::make_shared<const FaceTessellation>(tessellateFace(*p.face, opt));
+      } catch (const InputError& err) {
+        throw InputError("object '" + scene_.objects[p.object].name + "' face " + std::to_string(p.faceIndex) + ": " +
+                         err.what());
+      }
+    }
+  });
+  const bool curvatureLines = scene_.style.curvatureLines > 0;
+  parallelFor(meshes_.size(), 1, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) {
+      MeshPart& m = meshes_[i];
+      const SceneObject& obj = scene_.objects[m.object];
+      m.data = prepareMesh(*obj.mesh, m.importance ? m.importance->topology : nullptr,
+                           curvatureLines && obj.importance);
+    }
+  });
+  edges_.resize(scene_.objects.size());
+  if (!sized) return;
+  parallelFor(scene_.objects.size(), 1, [&](std::size_t b, std::size_t e) {
+    for (std::size_t o = b; o < e; ++o)
+      if (!scene_.objects[o].faces.empty()) edges_[o] = faceEdges(scene_.objects[o].faces, lineTolerance_);
+  });
+}
+
+}  // namespace silimp
