@@ -73,14 +73,14 @@ int runInfo(const InfoOptions& o) {
   }
   const Box3 box = scene.bounds();
   if (o.json) {
-    json j{{"file", o.file}, {"kind", fileKindName(detectFileKind(o.file))}, {"unit", scene.unit},
+    json j{{"file", o.file}, {"kind", fileFormatName(detectFileFormat(o.file))}, {"unit", scene.unit},
            {"objects", scene.objects.size()}, {"faces", faces.size()}, {"surfaces", faces},
            {"meshes", meshes}, {"bbox", boxJson(box)}, {"skipped", skipped}};
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
   std::ostringstream s;
-  s << o.file << ": " << fileKindName(detectFileKind(o.file)) << ", unit " << scene.unit << "\n";
+  s << o.file << ": " << fileFormatName(detectFileFormat(o.file)) << ", unit " << scene.unit << "\n";
   s << "  objects   " << scene.objects.size() << "\n";
   s << "  faces     " << faces.size() << " (" << rational << " rational, " << trimmed << " trimmed)\n";
   for (const json& f : faces) {

@@ -22,7 +22,7 @@ ReadFn cadReader() {
 CadModel loadCad(const std::string& path) {
   // The module repeats this check; doing it here first means that a file
   // that is plainly not STEP or IGES never loads OpenCASCADE.
-  if (cadKind(path, fileHead(path)) == CadKind::Unknown) throw InputError(path + ": not a STEP or IGES file");
+  if (cadFormat(path, fileHead(path)) == FileFormat::Unknown) throw InputError(path + ": not a STEP or IGES file");
 
   CadModel model;
   std::string error;

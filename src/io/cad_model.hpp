@@ -5,13 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "io/cad_sniff.hpp"  // looksLikeStep, looksLikeIges
+#include "io/cad_sniff.hpp"  // looksLikeStep, looksLikeIges, cadFormat
+#include "io/file_format.hpp"
 #include "nurbs/face.hpp"
 
 namespace silimp {
 
 struct CadModel {
-  std::string format;            // "STEP" or "IGES"
+  FileFormat format = FileFormat::Step;  // Step or Iges
   // Faces in the order TopExp_Explorer(shape, TopAbs_FACE) visits the shape
   // the reader returns; Face::sourceIndex is that visiting index (skipped
   // faces leave gaps). Trim curves' neighborFace/neighborCurve index into

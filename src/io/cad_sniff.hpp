@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/file_format.hpp"
 
 namespace silimp {
 
@@ -51,17 +52,15 @@ inline bool looksLikeIges(const std::string& head) {
   return lines > 0;
 }
 
-enum class CadKind { Step, Iges, Unknown };
-
-// By content first, then by extension (.step/.stp, .iges/.igs).
-inline CadKind cadKind(const std::string& path, const std::string& head) {
-  if (looksLikeStep(head)) return CadKind::Step;
-  if (looksLikeIges(head)) return CadKind::Iges;
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".step" || ext == ".stp") return CadKind::Step;
-  if (ext == ".iges" || ext == ".igs") return CadKind::Iges;
-  return CadKind::Unknown;
+// Step, Iges or Unknown: by content first, then by extension (.step/.stp,
+// .iges/.igs).
+inline FileFormat cadFormat(const std::string& path, const std::string& head) {
+  if (looksLikeStep(head)) return FileFormat::Step;
+  if (looksLikeIges(head)) return FileFormat::Iges;
+  const std::string ext = lowerExtension(path);
+  if (ext == ".step" || ext == ".stp") return FileFormat::Step;
+  if (ext == ".iges" || ext == ".igs") return FileFormat::Iges;
+  return FileFormat::Unknown;
 }
 
 // The first bytes of a file. Throws InputError "<file>: <problem>" when it

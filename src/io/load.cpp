@@ -49,67 +49,52 @@ std::string stem(const std::string& path) { return std::filesystem::path(path).s
 
 }  // namespace
 
-const char* fileKindName(FileKind k) {
-  switch (k) {
-    case FileKind::Step: return "STEP";
-    case FileKind::Iges: return "IGES";
-    case FileKind::SurfaceJson: return "surface JSON";
-    case FileKind::SceneJson: return "scene JSON";
-    case FileKind::Teapot: return "Bezier teapot";
-    case FileKind::Mesh: return "mesh";
-    case FileKind::Unknown: break;
-  }
-  return "unknown";
-}
-
-FileKind detectFileKind(const std::string& path) {
+FileFormat detectFileFormat(const std::string& path) {
   const std::string head = fileHead(path);
-  if (looksLikeStep(head)) return FileKind::Step;
-  if (looksLikeIges(head)) return FileKind::Iges;
+  if (looksLikeStep(head)) return FileFormat::Step;
+  if (looksLikeIges(head)) return FileFormat::Iges;
   const auto first = head.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && head[first] == '{') {
     // JSON: a scene has "objects" at the top level, a surface file "faces".
     try {
       const auto j = nlohmann::json::parse(readTextFile(path));
-      if (j.is_object() && j.contains("objects")) return FileKind::SceneJson;
-      return FileKind::SurfaceJson;
+      if (j.is_object() && j.contains("objects")) return FileFormat::SceneJson;
+      return FileFormat::SurfaceJson;
     } catch (const nlohmann::json::exception&) {
-      return looksLikeSceneJson(head) ? FileKind::SceneJson : FileKind::SurfaceJson;  // the parser names the error
+      return looksLikeSceneJson(head) ? FileFormat::SceneJson : FileFormat::SurfaceJson;  // the parser names the error
     }
   }
-  if (looksLikeTeapot(head)) return FileKind::Teapot;
-  if (looksLikeMesh(path, head)) return FileKind::Mesh;
-  if (cadKind(path, head) == CadKind::Step) return FileKind::Step;  // damaged, but named so: precise errors
-  if (cadKind(path, head) == CadKind::Iges) return FileKind::Iges;
-  return FileKind::Unknown;
+  if (looksLikeTeapot(head)) return FileFormat::Teapot;
+  if (looksLikeMesh(path, head)) return FileFormat::Mesh;
+  return cadFormat(path, head);  // damaged STEP or IGES, but named so: precise errors
 }
 
 SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
   SceneObject obj;
   obj.source = path;
   obj.name = stem(path);
-  const FileKind kind = detectFileKind(path);
-  if (options.subdivision != Subdivision::None && kind != FileKind::Mesh)
+  const FileFormat format = detectFileFormat(path);
+  if (options.subdivision != Subdivision::None && format != FileFormat::Mesh)
     throw InputError(path + ": subdivision needs a mesh file (OBJ, PLY, STL, OFF) as its control mesh");
-  switch (kind) {
-    case FileKind::Step:
-    case FileKind::Iges: {
+  switch (format) {
+    case FileFormat::Step:
+    case FileFormat::Iges: {
       CadModel m = loadCad(path);
       obj.faces = std::move(m.faces);
       obj.warnings = std::move(m.warnings);
       obj.metersPerUnit = m.metersPerUnit;
       break;
     }
-    case FileKind::SurfaceJson: {
+    case FileFormat::SurfaceJson: {
       SurfaceFile f = readSurfaceFile(path);
       obj.faces = std::move(f.faces);
       obj.metersPerUnit = metersPerUnit(f.unit);
       break;
     }
-    case FileKind::Teapot:
+    case FileFormat::Teapot:
       obj.faces = readTeapot(path);
       break;
-    case FileKind::Mesh:
+    case FileFormat::Mesh:
       if (options.subdivision == Subdivision::None) {
         obj.mesh = std::make_shared<TriMesh>(readMesh(path, &obj.warnings));
       } else {
@@ -122,9 +107,9 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
         }
       }
       break;
-    case FileKind::SceneJson:
+    case FileFormat::SceneJson:
       throw InputError(path + ": is a scene file; give it where a scene is expected (e.g. silimp render)");
-    case FileKind::Unknown:
+    case FileFormat::Unknown:
       throw InputError(path + ": not a recognised format (STEP, IGES, surface or scene JSON, OBJ, PLY, STL, OFF, "
                        "teapot)");
   }
@@ -132,7 +117,7 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
 }
 
 Scene loadScene(const std::string& path) {
-  if (detectFileKind(path) == FileKind::SceneJson) return readSceneFile(path);
+  if (detectFileFormat(path) == FileFormat::SceneJson) return readSceneFile(path);
   Scene scene;
   scene.path = path;
   scene.objects.push_back(loadGeometry(path));

@@ -5,16 +5,14 @@
 
 #include <string>
 
+#include "io/file_format.hpp"
 #include "scene/scene.hpp"
 
 namespace silimp {
 
-enum class FileKind { Step, Iges, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
-const char* fileKindName(FileKind k);
-
 // Looks at the first bytes (and, only when they are ambiguous, the
 // extension). Throws InputError when the file cannot be opened.
-FileKind detectFileKind(const std::string& path);
+FileFormat detectFileFormat(const std::string& path);
 
 enum class Subdivision { None, CatmullClark, Loop };
 

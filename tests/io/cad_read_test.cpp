@@ -265,7 +265,7 @@ void checkNeighboursShareTheirEdges(const Loaded& l) {
 void checkColoursAreTheFilesOwn(const Loaded& l, const CadFile& param) {
   SCOPED_TRACE("ColoursAreTheFilesOwn");
   const std::string path = test::sharedData(param.path);
-  if (l.doc.format != occt::CadFormat::Step) {
+  if (l.doc.format != FileFormat::Step) {
     for (const Face& f : l.model.faces)
       if (f.color) {
         EXPECT_TRUE(((f.color->array() >= 0.0) && (f.color->array() <= 1.0)).all());

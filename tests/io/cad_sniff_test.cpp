@@ -48,12 +48,12 @@ TEST(CadSniff, IgesHeads) {
 
 TEST(CadSniff, ContentBeatsExtension) {
   const std::string step = "ISO-10303-21;\n", iges = igesLine("x", 'S', 1) + "\n";
-  EXPECT_EQ(cadKind("a.igs", step), CadKind::Step);
-  EXPECT_EQ(cadKind("a.step", iges), CadKind::Iges);
-  EXPECT_EQ(cadKind("a.txt", step), CadKind::Step);
-  EXPECT_EQ(cadKind("a.STP", "garbage"), CadKind::Step);  // unclear content: the name decides
-  EXPECT_EQ(cadKind("a.IGES", "garbage"), CadKind::Iges);
-  EXPECT_EQ(cadKind("a.obj", "v 0 0 0\n"), CadKind::Unknown);
+  EXPECT_EQ(cadFormat("a.igs", step), FileFormat::Step);
+  EXPECT_EQ(cadFormat("a.step", iges), FileFormat::Iges);
+  EXPECT_EQ(cadFormat("a.txt", step), FileFormat::Step);
+  EXPECT_EQ(cadFormat("a.STP", "garbage"), FileFormat::Step);  // unclear content: the name decides
+  EXPECT_EQ(cadFormat("a.IGES", "garbage"), FileFormat::Iges);
+  EXPECT_EQ(cadFormat("a.obj", "v 0 0 0\n"), FileFormat::Unknown);
 }
 
 TEST(CadSniff, FileHeadProblemsNameTheFile) {

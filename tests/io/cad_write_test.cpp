@@ -1,4 +1,4 @@
-// occt::writeStep / writeIges: native faces (exact constructions, a trimmed
+// occt::writeCad (STEP and IGES): native faces (exact constructions, a trimmed
 // plane with a hole, reversed and named faces) written and read back with
 // readCad keep their geometry, parameters, trims, orientation, names,
 // colours and unit; a failed write leaves nothing behind.
@@ -57,7 +57,7 @@ std::vector<Face> scene() {
 
 struct Format {
   const char* name;
-  void (*write)(const std::string&, const std::vector<Face>&, const std::string&);
+  FileFormat format;
   const char* ext;
   // IGES faces have no orientation flag: a reversed face comes back as a
   // forward face on the u-reversed surface (same outward normal).
@@ -69,12 +69,15 @@ class CadWrite : public ::testing::TestWithParam<Format> {
   fs::path dir = fs::temp_directory_path() / (std::string("silimp_cad_write_") + GetParam().name);
   void SetUp() override { fs::create_directories(dir); }
   void TearDown() override { fs::remove_all(dir); }
+  static void write(const std::string& path, const std::vector<Face>& faces, const std::string& unit) {
+    occt::writeCad(path, faces, GetParam().format, unit);
+  }
 };
 
 TEST_P(CadWrite, RoundTripKeepsGeometryAndParameters) {
   const std::vector<Face> in = scene();
   const std::string path = (dir / (std::string("scene") + GetParam().ext)).string();
-  GetParam().write(path, in, "mm");
+  write(path, in, "mm");
   const CadModel out = occt::readCad(path);
   ASSERT_EQ(out.faces.size(), in.size());
   EXPECT_EQ(out.unit, "mm");
@@ -117,7 +120,7 @@ TEST_P(CadWrite, RoundTripKeepsGeometryAndParameters) {
 TEST_P(CadWrite, TrimsSurviveTheRoundTrip) {
   const std::vector<Face> in{holedPlate()};
   const std::string path = (dir / (std::string("plate") + GetParam().ext)).string();
-  GetParam().write(path, in, "mm");
+  write(path, in, "mm");
   const CadModel out = occt::readCad(path);
   ASSERT_EQ(out.faces.size(), 1u);
   const Face& b = out.faces[0];
@@ -144,7 +147,7 @@ TEST_P(CadWrite, TrimsSurviveTheRoundTrip) {
 TEST_P(CadWrite, FileUnitIsKept) {
   const std::vector<Face> in{face(saddle(0.25))};
   const std::string path = (dir / (std::string("inches") + GetParam().ext)).string();
-  GetParam().write(path, in, "in");
+  write(path, in, "in");
   const CadModel out = occt::readCad(path);
   EXPECT_EQ(out.unit, "in");
   EXPECT_NEAR(out.metersPerUnit, 0.0254, 1e-15);
@@ -160,19 +163,19 @@ TEST_P(CadWrite, FailedWriteLeavesNothing) {
   in.push_back(odd);
   const std::string path = (dir / (std::string("bad") + GetParam().ext)).string();
   try {
-    GetParam().write(path, in, "mm");
+    write(path, in, "mm");
     ADD_FAILURE() << "written";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("face 5"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::is_empty(dir));
-  EXPECT_THROW(GetParam().write(path, scene(), "furlong"), InputError);
+  EXPECT_THROW(write(path, scene(), "furlong"), InputError);
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, CadWrite,
-                         ::testing::Values(Format{"STEP", &occt::writeStep, ".step", false},
-                                           Format{"IGES", &occt::writeIges, ".igs", true}),
+                         ::testing::Values(Format{"STEP", FileFormat::Step, ".step", false},
+                                           Format{"IGES", FileFormat::Iges, ".igs", true}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

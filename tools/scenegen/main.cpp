@@ -33,8 +33,8 @@ void writeJson(const fs::path& path, const json& j) { writeFileAtomically(path.s
 
 void dinner(const fs::path& dir) {
   const auto b = scenegen::dinnerScene();
-  occt::writeStep((dir / "dinner.step").string(), b.faces());
-  occt::writeIges((dir / "dinner.igs").string(), b.faces());
+  occt::writeCad((dir / "dinner.step").string(), b.faces(), FileFormat::Step);
+  occt::writeCad((dir / "dinner.igs").string(), b.faces(), FileFormat::Iges);
   const std::set<std::string> glass{"wine glasses", "tumblers"};
   json scene{{"$schema", "../../docs/scene.schema.json"},
              {"comment", "The paper's Figure 12 dinner scene analogue: about forty NURBS surfaces (mm)."},
@@ -53,7 +53,7 @@ void dinner(const fs::path& dir) {
 
 void mask(const fs::path& dir) {
   const auto b = scenegen::maskScene();
-  occt::writeStep((dir / "mask.step").string(), b.faces());
+  occt::writeCad((dir / "mask.step").string(), b.faces(), FileFormat::Step);
   json camera{{"projection", "orthographic"}, {"direction", {0.9, -0.2, -1}}, {"up", {0, 1, 0}}};
   json light = json::array({{{"direction", {-0.4, 0.5, 0.75}}}});
   writeJson(dir / "mask.json", {{"$schema", "../../docs/scene.schema.json"},

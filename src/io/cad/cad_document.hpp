@@ -18,10 +18,8 @@
 
 namespace silimp::occt {
 
-enum class CadFormat { Step, Iges };
-
 struct CadDocument {
-  CadFormat format = CadFormat::Step;
+  FileFormat format = FileFormat::Step;  // Step or Iges
   // The document's free shapes in label order: the shape itself when there
   // is one, else a compound of them. Faces are numbered in the order
   // TopExp_Explorer(shape, TopAbs_FACE) visits it. In the file's unit.

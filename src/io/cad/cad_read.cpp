@@ -27,13 +27,10 @@
 namespace silimp::occt {
 namespace {
 
-CadFormat detectFormat(const std::string& path) {
-  switch (cadKind(path, fileHead(path))) {
-    case CadKind::Step: return CadFormat::Step;
-    case CadKind::Iges: return CadFormat::Iges;
-    case CadKind::Unknown: break;
-  }
-  throw InputError(path + ": not a STEP or IGES file");
+FileFormat detectFormat(const std::string& path) {
+  const FileFormat f = cadFormat(path, fileHead(path));
+  if (f == FileFormat::Unknown) throw InputError(path + ": not a STEP or IGES file");
+  return f;
 }
 
 // An XDE document, closed when done.
@@ -143,7 +140,7 @@ namespace {
 void readInto(const std::string& path, CadDocument& out, bool attributes) {
   Interface_Static::SetIVal("read.stepcaf.subshapes.name", attributes ? 1 : 0);
   Document d;
-  if (out.format == CadFormat::Step)
+  if (out.format == FileFormat::Step)
     readStep(path, d, out, attributes);
   else
     readIges(path, d, out, attributes);
@@ -187,7 +184,7 @@ CadDocument readDocument(const std::string& path) {
         Interface_Static::SetIVal("read.stepcaf.subshapes.name", 1);
         throw InputError(path + ": reading failed (" + failure + ")");
       }
-      const CadFormat format = out.format;
+      const FileFormat format = out.format;
       out = CadDocument();
       out.format = format;
     }
@@ -198,7 +195,7 @@ CadDocument readDocument(const std::string& path) {
 
 CadModel convertDocument(const std::string& path, const CadDocument& doc, const ConvertOptions& options) {
   CadModel model;
-  model.format = doc.format == CadFormat::Step ? "STEP" : "IGES";
+  model.format = doc.format;
   model.warnings = doc.warnings;
   model.unit = doc.unit.name;
   model.metersPerUnit = doc.unit.millimetres * 1e-3;

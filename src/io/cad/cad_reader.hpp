@@ -14,8 +14,9 @@ namespace silimp::occt {
 CadModel readCad(const std::string& path);
 
 // Writes faces (NURBS surfaces with their trims; reversed faces reversed) as
-// a STEP AP214 or IGES 5.3 file, atomically. Used by the scene generator.
-void writeStep(const std::string& path, const std::vector<Face>& faces, const std::string& unit = "mm");
-void writeIges(const std::string& path, const std::vector<Face>& faces, const std::string& unit = "mm");
+// a STEP AP214 (FileFormat::Step) or IGES 5.3 (FileFormat::Iges) file,
+// atomically, in the named length unit. Used by the scene generator.
+void writeCad(const std::string& path, const std::vector<Face>& faces, FileFormat format,
+              const std::string& unit = "mm");
 
 }  // namespace silimp::occt

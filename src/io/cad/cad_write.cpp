@@ -19,6 +19,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -142,37 +143,42 @@ void writeFaces(const std::string& path, const std::vector<Face>& faces, const s
   });
 }
 
-}  // namespace
-
-void writeStep(const std::string& path, const std::vector<Face>& faces, const std::string& unit) {
-  writeFaces(path, faces, unit, "writing STEP", false, [](const auto& doc, const LengthUnit& u, const std::string& tmp) {
-    // Read when the writer is made: set first.
-    setStatic("write.step.schema", "AP214IS");
-    setStatic("write.step.unit", occtUnitName(u));
-    STEPCAFControl_Writer w;
-    w.SetColorMode(true);
-    w.SetNameMode(true);
-    w.SetLayerMode(false);
-    w.SetPropsMode(false);
-    if (!w.Transfer(doc, STEPControl_AsIs)) throw InputError("the faces could not be transferred to STEP");
-    if (w.Write(tmp.c_str()) != IFSelect_RetDone) throw InputError("cannot write the file");
-  });
+void writeStepDocument(const Handle(TDocStd_Document)& doc, const LengthUnit& u, const std::string& tmp) {
+  // Read when the writer is made: set first.
+  setStatic("write.step.schema", "AP214IS");
+  setStatic("write.step.unit", occtUnitName(u));
+  STEPCAFControl_Writer w;
+  w.SetColorMode(true);
+  w.SetNameMode(true);
+  w.SetLayerMode(false);
+  w.SetPropsMode(false);
+  if (!w.Transfer(doc, STEPControl_AsIs)) throw InputError("the faces could not be transferred to STEP");
+  if (w.Write(tmp.c_str()) != IFSelect_RetDone) throw InputError("cannot write the file");
 }
 
-void writeIges(const std::string& path, const std::vector<Face>& faces, const std::string& unit) {
-  writeFaces(path, faces, unit, "writing IGES", true, [](const auto& doc, const LengthUnit& u, const std::string& tmp) {
-    setStatic("write.iges.unit", occtUnitName(u));
-    // Trimmed surfaces (entity 144), which every IGES reader takes. IGES
-    // faces have no orientation flag: OCCT reverses the surface's u of a
-    // reversed face instead (same outward normal, other parameters).
-    setStatic("write.iges.brep.mode", "Faces");
-    IGESCAFControl_Writer w;
-    w.SetColorMode(true);
-    w.SetNameMode(true);
-    w.SetLayerMode(false);
-    if (!w.Transfer(doc)) throw InputError("the faces could not be transferred to IGES");
-    if (!w.Write(tmp.c_str())) throw InputError("cannot write the file");
-  });
+void writeIgesDocument(const Handle(TDocStd_Document)& doc, const LengthUnit& u, const std::string& tmp) {
+  setStatic("write.iges.unit", occtUnitName(u));
+  // Trimmed surfaces (entity 144), which every IGES reader takes. IGES
+  // faces have no orientation flag: OCCT reverses the surface's u of a
+  // reversed face instead (same outward normal, other parameters).
+  setStatic("write.iges.brep.mode", "Faces");
+  IGESCAFControl_Writer w;
+  w.SetColorMode(true);
+  w.SetNameMode(true);
+  w.SetLayerMode(false);
+  if (!w.Transfer(doc)) throw InputError("the faces could not be transferred to IGES");
+  if (!w.Write(tmp.c_str())) throw InputError("cannot write the file");
+}
+
+}  // namespace
+
+void writeCad(const std::string& path, const std::vector<Face>& faces, FileFormat format, const std::string& unit) {
+  switch (format) {
+    case FileFormat::Step: return writeFaces(path, faces, unit, "writing STEP", false, writeStepDocument);
+    case FileFormat::Iges: return writeFaces(path, faces, unit, "writing IGES", true, writeIgesDocument);
+    default: break;
+  }
+  throw std::invalid_argument(std::string("writeCad: cannot write ") + fileFormatName(format) + " files");
 }
 
 }  // namespace silimp::occt

@@ -1,0 +1,35 @@
+// The one list of input file formats: what sniffing returns (io/load.hpp,
+// io/cad_sniff.hpp) and what the CAD readers and writers are told. Plumbing.
+#pragma once
+
+#include <cctype>
+#include <filesystem>
+#include <string>
+
+// Header-only: the CAD library (io/cad) uses it without linking silimp_io.
+namespace silimp {
+
+enum class FileFormat { Step, Iges, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
+
+// "STEP", "IGES", "surface JSON", "scene JSON", "Bezier teapot", "mesh", "unknown".
+inline const char* fileFormatName(FileFormat f) {
+  switch (f) {
+    case FileFormat::Step: return "STEP";
+    case FileFormat::Iges: return "IGES";
+    case FileFormat::SurfaceJson: return "surface JSON";
+    case FileFormat::SceneJson: return "scene JSON";
+    case FileFormat::Teapot: return "Bezier teapot";
+    case FileFormat::Mesh: return "mesh";
+    case FileFormat::Unknown: break;
+  }
+  return "unknown";
+}
+
+// The path's extension with its dot, in lower case ("" when there is none).
+inline std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace silimp
