@@ -10,6 +10,7 @@
 #include "io/cad_model.hpp"
 #include "io/cad_sniff.hpp"
 #include "io/mesh_reader.hpp"
+#include "io/mesh_sniff.hpp"
 #include "io/scene_json.hpp"
 #include "io/surface_json.hpp"
 #include "io/text_file.hpp"

@@ -29,12 +29,4 @@ TriMesh readMesh(const std::string& path, std::vector<std::string>* warnings = n
 // the same welding, dropping and errors as readMesh.
 PolygonMesh readPolygonMesh(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
-// True when the file looks like a mesh readMesh takes: by content first
-// ("ply" magic, an OFF keyword, "solid", a binary STL whose size matches its
-// triangle count, OBJ "v " lines), else by extension (.obj .ply .stl .off),
-// so that a damaged file with a mesh extension still reaches readMesh for a
-// precise error. `head` holds the file's first bytes (at least 84 for the
-// binary STL test).
-bool looksLikeMesh(const std::string& path, const std::string& head);
-
 }  // namespace silimp

@@ -1,5 +1,6 @@
-// Mesh files through io/mesh_reader: the shared meshes with their counts,
-// every format written here by hand and read back, and damaged files.
+// Mesh files through io/mesh_reader and io/mesh_sniff: the shared meshes with
+// their counts, every format written here by hand and read back, and damaged
+// files.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "io/mesh_reader.hpp"
+#include "io/mesh_sniff.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "support/test_support.hpp"
 

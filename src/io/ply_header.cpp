@@ -1,0 +1,125 @@
+#include "io/ply_header.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace silimp {
+namespace {
+
+int plyTypeSize(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// The rest of a "property TYPE NAME" or "property list COUNT ITEM NAME" line.
+PlyProperty parseProperty(const std::string& path, const std::string& line, std::istringstream& words) {
+  PlyProperty p;
+  std::string type;
+  words >> type;
+  if (type == "list") {
+    std::string countType, itemType;
+    words >> countType >> itemType;
+    p.list = true;
+    p.size = plyTypeSize(countType);
+    if (plyTypeSize(itemType) == 0) p.size = 0;
+  } else {
+    p.size = plyTypeSize(type);
+  }
+  words >> p.name;
+  if (!words || p.size == 0) throw InputError(path + ": bad PLY property line '" + line + "'");
+  return p;
+}
+
+// One non-blank line per element instance.
+void checkAsciiLength(const std::string& path, const PlyHeader& h, const std::string& data) {
+  std::uint64_t declared = 0;
+  for (const PlyElement& e : h.elements) declared += e.count;
+  std::uint64_t lines = 0;
+  bool blank = true;
+  for (std::size_t i = h.bytes; i < data.size(); ++i) {
+    const char c = data[i];
+    if (c == '\n') {
+      lines += !blank;
+      blank = true;
+    } else if (!std::isspace(static_cast<unsigned char>(c))) {
+      blank = false;
+    }
+  }
+  lines += !blank;
+  if (lines < declared)
+    throw InputError(path + ": truncated PLY: the header declares " + std::to_string(declared) +
+                     " element lines, the file holds " + std::to_string(lines));
+}
+
+// The fixed-size part of every instance.
+void checkBinaryLength(const std::string& path, const PlyHeader& h, std::uint64_t size) {
+  std::uint64_t need = h.bytes;
+  for (const PlyElement& e : h.elements) {
+    std::uint64_t per = 0;
+    for (const PlyProperty& p : e.properties) per += p.size;
+    need += per * e.count;
+  }
+  if (size < need)
+    throw InputError(path + ": truncated PLY: the header needs at least " + std::to_string(need) +
+                     " bytes, the file has " + std::to_string(size));
+}
+
+}  // namespace
+
+bool PlyHeader::hasElement(const std::string& name) const {
+  return std::any_of(elements.begin(), elements.end(), [&](const PlyElement& e) { return e.name == name; });
+}
+
+PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
+  PlyHeader h;
+  std::size_t at = 0;
+  bool formatSeen = false;
+  for (;;) {
+    const std::size_t nl = head.find('\n', at);
+    if (nl == std::string::npos) throw InputError(path + ": PLY header has no end_header line");
+    std::string line = head.substr(at, nl - at);
+    at = nl + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string w;
+    words >> w;
+    if (w == "end_header") break;
+    if (w == "format") {
+      std::string f;
+      words >> f;
+      if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
+        throw InputError(path + ": unknown PLY format '" + f + "'");
+      h.ascii = f == "ascii";
+      formatSeen = true;
+    } else if (w == "element") {
+      PlyElement e;
+      long long count = -1;
+      words >> e.name >> count;
+      if (!words || count < 0) throw InputError(path + ": bad PLY element line '" + line + "'");
+      e.count = static_cast<std::uint64_t>(count);
+      h.elements.push_back(e);
+    } else if (w == "property") {
+      if (h.elements.empty()) throw InputError(path + ": PLY property before any element");
+      h.elements.back().properties.push_back(parseProperty(path, line, words));
+    }
+    // "ply", comments and obj_info lines carry nothing checked here.
+  }
+  if (!formatSeen) throw InputError(path + ": PLY header has no format line");
+  h.bytes = at;
+  return h;
+}
+
+void checkPlyLength(const std::string& path, const PlyHeader& h, const std::string& data, std::uint64_t size) {
+  if (h.ascii)
+    checkAsciiLength(path, h, data);
+  else
+    checkBinaryLength(path, h, size);
+}
+
+}  // namespace silimp
