@@ -75,7 +75,7 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
   obj.source = path;
   obj.name = stem(path);
   const FileFormat format = detectFileFormat(path);
-  if (options.subdivision != Subdivision::None && format != FileFormat::Mesh)
+  if (options.subdivision && format != FileFormat::Mesh)
     throw InputError(path + ": subdivision needs a mesh file (OBJ, PLY, STL, OFF) as its control mesh");
   switch (format) {
     case FileFormat::Step:
@@ -96,11 +96,11 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
       obj.faces = readTeapot(path);
       break;
     case FileFormat::Mesh:
-      if (options.subdivision == Subdivision::None) {
+      if (!options.subdivision) {
         obj.mesh = std::make_shared<TriMesh>(readMesh(path, &obj.warnings));
       } else {
         SubdivisionOptions so;
-        so.scheme = options.subdivision == Subdivision::Loop ? SubdivisionScheme::Loop : SubdivisionScheme::CatmullClark;
+        so.scheme = *options.subdivision;
         try {
           obj.faces = SubdivisionSurface(readPolygonMesh(path, &obj.warnings), so).faces();
         } catch (const InputError& e) {

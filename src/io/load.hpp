@@ -3,9 +3,11 @@
 // meshes and Newell's teapot format, recognised by content first.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "io/file_format.hpp"
+#include "mesh/subdivision.hpp"
 #include "scene/scene.hpp"
 
 namespace silimp {
@@ -14,10 +16,9 @@ namespace silimp {
 // extension). Throws InputError when the file cannot be opened.
 FileFormat detectFileFormat(const std::string& path);
 
-enum class Subdivision { None, CatmullClark, Loop };
-
 struct LoadOptions {
-  Subdivision subdivision = Subdivision::None;  // treat a mesh as a control mesh
+  // Treat a mesh as the control mesh of this subdivision surface.
+  std::optional<SubdivisionScheme> subdivision;
 };
 
 // Reads one geometry file into a scene object (faces and/or a mesh).

@@ -212,11 +212,11 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
     LoadOptions opt;
     if (j.contains("subdivision")) {
       const std::string s = string(j.at("subdivision"), where + ".subdivision");
-      if (s == "catmull-clark") opt.subdivision = Subdivision::CatmullClark;
-      else if (s == "loop") opt.subdivision = Subdivision::Loop;
+      if (s == "catmull-clark") opt.subdivision = SubdivisionScheme::CatmullClark;
+      else if (s == "loop") opt.subdivision = SubdivisionScheme::Loop;
       else if (s != "none") fail(where + ".subdivision", "expected \"catmull-clark\", \"loop\" or \"none\"");
     }
-    const std::string key = path + "|" + std::to_string(int(opt.subdivision));
+    const std::string key = path + "|" + (opt.subdivision ? std::to_string(int(*opt.subdivision)) : "none");
     auto it = cache.find(key);
     if (it == cache.end()) it = cache.emplace(key, loadGeometry(path, opt)).first;
     obj = it->second;
