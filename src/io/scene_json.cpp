@@ -266,8 +266,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     scene.path = path;
     const auto base = std::filesystem::path(path).parent_path();
     if (j.contains("unit")) {
-      scene.unit = string(j.at("unit"), "unit");
-      if (metersPerUnit(scene.unit) == 0.0) fail("unit", "unknown unit \"" + scene.unit + "\" (mm, cm, m, in, ft, ...)");
+      const std::string name = string(j.at("unit"), "unit");
+      const LengthUnitRow* unit = findLengthUnit(name);
+      if (!unit) fail("unit", unknownLengthUnit(name));
+      scene.unit = unit->name;  // the short name, whatever the spelling
     }
     if (!j.contains("objects") || !j.at("objects").is_array() || j.at("objects").empty())
       fail("objects", "expected a non-empty array");

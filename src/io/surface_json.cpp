@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/text_file.hpp"
+#include "io/units.hpp"
 #include "nurbs/construct.hpp"
 
 namespace silimp {
@@ -236,7 +237,10 @@ SurfaceFile parseSurfaceFile(const std::string& text, const std::string& path) {
     SurfaceFile f;
     if (j.is_object() && j.contains("unit")) {
       if (!j.at("unit").is_string()) fail("unit", "expected a string");
-      f.unit = j.at("unit").get<std::string>();
+      const std::string name = j.at("unit").get<std::string>();
+      const LengthUnitRow* unit = findLengthUnit(name);
+      if (!unit) fail("unit", unknownLengthUnit(name));
+      f.unit = unit->name;
     }
     const json& faces = need(j, "faces", "surface file");
     if (!faces.is_array() || faces.empty()) fail("faces", "expected a non-empty array");

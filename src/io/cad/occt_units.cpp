@@ -10,62 +10,27 @@
 #include <TCollection_HAsciiString.hxx>
 #include <UnitsMethods.hxx>
 
-#include <algorithm>
-#include <array>
-#include <cctype>
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/units.hpp"
 
 namespace silimp::occt {
-namespace {
-
-struct UnitRow {
-  const char* name;
-  double mm;
-  const char* occt;  // write.step.unit, write.iges.unit
-  const char* aliases;
-};
-
-constexpr std::array<UnitRow, 10> kUnits{{
-    {"mm", 1.0, "MM", "|mm|millimetre|millimeter|millimetres|millimeters|"},
-    {"cm", 10.0, "CM", "|cm|centimetre|centimeter|"},
-    {"m", 1000.0, "M", "|m|metre|meter|metres|meters|"},
-    {"km", 1e6, "KM", "|km|kilometre|kilometer|"},
-    {"um", 1e-3, "UM", "|um|micron|micrometre|micrometer|"},
-    {"in", 25.4, "INCH", "|in|inch|inches|"},
-    {"ft", 304.8, "FT", "|ft|foot|feet|"},
-    {"mi", 1609344.0, "MI", "|mi|mile|miles|"},
-    {"mil", 0.0254, "MIL", "|mil|mils|"},
-    {"uin", 2.54e-5, "UIN", "|uin|microinch|microinches|"},
-}};
-
-const UnitRow* row(const LengthUnit& u) {
-  for (const UnitRow& r : kUnits)
-    if (u.name == r.name) return &r;
-  return nullptr;
-}
-
-}  // namespace
 
 LengthUnit unitFromMillimetres(double mm) {
-  for (const UnitRow& r : kUnits)
-    if (std::abs(mm - r.mm) <= 1e-9 * r.mm) return {r.name, r.mm};
+  if (const LengthUnitRow* u = lengthUnitOfMillimetres(mm)) return {u->name, u->millimetres};
   return {"unit", mm};
 }
 
 LengthUnit unitByName(const std::string& name) {
-  std::string key = name;
-  std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  for (const UnitRow& r : kUnits)
-    if (std::string(r.aliases).find("|" + key + "|") != std::string::npos) return {r.name, r.mm};
-  throw InputError("unknown length unit \"" + name + "\" (mm, cm, m, km, um, in, ft, mi, mil, uin)");
+  if (const LengthUnitRow* u = findLengthUnit(name)) return {u->name, u->millimetres};
+  throw InputError(unknownLengthUnit(name));
 }
 
 std::string occtUnitName(const LengthUnit& u) {
-  const UnitRow* r = row(u);
+  const LengthUnitRow* r = findLengthUnit(u.name);
   if (!r) throw InputError("files cannot declare a unit of " + std::to_string(u.millimetres) + " mm");
-  return r->occt;
+  return r->occtName;
 }
 
 LengthUnit stepFileUnit(const Handle(StepData_StepModel)& model) {

@@ -1,5 +1,5 @@
 // The length unit of a STEP or IGES file (the scene keeps the file's unit)
-// and the names OCCT's writers take. Plumbing.
+// and the names OCCT's writers take, from io/units.hpp's table. Plumbing.
 #pragma once
 
 #include <IGESData_IGESModel.hxx>
@@ -10,13 +10,13 @@
 namespace silimp::occt {
 
 struct LengthUnit {
-  std::string name = "mm";  // "mm", "cm", "m", "km", "um", "in", "ft", "mi", "mil", "uin" or "unit"
+  std::string name = "mm";  // a short name from io/units.hpp, or "unit" when the table has none
   double millimetres = 1.0;
 };
 
 // The unit with this many millimetres ("unit" when it has no usual name).
 LengthUnit unitFromMillimetres(double mm);
-// "mm", "inch", "in", "metre", ... (case-insensitive). Throws InputError.
+// Any name or alias io/units.hpp knows, in any letter case. Throws InputError.
 LengthUnit unitByName(const std::string& name);
 // OCCT's name for the writers ("write.step.unit", "write.iges.unit").
 std::string occtUnitName(const LengthUnit& u);
