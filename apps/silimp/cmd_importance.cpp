@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <span>
 #include <sstream>
 
 #include "commands.hpp"
@@ -17,7 +18,7 @@
 #include "importance/importance_map.hpp"
 #include "importance/scene_importance.hpp"
 #include "importance/surface_importance.hpp"
-#include "io/image_file.hpp"
+#include "io/importance_files.hpp"
 #include "io/load.hpp"
 #include "render/importance_view.hpp"
 
@@ -38,6 +39,9 @@ struct ImportanceCliOptions {
 
 const std::map<std::string, SurfaceMethod> kMethods = {
     {"paper", SurfaceMethod::Paper}, {"exact", SurfaceMethod::Exact}, {"intrinsic", SurfaceMethod::Intrinsic}};
+const std::map<std::string, MapFileFormat> kMapFormats = {
+    {"exr", MapFileFormat::Exr}, {"tiff", MapFileFormat::Tiff}, {"png", MapFileFormat::Png}};
+const std::map<std::string, MeshValueFormat> kMeshFormats = {{"ply", MeshValueFormat::Ply}, {"csv", MeshValueFormat::Csv}};
 
 std::string where(const std::string& file, int line) { return file + ":" + std::to_string(line) + ": "; }
 
@@ -110,78 +114,17 @@ ImportanceOptions importanceOptions(const ImportanceCliOptions& o) {
   return io;
 }
 
-// Image rows run from the top, i.e. from v1 down to v0, columns from u0.
-FloatImage mapImage(const FaceImportance& f, bool png) {
-  FloatImage img;
-  img.width = f.width;
-  img.height = f.height;
-  if (png)
-    img.channels = {"Y", "A"};  // normalised importance, trim mask
-  else
-    img.channels = {"paper", "exact", "intrinsic", "mask"};
-  const std::size_t nc = img.channels.size();
-  img.pixels.resize(static_cast<std::size_t>(f.width) * f.height * nc);
-  for (int r = 0; r < f.height; ++r)
-    for (int c = 0; c < f.width; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * f.width + c;
-      float* px = img.pixels.data() + (static_cast<std::size_t>(f.height - 1 - r) * f.width + c) * nc;
-      if (png) {
-        px[0] = f.normalized[i];
-        px[1] = f.coverage[i];
-      } else {
-        px[0] = f.paper[i];
-        px[1] = f.exact[i];
-        px[2] = f.intrinsic[i];
-        px[3] = f.coverage[i];
-      }
-    }
-  return img;
+// A channel as the file writers take it, whatever its storage.
+std::span<const float> view(const auto& channel) { return {channel.data(), channel.size()}; }
+
+FaceMapTexels texels(const FaceImportance& f) {
+  return {f.width,           f.height,         view(f.paper),   view(f.exact),
+          view(f.intrinsic), view(f.normalized), view(f.coverage)};
 }
 
-std::string meshPly(const TriMesh& m, const MeshImportance& mi) {
-  std::ostringstream os;
-  os.precision(9);
-  os << "ply\nformat ascii 1.0\ncomment silimp importance: Theorem 1 (alpha/pi), normalised to [0,1]\n"
-     << "element vertex " << m.vertexCount()
-     << "\nproperty float x\nproperty float y\nproperty float z\nproperty float importance\n"
-        "property float importance_normalized\n"
-     << "element face " << m.triangleCount()
-     << "\nproperty list uchar int vertex_indices\nproperty float importance\nproperty float importance_normalized\n"
-        "property float seed_weight\nend_header\n";
-  for (int v = 0; v < m.vertexCount(); ++v) {
-    const Vec3& p = m.positions[v];
-    os << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << mi.vertex[v] << ' ' << mi.vertexNormalized[v] << '\n';
-  }
-  for (int t = 0; t < m.triangleCount(); ++t) {
-    const Eigen::Vector3i& f = m.triangles[t];
-    os << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << ' ' << mi.triangle[t] << ' ' << mi.triangleNormalized[t] << ' '
-       << mi.seedWeight[t] << '\n';
-  }
-  return os.str();
-}
-
-std::string vertexCsv(const TriMesh& m, const MeshImportance& mi) {
-  std::ostringstream os;
-  os.precision(9);
-  os << "vertex,x,y,z,importance,importance_normalized\n";
-  for (int v = 0; v < m.vertexCount(); ++v) {
-    const Vec3& p = m.positions[v];
-    os << v << ',' << p.x() << ',' << p.y() << ',' << p.z() << ',' << mi.vertex[v] << ',' << mi.vertexNormalized[v]
-       << '\n';
-  }
-  return os.str();
-}
-
-std::string triangleCsv(const TriMesh& m, const MeshImportance& mi) {
-  std::ostringstream os;
-  os.precision(9);
-  os << "triangle,a,b,c,importance,importance_normalized,seed_weight\n";
-  for (int t = 0; t < m.triangleCount(); ++t) {
-    const Eigen::Vector3i& f = m.triangles[t];
-    os << t << ',' << f[0] << ',' << f[1] << ',' << f[2] << ',' << mi.triangle[t] << ',' << mi.triangleNormalized[t]
-       << ',' << mi.seedWeight[t] << '\n';
-  }
-  return os.str();
+MeshValues values(const MeshImportance& m) {
+  return {view(m.vertex), view(m.vertexNormalized), view(m.triangle), view(m.triangleNormalized),
+          view(m.seedWeight)};
 }
 
 json domainJson(const Domain& d) { return json::array({d.u0, d.u1, d.v0, d.v1}); }
@@ -192,8 +135,7 @@ int runMaps(const ImportanceCliOptions& o) {
   std::error_code ec;
   fs::create_directories(o.maps, ec);
   if (!fs::is_directory(o.maps)) throw InputError(o.maps + ": cannot create folder");
-  const bool png = o.format == "png";
-  const std::string ext = o.format == "tiff" ? "tif" : o.format;
+  const MapFileFormat format = kMapFormats.at(o.format);
   json maps = json::array(), meshes = json::array();
   for (std::size_t ob = 0; ob < scene.objects.size(); ++ob) {
     const SceneObject& obj = scene.objects[ob];
@@ -201,8 +143,8 @@ int runMaps(const ImportanceCliOptions& o) {
     for (std::size_t k = 0; k < oi.faces.size(); ++k) {
       const FaceImportance& f = oi.faces[k];
       const int index = obj.faces[k].sourceIndex >= 0 ? obj.faces[k].sourceIndex : static_cast<int>(k);
-      const std::string name = "o" + std::to_string(ob) + "_f" + std::to_string(index) + "." + ext;
-      writeImageFile((fs::path(o.maps) / name).string(), mapImage(f, png), png ? PixelType::UInt16 : PixelType::Float);
+      const std::string name = "o" + std::to_string(ob) + "_f" + std::to_string(index) + mapFileExtension(format);
+      writeFaceMap((fs::path(o.maps) / name).string(), texels(f), format);
       maps.push_back({{"object", ob},
                       {"object_name", obj.name},
                       {"face", index},
@@ -214,16 +156,8 @@ int runMaps(const ImportanceCliOptions& o) {
                       {"expected_silhouette_length", expectedSilhouetteLength(f)}});
     }
     if (oi.mesh && obj.mesh) {
-      json files = json::array();
       const std::string stem = "o" + std::to_string(ob) + "_mesh";
-      if (o.meshFormat == "ply") {
-        writeFileAtomically((fs::path(o.maps) / (stem + ".ply")).string(), meshPly(*obj.mesh, *oi.mesh));
-        files.push_back(stem + ".ply");
-      } else {
-        writeFileAtomically((fs::path(o.maps) / (stem + "_vertices.csv")).string(), vertexCsv(*obj.mesh, *oi.mesh));
-        writeFileAtomically((fs::path(o.maps) / (stem + "_triangles.csv")).string(), triangleCsv(*obj.mesh, *oi.mesh));
-        files = {stem + "_vertices.csv", stem + "_triangles.csv"};
-      }
+      const json files = writeMeshValues(o.maps, stem, *obj.mesh, values(*oi.mesh), kMeshFormats.at(o.meshFormat));
       meshes.push_back({{"object", ob},
                         {"object_name", obj.name},
                         {"files", files},
@@ -236,9 +170,7 @@ int runMaps(const ImportanceCliOptions& o) {
                    {"surface_normalizer", si.surfaceNormalizer},
                    {"mesh_normalizer", si.meshNormalizer},
                    {"percentile", o.percentile},
-                   {"image_rows", png ? "top row is v = v1; Y = normalised importance, A = trim coverage"
-                                      : "top row is v = v1; paper, exact: probability per texel; intrinsic: sigma "
-                                        "(1/length); mask: trim coverage"},
+                   {"image_rows", mapFileLayout(format)},
                    {"maps", maps},
                    {"meshes", meshes}};
   writeFileAtomically((fs::path(o.maps) / "importance.json").string(), index.dump(2) + "\n");
