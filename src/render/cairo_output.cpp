@@ -1,6 +1,7 @@
 #include "render/cairo_output.hpp"
 
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -40,10 +41,6 @@ void draw(cairo_t* cr, const Drawing& d) {
   }
 }
 
-void check(cairo_status_t st, const std::string& path) {
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write picture (" + cairo_status_to_string(st) + ")");
-}
-
 }  // namespace
 
 PictureFormat pictureFormatOf(const std::string& path) {
@@ -55,36 +52,45 @@ PictureFormat pictureFormatOf(const std::string& path) {
   throw InputError(path + ": unknown picture format (expected .svg, .pdf or .png)");
 }
 
-void writePdf(const Drawing& d, const std::string& path) {
+void writeCairoPicture(const std::string& path, PictureFormat format, int width, int height,
+                       const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options) {
+  width = std::max(1, width);
+  height = std::max(1, height);
   writeAtomically(path, [&](const std::string& tmp) {
-    cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), std::max(1, d.width), std::max(1, d.height));
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+    cairo_surface_t* s = nullptr;
+    switch (format) {
+      case PictureFormat::Svg: s = cairo_svg_surface_create(tmp.c_str(), width, height); break;
+      case PictureFormat::Pdf:
+        s = cairo_pdf_surface_create(tmp.c_str(), width, height);
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
+        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+        break;
+      case PictureFormat::Png:
+        s = cairo_image_surface_create(options.opaque ? CAIRO_FORMAT_RGB24 : CAIRO_FORMAT_ARGB32, width, height);
+        break;
+    }
     cairo_t* cr = cairo_create(s);
-    draw(cr, d);
-    cairo_show_page(cr);
-    const cairo_status_t drawn = cairo_status(cr);
+    draw(cr);
+    if (format != PictureFormat::Png) cairo_show_page(cr);
+    cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
+    if (format == PictureFormat::Png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
     cairo_surface_finish(s);
-    const cairo_status_t finished = cairo_surface_status(s);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
     cairo_surface_destroy(s);
-    check(drawn, path);
-    check(finished, path);
+    if (st != CAIRO_STATUS_SUCCESS)
+      throw InputError(path + ": cannot write picture (" + cairo_status_to_string(st) + ")");
   });
 }
 
+void writePdf(const Drawing& d, const std::string& path) {
+  writeCairoPicture(path, PictureFormat::Pdf, d.width, d.height, [&](cairo_t* cr) { draw(cr, d); });
+}
+
 void writePng(const Drawing& d, const std::string& path) {
-  writeAtomically(path, [&](const std::string& tmp) {
-    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, std::max(1, d.width), std::max(1, d.height));
-    cairo_t* cr = cairo_create(s);
+  writeCairoPicture(path, PictureFormat::Png, d.width, d.height, [&](cairo_t* cr) {
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
     draw(cr, d);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_flush(s);
-    const cairo_status_t written = drawn == CAIRO_STATUS_SUCCESS ? cairo_surface_write_to_png(s, tmp.c_str()) : drawn;
-    cairo_surface_destroy(s);
-    check(written, path);
   });
 }
 

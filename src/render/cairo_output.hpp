@@ -1,10 +1,15 @@
-// PDF and anti-aliased PNG of a Drawing through Cairo (the same groups and
-// paths as the SVG). Plumbing (output of paper §4).
+// Pictures through Cairo: the one writer that makes a surface for SVG, PDF
+// or PNG and writes it atomically (drawings, the importance picture, plots),
+// and a Drawing's PDF and anti-aliased PNG (the same groups and paths as the
+// SVG). Plumbing (output of paper §4).
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "render/drawing.hpp"
+
+typedef struct _cairo cairo_t;  // as cairo.h declares it
 
 namespace silimp {
 
@@ -13,8 +18,18 @@ enum class PictureFormat { Svg, Pdf, Png };
 // From the path's extension (.svg, .pdf, .png; any case); InputError otherwise.
 PictureFormat pictureFormatOf(const std::string& path);
 
-// One pixel is one PDF point. PDFs carry a fixed creation date, so equal
-// drawings give equal files. Written atomically (core/atomic_file.hpp).
+struct CairoPictureOptions {
+  bool opaque = false;  // PNG without an alpha channel (for pictures painted edge to edge)
+};
+
+// Makes a width x height surface in `format` (one pixel is one PDF point;
+// PDFs carry a fixed creation date and creator, so equal drawings give equal
+// files), calls draw on it and writes `path` atomically (core/atomic_file.hpp).
+// InputError naming the file when Cairo fails.
+void writeCairoPicture(const std::string& path, PictureFormat format, int width, int height,
+                       const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options = {});
+
+// Through writeCairoPicture.
 void writePdf(const Drawing& drawing, const std::string& path);
 void writePng(const Drawing& drawing, const std::string& path);
 

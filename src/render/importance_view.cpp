@@ -1,14 +1,11 @@
 #include "render/importance_view.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "render/cairo_output.hpp"
@@ -190,29 +187,9 @@ void renderImportancePicture(const Scene& scene, const SceneImportance& importan
   if (width < 120 || height < 60 || width > 16384 || height > 16384)
     throw InputError("importance picture: size must be between 120x60 and 16384x16384 pixels");
   const RgbImage img = importanceImage(scene, importance, width - legendWidth(width), height);
-  writeAtomically(path, [&](const std::string& tmp) {
-    cairo_surface_t* s = nullptr;
-    switch (format) {
-      case PictureFormat::Png: s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height); break;
-      case PictureFormat::Pdf:
-        s = cairo_pdf_surface_create(tmp.c_str(), width, height);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-        break;
-      case PictureFormat::Svg: s = cairo_svg_surface_create(tmp.c_str(), width, height); break;
-    }
-    cairo_t* cr = cairo_create(s);
-    paint(cr, img, width, height);
-    if (format != PictureFormat::Png) cairo_show_page(cr);
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    if (format == PictureFormat::Png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
-    cairo_surface_finish(s);
-    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw InputError(path + ": cannot write picture (" + cairo_status_to_string(st) + ")");
-  });
+  CairoPictureOptions options;
+  options.opaque = true;
+  writeCairoPicture(path, format, width, height, [&](cairo_t* cr) { paint(cr, img, width, height); }, options);
 }
 
 }  // namespace silimp

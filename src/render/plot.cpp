@@ -1,7 +1,5 @@
 #include "render/plot.hpp"
 
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -9,23 +7,11 @@
 #include <cstdio>
 #include <set>
 
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "render/cairo_output.hpp"
 
 namespace silimp {
 namespace {
-
-enum class Kind { Svg, Pdf, Png };
-
-Kind kindOf(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext == "svg") return Kind::Svg;
-  if (ext == "pdf") return Kind::Pdf;
-  if (ext == "png") return Kind::Png;
-  throw InputError(path + ": plot format must be .svg, .pdf or .png");
-}
 
 // Colour-blind-safe palette (Okabe & Ito).
 constexpr double kPalette[][3] = {{0.0, 0.45, 0.70},  {0.84, 0.37, 0.0}, {0.0, 0.62, 0.45}, {0.80, 0.47, 0.65},
@@ -165,14 +151,10 @@ void draw(cairo_t* cr, const LogLogPlot& p, const Frame& f, const std::set<doubl
   cairo_set_dash(cr, nullptr, 0, 0.0);
 }
 
-void check(cairo_status_t st, const std::string& path) {
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write plot (" + cairo_status_to_string(st) + ")");
-}
-
 }  // namespace
 
 void writeLogLogPlot(const std::string& path, const LogLogPlot& p) {
-  const Kind kind = kindOf(path);
+  const PictureFormat format = pictureFormatOf(path);
   Frame f;
   f.width = std::max(p.width, 320);
   f.height = std::max(p.height, 240);
@@ -192,25 +174,7 @@ void writeLogLogPlot(const std::string& path, const LogLogPlot& p) {
   f.ly0 = std::floor(std::log10(y0) - 0.05);
   f.ly1 = std::ceil(std::log10(y1) + 0.05);
 
-  writeAtomically(path, [&](const std::string& tmp) {
-    cairo_surface_t* s = kind == Kind::Svg   ? cairo_svg_surface_create(tmp.c_str(), f.width, f.height)
-                         : kind == Kind::Pdf ? cairo_pdf_surface_create(tmp.c_str(), f.width, f.height)
-                                             : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, f.width, f.height);
-    if (kind == Kind::Pdf) cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-    cairo_t* cr = cairo_create(s);
-    draw(cr, p, f, xs);
-    cairo_show_page(cr);
-    const cairo_status_t drawn = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_status_t written = CAIRO_STATUS_SUCCESS;
-    if (kind == Kind::Png) written = cairo_surface_write_to_png(s, tmp.c_str());
-    cairo_surface_finish(s);
-    const cairo_status_t finished = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-    check(drawn, path);
-    check(written, path);
-    check(finished, path);
-  });
+  writeCairoPicture(path, format, f.width, f.height, [&](cairo_t* cr) { draw(cr, p, f, xs); });
 }
 
 }  // namespace silimp
