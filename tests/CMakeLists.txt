@@ -35,4 +35,14 @@ if(TARGET test_io)
 endif()
 if(TARGET test_cli)
   add_dependencies(test_cli silimp silimp_cad_module silimp_image_module)
+  # Stand-ins for stale modules: built for the next ABI version, in a folder
+  # that tests/cli/module_test.cpp hands the program as SILIMP_MODULE_DIR.
+  foreach(_m cad image)
+    add_library(silimp_stale_${_m}_module MODULE cli/modules/stale_module.cpp)
+    target_link_libraries(silimp_stale_${_m}_module PRIVATE silimp_nurbs)
+    target_compile_definitions(silimp_stale_${_m}_module PRIVATE SILIMP_STALE_${_m})
+    set_target_properties(silimp_stale_${_m}_module PROPERTIES OUTPUT_NAME silimp_${_m}
+      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/stale_modules CXX_VISIBILITY_PRESET hidden)
+    add_dependencies(test_cli silimp_stale_${_m}_module)
+  endforeach()
 endif()

@@ -6,11 +6,16 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
-#include <stdexcept>
 #include <vector>
 
 namespace silimp {
 namespace {
+
+struct OpenModule {
+  void* handle = nullptr;
+  std::string path;
+  int version = 0;
+};
 
 std::filesystem::path executableDir() {
   std::error_code ec;
@@ -18,8 +23,7 @@ std::filesystem::path executableDir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
-void* openModule(const std::string& name) {
-  const std::string file = "lib" + name + ".so";
+std::vector<std::filesystem::path> moduleDirs() {
   std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("SILIMP_MODULE_DIR")) dirs.emplace_back(env);
   const auto exeDir = executableDir();
@@ -30,26 +34,46 @@ void* openModule(const std::string& name) {
 #ifdef SILIMP_BUILD_MODULE_DIR
   dirs.emplace_back(SILIMP_BUILD_MODULE_DIR);
 #endif
+  return dirs;
+}
+
+// The first lib<name>.so found that loads, with the version it reports.
+OpenModule openModule(const std::string& name) {
+  const std::string file = "lib" + name + ".so";
   std::string tried;
-  for (const auto& d : dirs) {
+  for (const auto& d : moduleDirs()) {
     const auto path = d / file;
     if (!std::filesystem::exists(path)) continue;
-    if (void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) return h;
-    tried += std::string(" (") + ::dlerror() + ")";
+    void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      tried += std::string(" (") + ::dlerror() + ")";
+      continue;
+    }
+    // The one entry point every version of every module has, called first.
+    const auto version = reinterpret_cast<decltype(&silimp_module_abi_version)>(::dlsym(h, kModuleAbiVersionSymbol));
+    if (!version) {
+      ::dlclose(h);
+      throw ModuleError(path.string() + ": a module without an ABI version (older than this silimp: rebuild it)");
+    }
+    return {h, path.string(), version()};
   }
-  throw std::runtime_error("cannot load module " + file + tried);
+  throw ModuleError("cannot load module " + file + tried);
 }
 
 }  // namespace
 
-void* moduleSymbol(const std::string& name, const char* symbol) {
+void* moduleSymbol(const ModuleAbi& abi, const char* symbol) {
   static std::mutex mutex;
-  static std::map<std::string, void*> handles;
+  static std::map<std::string, OpenModule> modules;
   std::lock_guard lock(mutex);
-  void*& h = handles[name];
-  if (!h) h = openModule(name);
-  void* s = ::dlsym(h, symbol);
-  if (!s) throw std::runtime_error("module lib" + name + ".so lacks " + symbol);
+  auto it = modules.find(abi.name);
+  if (it == modules.end()) it = modules.emplace(abi.name, openModule(abi.name)).first;
+  const OpenModule& m = it->second;
+  if (m.version != abi.version)
+    throw ModuleError(m.path + ": module ABI version " + std::to_string(m.version) + ", this silimp needs version " +
+                      std::to_string(abi.version) + " (a stale build: rebuild the modules with the program)");
+  void* s = ::dlsym(m.handle, symbol);
+  if (!s) throw ModuleError(m.path + ": lacks " + symbol);
   return s;
 }
 

@@ -3,17 +3,16 @@
 #include "core/error.hpp"
 #include "core/module.hpp"
 #include "io/cad_model.hpp"
+#include "io/cad_module_abi.hpp"
 
 namespace silimp {
 namespace {
 
-using ReadFn = int (*)(const char* path, CadModel* out, std::string* error);
-
-ReadFn cadReader() {
+decltype(&silimp_cad_read) cadReader() {
   try {
-    return reinterpret_cast<ReadFn>(moduleSymbol("silimp_cad", "silimp_cad_read"));
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("STEP and IGES files need the CAD module: ") + e.what());
+    return reinterpret_cast<decltype(&silimp_cad_read)>(moduleSymbol(kCadModuleAbi, "silimp_cad_read"));
+  } catch (const ModuleError& e) {
+    throw ModuleError(std::string("STEP and IGES files need the CAD module: ") + e.what());
   }
 }
 

@@ -1,6 +1,6 @@
 // silimp::loadCad goes through the CAD module (libsilimp_cad.so, opened on
 // first use) and gives what occt::readCad gives; errors cross it as
-// InputError.
+// InputError; its ABI version is checked before its entry points are used.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/cad/cad_reader.hpp"
 #include "io/cad_model.hpp"
+#include "io/cad_module_abi.hpp"
 #include "support/test_support.hpp"
 
 namespace silimp {
@@ -50,6 +51,25 @@ TEST(CadModule, ErrorsArriveAsInputError) {
   std::ofstream(mesh) << "v 0 0 0\n";
   EXPECT_THROW(loadCad(mesh), InputError);
   std::filesystem::remove_all(dir);
+}
+
+TEST(CadModule, AbiVersionIsChecked) {
+  const auto version = reinterpret_cast<decltype(&silimp_module_abi_version)>(
+      moduleSymbol(kCadModuleAbi, kModuleAbiVersionSymbol));
+  EXPECT_EQ(version(), kCadModuleAbi.version);
+  // A program expecting another version refuses the module, naming both.
+  const ModuleAbi other{kCadModuleAbi.name, kCadModuleAbi.version + 1};
+  try {
+    moduleSymbol(other, "silimp_cad_read");
+    ADD_FAILURE() << "accepted";
+  } catch (const ModuleError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("libsilimp_cad.so: module ABI version " + std::to_string(kCadModuleAbi.version) +
+                     ", this silimp needs version " + std::to_string(other.version)),
+              std::string::npos)
+        << m;
+  }
+  EXPECT_THROW(moduleSymbol(ModuleAbi{"silimp_no_such_module", 1}, "f"), ModuleError);
 }
 
 }  // namespace

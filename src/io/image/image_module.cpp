@@ -1,11 +1,12 @@
 // The OpenImageIO module behind io/image_file.hpp (opened on first use).
-// No exception leaves it: errors come back as status 2 and a message.
+// Its contract (ABI version, entry points) is io/image_module_abi.hpp.
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <string>
 
-#include "io/image_file.hpp"
+#include "core/error.hpp"
+#include "io/image_module_abi.hpp"
 
 namespace {
 
@@ -26,40 +27,40 @@ OIIO::TypeDesc storageType(const std::string& path, int pixelType) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int silimp_image_write(const char* path, int w, int h, int nch,
-                                                                         const char* const* names, const float* data,
-                                                                         int pixelType, std::string* error) {
+int silimp_module_abi_version() { return silimp::kImageModuleAbi.version; }
+
+int silimp_image_write(const char* path, int w, int h, int nch, const char* const* names, const float* data,
+                       int pixelType, std::string* error) {
   try {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
       *error = "no image format for this file name (" + OIIO::geterror() + ")";
-      return 2;
+      return silimp::kExitBadInput;
     }
     OIIO::ImageSpec spec(w, h, nch, storageType(path, pixelType));
     spec.channelnames.assign(names, names + nch);
     spec.alpha_channel = -1;
     if (!out->open(path, spec)) {
       *error = out->geterror();
-      return 2;
+      return silimp::kExitBadInput;
     }
     if (!out->write_image(OIIO::TypeDesc::FLOAT, data) || !out->close()) {
       *error = out->geterror();
-      return 2;
+      return silimp::kExitBadInput;
     }
-    return 0;
+    return silimp::kExitOk;
   } catch (const std::exception& e) {
     *error = e.what();
-    return 1;
+    return silimp::kExitFailure;
   }
 }
 
-extern "C" __attribute__((visibility("default"))) int silimp_image_read(const char* path, silimp::FloatImage* img,
-                                                                        std::string* error) {
+int silimp_image_read(const char* path, silimp::FloatImage* img, std::string* error) {
   try {
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
       *error = "cannot read image (" + OIIO::geterror() + ")";
-      return 2;
+      return silimp::kExitBadInput;
     }
     const OIIO::ImageSpec& spec = in->spec();
     img->width = spec.width;
@@ -68,12 +69,12 @@ extern "C" __attribute__((visibility("default"))) int silimp_image_read(const ch
     img->pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img->pixels.data())) {
       *error = in->geterror();
-      return 2;
+      return silimp::kExitBadInput;
     }
     in->close();
-    return 0;
+    return silimp::kExitOk;
   } catch (const std::exception& e) {
     *error = e.what();
-    return 1;
+    return silimp::kExitFailure;
   }
 }

@@ -1,14 +1,16 @@
 // The CAD module behind silimp::loadCad: OCCT's readers, opened on first
-// use so that the program starts without loading OpenCASCADE. No exception
-// leaves it: 0 ok, 2 bad input (`error` holds the message), 1 other failure.
+// use so that the program starts without loading OpenCASCADE. Its contract
+// (ABI version, entry point) is io/cad_module_abi.hpp.
 #include <exception>
 #include <string>
 
 #include "core/error.hpp"
 #include "io/cad/cad_reader.hpp"
+#include "io/cad_module_abi.hpp"
 
-extern "C" __attribute__((visibility("default"))) int silimp_cad_read(const char* path, silimp::CadModel* out,
-                                                                      std::string* error) {
+int silimp_module_abi_version() { return silimp::kCadModuleAbi.version; }
+
+int silimp_cad_read(const char* path, silimp::CadModel* out, std::string* error) {
   try {
     *out = silimp::occt::readCad(path);
     return silimp::kExitOk;
