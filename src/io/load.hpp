@@ -3,23 +3,22 @@
 // meshes and Newell's teapot format, recognised by content first.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include "io/file_format.hpp"
+#include "mesh/subdivision.hpp"
 #include "scene/scene.hpp"
 
 namespace silimp {
 
-enum class FileKind { Step, Iges, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
-const char* fileKindName(FileKind k);
-
 // Looks at the first bytes (and, only when they are ambiguous, the
 // extension). Throws InputError when the file cannot be opened.
-FileKind detectFileKind(const std::string& path);
-
-enum class Subdivision { None, CatmullClark, Loop };
+FileFormat detectFileFormat(const std::string& path);
 
 struct LoadOptions {
-  Subdivision subdivision = Subdivision::None;  // treat a mesh as a control mesh
+  // Treat a mesh as the control mesh of this subdivision surface.
+  std::optional<SubdivisionScheme> subdivision;
 };
 
 // Reads one geometry file into a scene object (faces and/or a mesh).

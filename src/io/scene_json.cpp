@@ -212,11 +212,11 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
     LoadOptions opt;
     if (j.contains("subdivision")) {
       const std::string s = string(j.at("subdivision"), where + ".subdivision");
-      if (s == "catmull-clark") opt.subdivision = Subdivision::CatmullClark;
-      else if (s == "loop") opt.subdivision = Subdivision::Loop;
+      if (s == "catmull-clark") opt.subdivision = SubdivisionScheme::CatmullClark;
+      else if (s == "loop") opt.subdivision = SubdivisionScheme::Loop;
       else if (s != "none") fail(where + ".subdivision", "expected \"catmull-clark\", \"loop\" or \"none\"");
     }
-    const std::string key = path + "|" + std::to_string(int(opt.subdivision));
+    const std::string key = path + "|" + (opt.subdivision ? std::to_string(int(*opt.subdivision)) : "none");
     auto it = cache.find(key);
     if (it == cache.end()) it = cache.emplace(key, loadGeometry(path, opt)).first;
     obj = it->second;
@@ -266,8 +266,10 @@ Scene parseScene(const std::string& text, const std::string& path) {
     scene.path = path;
     const auto base = std::filesystem::path(path).parent_path();
     if (j.contains("unit")) {
-      scene.unit = string(j.at("unit"), "unit");
-      if (metersPerUnit(scene.unit) == 0.0) fail("unit", "unknown unit \"" + scene.unit + "\" (mm, cm, m, in, ft, ...)");
+      const std::string name = string(j.at("unit"), "unit");
+      const LengthUnitRow* unit = findLengthUnit(name);
+      if (!unit) fail("unit", unknownLengthUnit(name));
+      scene.unit = unit->name;  // the short name, whatever the spelling
     }
     if (!j.contains("objects") || !j.at("objects").is_array() || j.at("objects").empty())
       fail("objects", "expected a non-empty array");
