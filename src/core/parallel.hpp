@@ -1,6 +1,7 @@
 // Thread control and deterministic parallel loops (oneTBB). Work is split into
-// fixed chunks whose results are combined in index order, so output does not
-// depend on the number of threads.
+// chunks that depend only on the input size; callers write each chunk's
+// results to its own slots (and combine them in index order), so output does
+// not depend on the number of threads. Plumbing.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // Per-vertex principal curvatures and directions of a triangle mesh
 // (Rusinkiewicz 2004), for curvature-line strokes and the intrinsic
-// importance density on meshes (paper §2.2–3; ../shared/notes/MATH.md §3, §5).
+// importance density on meshes (paper §2.2–3; docs/importance.md, docs/strokes.md).
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
 // Knot insertion and Bézier extraction (Boehm; Piegl & Tiller A5.1, A5.4):
 // the surface is unchanged, which the importance tests use to check that the
-// intrinsic density does not depend on the parametrisation (MATH.md §3).
+// intrinsic density does not depend on the parametrisation (docs/importance.md).
 #pragma once
 
 #include <vector>

@@ -17,7 +17,7 @@ struct HDerivs {
   Vec4 a00, a10, a01, a20, a11, a02;
 };
 
-// S and its derivatives from the homogeneous ones (MATH.md §2):
+// S and its derivatives from the homogeneous ones (docs/geometry.md):
 // S_u = (A_u - w_u S)/w, S_uu = (A_uu - 2 w_u S_u - w_uu S)/w, ...
 // Always inlined, so that the grid kernel keeps everything in registers.
 [[gnu::always_inline]] inline void rationalize(const HDerivs& h, int order, bool rational, SurfaceDerivs& d) {

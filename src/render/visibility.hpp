@@ -46,15 +46,18 @@ struct StrokeSample {
 // this holds where the surface is grazing too), or when the primitive is
 // of the point's own surface but faces the other way (the point is on the
 // far sheet behind a fold). The tessellation tolerance is the primitive's
-// part's (DepthBuffer::partTolerance). Silhouettes are also tried 1 and 2 buffer pixels
-// outward across the outline (along the normal's image), boundaries and
-// creases at the 8 neighbouring pixels: those lines lie where the buffer's
-// own surface is grazing or ends, so a point is seen if the buffer just
-// beside it shows nothing nearer. A mesh silhouette is not hidden by its own
-// mesh less than ownReach nearer (on a coarse mesh the smooth outline runs
-// inside the polygonal one, behind the own facets there), only by other
-// objects and the own mesh farther in front. Points behind a perspective camera's near
-// depth are hidden; points off the picture are visible (the writers clip).
+// part's (DepthBuffer::partTolerance). Silhouettes are also tried 0.75 and 1.5
+// buffer pixels outward across the outline (along the normal's image),
+// boundaries and creases at the 8 neighbouring pixels: those lines lie where
+// the buffer's own surface is grazing or ends, so a point is seen if the
+// buffer just beside it shows nothing nearer. A back-facing point near a
+// fold of its own surface is hidden when 1 or 2 buffer pixels inward (where
+// the fold's front sheet lies) show that surface facing the viewer. A mesh
+// silhouette is not hidden by its own mesh less than ownReach nearer (on a
+// coarse mesh the smooth outline runs inside the polygonal one, behind the
+// own facets there), only by other objects and the own mesh farther in
+// front. Points behind a perspective camera's near depth are hidden; points
+// off the picture are visible (the writers clip).
 bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample);
 
 // Splits every stroke into visible (and, with keepHidden, hidden) pieces.

@@ -1,5 +1,5 @@
 // Direction fields that strokes follow on a smooth surface, in parameter
-// space (paper §3 stroke directions; MATH.md §5): isoclines and orthoclines of
+// space (paper §3 stroke directions; docs/strokes.md): isoclines and orthoclines of
 // f = N.d, both families of lines of curvature, iso-parametric lines.
 #pragma once
 

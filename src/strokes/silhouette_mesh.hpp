@@ -1,4 +1,4 @@
-// Silhouettes of triangle meshes from a view (paper §1, §4; MATH.md §6): the
+// Silhouettes of triangle meshes from a view (paper §1, §4; docs/strokes.md): the
 // edges between front- and back-facing triangles, and the smooth silhouette
 // through the zero crossings of N_vertex.(C - P_vertex) (Hertzmann & Zorin 2000).
 #pragma once

@@ -1,6 +1,7 @@
-// Silhouette curves of a smooth face from a view (paper §1 Eq. 1, §3; MATH.md
-// §6): the zero set of N.d (orthographic) or n.(S - C) (perspective, eye C)
-// in parameter space, found on a grid guided by Bézier normal cones.
+// Silhouette curves of a smooth face from a view (paper §1 Eq. 1, §3;
+// docs/strokes.md): the zero set of N.d (orthographic) or n.(S - C)
+// (perspective, eye C) in parameter space, found on a grid guided by the
+// normal cones of the surface's patches.
 #pragma once
 
 #include <span>

@@ -159,7 +159,7 @@ SurfaceDerivs randomDerivs(Rng& rng, double lo, double hi) {
 }
 
 // normalFrame is written out in scalars for speed: it must equal the
-// vector formulas of MATH.md §2 to rounding.
+// vector formulas of docs/geometry.md to rounding.
 TEST(NormalFrame, EqualsTheVectorFormulas) {
   Rng rng(24);
   for (int i = 0; i < 2000; ++i) {

@@ -1,4 +1,4 @@
-// Seeding (paper §3, Algorithm 1; MATH.md §4): seed counts follow importance
+// Seeding (paper §3, Algorithm 1; docs/strokes.md): seed counts follow importance
 // x area (chi-square against the expected distribution), nothing lands in
 // trimmed-away parts, thresholds hold, and results are deterministic.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Silhouettes of smooth faces (paper Eq. 1; MATH.md §6): every point on the
+// Silhouettes of smooth faces (paper Eq. 1; docs/strokes.md): every point on the
 // curve to 1e-9, the sphere's great and small circles, and nothing missed
 // against a brute-force sign scan on a fine grid.
 #include <gtest/gtest.h>

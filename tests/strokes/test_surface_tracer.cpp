@@ -1,4 +1,4 @@
-// Strokes traced on smooth faces (paper §3; MATH.md §5): isoclines keep N.d,
+// Strokes traced on smooth faces (paper §3; docs/strokes.md): isoclines keep N.d,
 // orthoclines cross isoclines at right angles, curvature lines follow the
 // principal directions, lengths and boundaries are respected.
 #include <gtest/gtest.h>
