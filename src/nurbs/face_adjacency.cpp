@@ -16,6 +16,7 @@ struct SampledEdge {
   FaceEdge edge;
   bool declared = false;  // the trim names its neighbour
   int nbFace = -1, nbIndex = -1;
+  bool kink = false;  // across itself; not a neighbour of anything else
 };
 
 std::vector<Vec2> samplePolyline(const NurbsCurve2& c, const ParametricSurface& s, double tol) {
@@ -45,7 +46,7 @@ class SegmentGrid {
  public:
   SegmentGrid(const std::vector<SampledEdge>& edges, double cell, double pad) : cell_(cell) {
     for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
-      if (edges[e].declared) continue;
+      if (edges[e].declared || edges[e].kink) continue;
       const auto& p = edges[e].edge.p;
       for (int s = 0; s + 1 < static_cast<int>(p.size()); ++s) {
         const Vec3 lo = p[s].cwiseMin(p[s + 1]).array() - pad, hi = p[s].cwiseMax(p[s + 1]).array() + pad;
@@ -75,7 +76,38 @@ class SegmentGrid {
   std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> cells_;
 };
 
-// The edges of every face, sampled; keyed by (face, index).
+// A face's kink lines, sampled, cut to its trim: one edge per inside run.
+void addKinks(const Face& f, int fi, double chordTol, double size, std::vector<SampledEdge>& edges) {
+  const ParametricSurface& s = *f.surface;
+  const Domain d = s.domain();
+  const std::vector<double> ku = s.kinksU(), kv = s.kinksV();
+  for (std::size_t k = 0; k < ku.size() + kv.size(); ++k) {
+    const bool alongV = k < ku.size();  // u = const
+    const double t = alongV ? ku[k] : kv[k - ku.size()];
+    const Vec2 a = alongV ? Vec2(t, d.v0) : Vec2(d.u0, t), b = alongV ? Vec2(t, d.v1) : Vec2(d.u1, t);
+    const std::vector<Vec2> uv = samplePolyline(lineSegment2(a, b), s, chordTol);
+    const double eps = 1e-9 * (alongV ? d.width() : d.height());
+    // Runs of pieces whose midpoint is inside the trim.
+    for (std::size_t i = 0; i + 1 < uv.size();) {
+      std::size_t j = i;
+      while (j + 1 < uv.size() && f.inside(0.5 * (uv[j].x() + uv[j + 1].x()), 0.5 * (uv[j].y() + uv[j + 1].y()))) ++j;
+      if (j > i) {
+        SampledEdge e;
+        e.edge.face = fi;
+        e.edge.kind = FaceEdgeKind::Kink;
+        e.edge.index = static_cast<int>(k);
+        e.edge.kinkStep = alongV ? Vec2(eps, 0.0) : Vec2(0.0, eps);
+        e.edge.uv.assign(uv.begin() + static_cast<std::ptrdiff_t>(i), uv.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+        for (const Vec2& q : e.edge.uv) e.edge.p.push_back(s.point(q.x(), q.y()));
+        e.kink = true;
+        if (polylineLength(e.edge.p) > 1e-9 * size) edges.push_back(std::move(e));
+      }
+      i = j + 1;
+    }
+  }
+}
+
+// The edges of every face, sampled; trim curves keyed by (face, index).
 std::vector<SampledEdge> sampleEdges(std::span<const Face> faces, double chordTol, double size,
                                      std::map<std::pair<int, int>, int>& byKey) {
   std::vector<SampledEdge> edges;
@@ -87,14 +119,15 @@ std::vector<SampledEdge> sampleEdges(std::span<const Face> faces, double chordTo
       e.edge.uv = samplePolyline(c, s, chordTol);
       for (const Vec2& q : e.edge.uv) e.edge.p.push_back(s.point(q.x(), q.y()));
       if (polylineLength(e.edge.p) <= 1e-9 * size) return;  // collapses to a point
-      byKey[{fi, e.edge.index}] = static_cast<int>(edges.size());
+      if (e.edge.kind == FaceEdgeKind::TrimCurve) byKey[{fi, e.edge.index}] = static_cast<int>(edges.size());
       edges.push_back(std::move(e));
     };
     if (f.trim && !f.trim->empty()) {
       for (int k = 0; k < f.trim->curveCount(); ++k) {
         const TrimCurve& tc = f.trim->curveAt(k);
-        if (tc.seam || tc.degenerate || tc.curve.empty()) continue;
+        if (tc.degenerate || tc.curve.empty()) continue;
         SampledEdge e;
+        e.edge.kind = FaceEdgeKind::TrimCurve;
         e.edge.index = k;
         e.declared = tc.neighborFace >= 0;
         e.nbFace = tc.neighborFace;
@@ -106,13 +139,13 @@ std::vector<SampledEdge> sampleEdges(std::span<const Face> faces, double chordTo
       const Vec2 c00(d.u0, d.v0), c10(d.u1, d.v0), c11(d.u1, d.v1), c01(d.u0, d.v1);
       const Vec2 ends[4][2] = {{c00, c10}, {c10, c11}, {c11, c01}, {c01, c00}};
       for (int side = 0; side < 4; ++side) {
-        const bool alongU = side % 2 == 0;  // v constant
-        if ((alongU && s.periodicV()) || (!alongU && s.periodicU())) continue;
         SampledEdge e;
+        e.edge.kind = FaceEdgeKind::DomainSide;
         e.edge.index = side;
         add(std::move(e), lineSegment2(ends[side][0], ends[side][1]));
       }
     }
+    addKinks(f, fi, chordTol, size, edges);
   }
   // Declared neighbours that were dropped (degenerate, collapsed): fall back
   // to the geometric search.
@@ -141,6 +174,10 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
     FaceEdge& e = se.edge;
     const std::size_t segs = e.p.size() - 1;
     e.across.assign(segs, std::nullopt);
+    if (se.kink) {
+      for (std::size_t i = 0; i < segs; ++i) e.across[i] = EdgeAcross{ei, 0.5 * (e.uv[i] + e.uv[i + 1])};
+      continue;
+    }
     for (std::size_t i = 0; i < segs; ++i) {
       const Vec3 q = 0.5 * (e.p[i] + e.p[i + 1]);
       double best = tol * tol;

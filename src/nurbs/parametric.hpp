@@ -40,6 +40,11 @@ class ParametricSurface {
   // tessellation and silhouette grids put lines there.
   virtual std::vector<double> breaksU() const { return {}; }
   virtual std::vector<double> breaksV() const { return {}; }
+  // The breaks where the surface may kink: only C0 there, so the tangent
+  // plane may jump (NURBS knots of multiplicity >= degree). A kink line
+  // inside a face can be a crease.
+  virtual std::vector<double> kinksU() const { return {}; }
+  virtual std::vector<double> kinksV() const { return {}; }
   // Pieces covering the domain, each with a box and a normal cone, on the
   // grid of the breaks (each piece's domain a union of its cells). Empty:
   // the surface cannot bound its pieces, and every part of it may hold a

@@ -315,10 +315,20 @@ std::vector<double> innerKnots(const std::vector<double>& knots, double lo, doub
   return out;
 }
 
+// The distinct knots strictly inside [lo, hi] repeated at least `mult` times.
+std::vector<double> multipleKnots(const std::vector<double>& knots, double lo, double hi, int mult) {
+  std::vector<double> out;
+  for (double k : innerKnots(knots, lo, hi))
+    if (knotMultiplicity(knots, k) >= mult) out.push_back(k);
+  return out;
+}
+
 }  // namespace
 
 std::vector<double> NurbsSurface::breaksU() const { return innerKnots(ku_, ku_[pu_], ku_[nu_]); }
 std::vector<double> NurbsSurface::breaksV() const { return innerKnots(kv_, kv_[pv_], kv_[nv_]); }
+std::vector<double> NurbsSurface::kinksU() const { return multipleKnots(ku_, ku_[pu_], ku_[nu_], pu_); }
+std::vector<double> NurbsSurface::kinksV() const { return multipleKnots(kv_, kv_[pv_], kv_[nv_], pv_); }
 
 NurbsSurface NurbsSurface::transformed(const Eigen::Affine3d& xf) const {
   NurbsSurface s = *this;

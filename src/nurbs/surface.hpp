@@ -47,6 +47,8 @@ class NurbsSurface : public ParametricSurface {
   Box3 bounds() const override;
   std::vector<double> breaksU() const override;
   std::vector<double> breaksV() const override;
+  std::vector<double> kinksU() const override;
+  std::vector<double> kinksV() const override;
   std::vector<PatchBounds> patches() const override;
 
   // The same surface with every pole mapped by an affine transform (exact:

@@ -26,6 +26,8 @@ class TransformedSurface : public ParametricSurface {
   Box3 bounds() const override { return boxOf(inner_->bounds()); }
   std::vector<double> breaksU() const override { return inner_->breaksU(); }
   std::vector<double> breaksV() const override { return inner_->breaksV(); }
+  std::vector<double> kinksU() const override { return inner_->kinksU(); }
+  std::vector<double> kinksV() const override { return inner_->kinksV(); }
   // Boxes moved with their corners. S_u x S_v maps to det(L) L^-T (S_u x S_v),
   // which for a similarity L is a positive multiple of sign(det L) L (S_u x S_v):
   // cones turn with it; under any other map they say nothing.

@@ -1,6 +1,7 @@
 #include "strokes/edges.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include "strokes/chain.hpp"
 
@@ -22,12 +23,15 @@ std::vector<FaceEdgeLine> surfaceEdgeLines(std::span<const Face> faces, std::spa
         continue;
       }
       const FaceEdge& x = edges[e.across[i]->edge];
-      if (!o.creases || std::pair(x.face, x.index) < std::pair(e.face, e.index)) continue;  // the other side reports it
+      if (!o.creases || std::tuple(x.face, int(x.kind), x.index) < std::tuple(e.face, int(e.kind), e.index))
+        continue;  // the other side reports it
       const Vec2 mid = 0.5 * (e.uv[i] + e.uv[i + 1]);
-      const Vec3 n1 = f.outward(f.surface->evaluate(mid.x(), mid.y()).f.n);
       const Face& g = faces[x.face];
-      const Vec2 uv = g.surface->domain().clamp(e.across[i]->uv);
-      const Vec3 n2 = g.outward(g.surface->evaluate(uv.x(), uv.y()).f.n);
+      // A kink's two sides: its own face just before and just after the line.
+      const Domain gd = g.surface->domain();
+      const Vec2 a = f.surface->domain().clamp(mid - e.kinkStep), b = gd.clamp(e.across[i]->uv + e.kinkStep);
+      const Vec3 n1 = f.outward(f.surface->evaluate(a.x(), a.y()).f.n);
+      const Vec3 n2 = g.outward(g.surface->evaluate(b.x(), b.y()).f.n);
       if (n1.dot(n2) < cosCrease) kind[i] = Crease;
     }
     auto vertex = [&](std::size_t i) {

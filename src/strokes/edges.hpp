@@ -29,8 +29,9 @@ struct FaceEdgeLine {
 // is across each piece (nurbs/face_adjacency.hpp): runs of pieces with
 // nothing across are boundaries; runs of shared ones where the angle
 // between the two faces' outward normals at the piece's midpoint exceeds
-// creaseAngleDegrees are creases, reported once (by the lower (face, edge)
-// of the pair).
+// creaseAngleDegrees are creases (a kink's two sides are its own face on
+// either side of the line), reported once (by the lower (face, edge) of
+// the pair). Shared pieces below the angle are smooth joins: not drawn.
 std::vector<FaceEdgeLine> surfaceEdgeLines(std::span<const Face> faces, std::span<const FaceEdge> edges,
                                            const EdgeOptions& options);
 // The same with the edges found here (faceEdges at options.chordTol).

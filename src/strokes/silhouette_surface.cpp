@@ -155,6 +155,12 @@ class SilhouetteFinder {
       for (int j = 0; j + 1 < nv_; ++j)
         if (cellActive_[cell(i, j)])
           need[node(i, j)] = need[node(i + 1, j)] = need[node(i, j + 1)] = need[node(i + 1, j + 1)] = 1;
+    // A crossing on a periodic seam is solved on its first copy (crossing()),
+    // so both copies of a seam node are evaluated when either is needed.
+    if (pu_)
+      for (int j = 0; j < nv_; ++j) need[node(0, j)] = need[node(nu_ - 1, j)] = need[node(0, j)] | need[node(nu_ - 1, j)];
+    if (pv_)
+      for (int i = 0; i < nu_; ++i) need[node(i, 0)] = need[node(i, nv_ - 1)] = need[node(i, 0)] | need[node(i, nv_ - 1)];
     std::vector<double> col;
     std::vector<SurfaceDerivs> d;
     for (int j = 0; j < nv_; ++j) {
@@ -187,7 +193,7 @@ class SilhouetteFinder {
   CurvePoint solveOnEdge(const Vec2& a, const Vec2& b, double ga, double gb) const {
     double lo = 0.0, hi = 1.0;
     const bool loPositive = ga >= 0.0;
-    double t = std::clamp(ga / (ga - gb), 0.0, 1.0);
+    double t = ga != gb ? std::clamp(ga / (ga - gb), 0.0, 1.0) : 0.5;
     CurvePoint best;
     for (int it = 0; it < 60; ++it) {
       const Vec2 uv = a + t * (b - a);
