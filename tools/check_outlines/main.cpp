@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--views", views, "Number of views")->check(CLI::Range(1, 100));
   app.add_option("--size", o.size, "Picture size in pixels")->check(CLI::Range(64, 8192));
   app.add_option("--tolerance", o.tolerance, "Distance in pixels within which lines agree")->check(CLI::Range(0.1, 50.0));
+  app.add_option("--sew", o.sewFraction, "OCCT's sewing tolerance, a fraction of the scene's diagonal")
+      ->check(CLI::Range(0.0, 0.1));
   app.add_flag("--exact", o.exact, "OCCT's exact hidden-line removal (slow) instead of the polygonal one");
   app.add_option("--svg", svgDir, "Write an overlay picture per view into this folder");
   app.add_flag("--json", json, "One JSON object per view");

@@ -1,7 +1,10 @@
 #include "io/cad/occt_hlr.hpp"
 
 #include <BRepAdaptor_Curve.hxx>
-#include <BRepLib.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Geom2d_Curve.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
@@ -11,11 +14,14 @@
 #include <HLRBRep_HLRToShape.hxx>
 #include <HLRBRep_PolyAlgo.hxx>
 #include <HLRBRep_PolyHLRToShape.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
 
 #include <cmath>
+#include <optional>
 
 #include "core/error.hpp"
 #include "io/cad/cad_document.hpp"
@@ -25,6 +31,50 @@ namespace silimp::occt {
 namespace {
 
 gp_Dir dir(const Vec3& v) { return gp_Dir(v.x(), v.y(), v.z()); }
+
+// The outward normal of `face` at the point of `edge` with parameter t (null
+// where the surface has none there, at a pole).
+std::optional<gp_Vec> normalAlong(const TopoDS_Edge& edge, const TopoDS_Face& face, double t) {
+  double f = 0.0, l = 0.0;
+  const Handle(Geom2d_Curve) pc = BRep_Tool::CurveOnSurface(edge, face, f, l);
+  if (pc.IsNull()) return std::nullopt;
+  const gp_Pnt2d uv = pc->Value(t);
+  BRepAdaptor_Surface s(face);
+  gp_Pnt p;
+  gp_Vec du, dv;
+  s.D1(uv.X(), uv.Y(), p, du, dv);
+  gp_Vec n = du.Crossed(dv);
+  if (n.Magnitude() <= 1e-12 * (du.Magnitude() * dv.Magnitude() + 1e-300)) return std::nullopt;
+  n.Normalize();
+  return face.Orientation() == TopAbs_REVERSED ? n.Reversed() : n;
+}
+
+// Marks every edge between two faces whose outward normals stay within
+// `angle` of each other along it (sampled at 9 points) as a smooth (G1)
+// join, which hidden-line removal then reports apart from sharp edges.
+// (BRepLib::EncodeRegularity misses joins whose pcurves only approximate
+// each other, as untrimmed IGES patches have.)
+void encodeSmoothJoins(const TopoDS_Shape& shape, double angle) {
+  TopTools_IndexedDataMapOfShapeListOfShape facesOf;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, facesOf);
+  BRep_Builder builder;
+  const double cosLimit = std::cos(angle);
+  for (int i = 1; i <= facesOf.Extent(); ++i) {
+    const TopTools_ListOfShape& faces = facesOf(i);
+    if (faces.Extent() != 2) continue;
+    const TopoDS_Edge& edge = TopoDS::Edge(facesOf.FindKey(i));
+    const TopoDS_Face f1 = TopoDS::Face(faces.First()), f2 = TopoDS::Face(faces.Last());
+    double a = 0.0, b = 0.0;
+    BRep_Tool::Range(edge, a, b);
+    bool smooth = true;
+    for (int k = 0; k <= 8 && smooth; ++k) {
+      const double t = a + (b - a) * k / 8.0;
+      const std::optional<gp_Vec> n1 = normalAlong(edge, f1, t), n2 = normalAlong(edge, f2, t);
+      if (n1 && n2) smooth = n1->Dot(*n2) >= cosLimit;
+    }
+    if (smooth) builder.Continuity(edge, f1, f2, GeomAbs_G1);
+  }
+}
 
 // The edges of a result compound as polylines in the scene's frame: the
 // projector's plane coordinates (x, y) mapped back through its axes onto the
@@ -67,7 +117,7 @@ HlrLines hiddenLines(const std::string& path, const HlrView& view, const HlrOpti
       if (!sewing.SewedShape().IsNull()) shape = sewing.SewedShape();
     }
     // Edges whose faces meet at less than the crease angle are smooth joins.
-    if (options.smoothAngleDegrees > 0.0) BRepLib::EncodeRegularity(shape, options.smoothAngleDegrees * M_PI / 180.0);
+    if (options.smoothAngleDegrees > 0.0) encodeSmoothJoins(shape, options.smoothAngleDegrees * M_PI / 180.0);
     // The projector's z points towards the viewer.
     const gp_Ax2 axes(gp_Pnt(view.target.x(), view.target.y(), view.target.z()), dir(-view.forward), dir(view.right));
     const HLRAlgo_Projector projector(axes);

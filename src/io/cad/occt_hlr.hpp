@@ -27,7 +27,7 @@ struct HlrOptions {
   // surface soups) get OCCT's own sharp/smooth classification; 0: no sewing.
   double sewTolerance = 0.0;
   // Edges whose faces meet at an angle below this are smooth joins
-  // (BRepLib::EncodeRegularity): as silimp's crease angle.
+  // (measured along the edges on OCCT's own surfaces): as silimp's crease angle.
   double smoothAngleDegrees = 30.0;
 };
 
