@@ -7,6 +7,7 @@
 #include <Precision.hxx>
 #include <TopoDS.hxx>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -113,24 +114,58 @@ ClassifyResult compareClassification(const TopoDS_Face& converted, const Face& n
   return r;
 }
 
+namespace {
+
+// [lo, hi] cut at the breaks inside it and each part into equal pieces of
+// at most `step`: Gauss is exact to high order only where the integrand
+// is smooth, so no piece straddles a knot.
+std::vector<double> cuts(double lo, double hi, const std::vector<double>& breaks, double step) {
+  std::vector<double> ends{lo};
+  for (double t : breaks)
+    if (t > lo && t < hi) ends.push_back(t);
+  ends.push_back(hi);
+  std::vector<double> out{lo};
+  for (std::size_t k = 1; k < ends.size(); ++k) {
+    const int n = std::max(1, static_cast<int>(std::ceil((ends[k] - ends[k - 1]) / step)));
+    for (int i = 1; i <= n; ++i) out.push_back(ends[k - 1] + (ends[k] - ends[k - 1]) * i / n);
+  }
+  return out;
+}
+
+}  // namespace
+
 Integrals integrate(const std::vector<Face>& faces, int rows) {
   Integrals out;
   std::vector<std::pair<double, double>> spans;
   for (const Face& f : faces) {
     const Domain b = sampleBox(f);
-    const double h = b.height() / rows;
-    for (int r = 0; r < rows; ++r)
+    // Rows also cut where a loop turns in v (the spans' length has a
+    // square-root end there).
+    std::vector<double> bv = f.surface->breaksV();
+    if (f.trim)
+      for (const TrimLoop& l : f.trim->loops()) {
+        const auto [lo, hi] = std::minmax_element(l.polyline.begin(), l.polyline.end(),
+                                                  [](const Vec2& a, const Vec2& c) { return a.y() < c.y(); });
+        if (lo != l.polyline.end()) {
+          bv.push_back(lo->y());
+          bv.push_back(hi->y());
+        }
+      }
+    std::sort(bv.begin(), bv.end());
+    const std::vector<double> vs = cuts(b.v0, b.v1, bv, b.height() / rows);
+    const std::vector<double> bu = f.surface->breaksU();
+    for (std::size_t r = 1; r < vs.size(); ++r)
       for (int g = 0; g < 5; ++g) {
-        const double v = b.v0 + h * (r + 0.5 + 0.5 * kGx[g]);
+        const double h = vs[r] - vs[r - 1];
+        const double v = 0.5 * (vs[r - 1] + vs[r]) + 0.5 * h * kGx[g];
         if (f.trim)
           f.trim->spans(v, spans);
         else
           spans.assign(1, {b.u0, b.u1});
         for (const auto& [a, c] : spans) {
-          // Spans split into pieces so that Gauss follows the surface.
-          const int pieces = std::max(1, static_cast<int>(std::ceil(8.0 * (c - a) / b.width())));
-          for (int p = 0; p < pieces; ++p) {
-            const double a0 = a + (c - a) * p / pieces, a1 = a + (c - a) * (p + 1) / pieces;
+          const std::vector<double> us = cuts(a, c, bu, b.width() / 8.0);
+          for (std::size_t p = 1; p < us.size(); ++p) {
+            const double a0 = us[p - 1], a1 = us[p];
             for (int q = 0; q < 5; ++q) {
               const double u = 0.5 * (a0 + a1) + 0.5 * (a1 - a0) * kGx[q];
               const SurfaceDerivs d = f.surface->derivs(u, v, 1);

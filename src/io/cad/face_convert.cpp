@@ -19,6 +19,7 @@
 
 #include "core/error.hpp"
 #include "io/cad/occt_nurbs.hpp"
+#include "io/cad/periodic_domain.hpp"
 
 namespace silimp::occt {
 namespace {
@@ -61,10 +62,15 @@ std::vector<double> startParameters(const Handle(Geom2d_Curve)& c, double f, dou
     for (int i = 1; i < 8; ++i) breaks.push_back(f + (l - f) * i / 8);
   }
   breaks.push_back(l);
+  // Strictly increasing: they become the knots of a degree-1 curve, where
+  // a repeated value would be a break in the curve (a knot a few ulps
+  // inside (f, l) gives repeats when split).
   std::vector<double> ts{f};
   for (std::size_t k = 1; k < breaks.size(); ++k)
-    for (int q = 1; q <= 4; ++q) ts.push_back(breaks[k - 1] + (breaks[k] - breaks[k - 1]) * q / 4);
-  ts.back() = l;
+    for (int q = 1; q <= 4; ++q) {
+      const double t = k + 1 == breaks.size() && q == 4 ? l : breaks[k - 1] + (breaks[k] - breaks[k - 1]) * q / 4;
+      if (t > ts.back()) ts.push_back(t);
+    }
   return ts;
 }
 
@@ -90,7 +96,8 @@ struct MappedSampler {
     const Vec2 d = pm - foot;
     const SurfaceDerivs sd = s.derivs(pm.x(), pm.y(), 1);
     const double off3d = (sd.su * d.x() + sd.sv * d.y()).norm();
-    if (depth < 10 && (off3d > 0.5 * tol3d || d.norm() > tolUV)) {
+    // (tm strictly between t0 and t1: parameters stay distinct.)
+    if (depth < 10 && tm > t0 && tm < t1 && (off3d > 0.5 * tol3d || d.norm() > tolUV)) {
       refine(t0, p0, tm, pm, depth + 1);
       refine(tm, pm, t1, p1, depth + 1);
     } else {
@@ -126,12 +133,6 @@ struct MappedSampler {
   }
 };
 
-void translate(NurbsCurve2& c, const Vec2& d) {
-  std::vector<NurbsCurve2::HPoint> h = c.homogeneousPoles();
-  for (auto& p : h) p.head<2>() += p[2] * d;
-  c = NurbsCurve2::fromHomogeneous(c.degree(), c.knots(), std::move(h));
-}
-
 // Reverses a loop's direction (curves, their order and their edges).
 void flip(TrimLoop& loop, std::vector<TopoDS_Edge>& edges) {
   std::reverse(loop.curves.begin(), loop.curves.end());
@@ -152,44 +153,6 @@ double boxDiagonal(const NurbsSurface& s, double u0, double u1, double v0, doubl
   for (int i = 0; i <= 8; ++i)
     for (int j = 0; j <= 8; ++j) box.add(s.point(u0 + (u1 - u0) * i / 8, v0 + (v1 - v0) * j / 8));
   return box.diagonal();
-}
-
-// Periodic surfaces: pcurves may sit a whole period away from the
-// surface's domain; bring them in. Returns false when the trim straddles
-// the domain's ends (it then stays where the file put it).
-bool shiftLoopsByPeriods(std::vector<TrimLoop>& loops, const NurbsSurface& s) {
-  const Domain d = s.domain();
-  Domain box{1e300, -1e300, 1e300, -1e300};
-  for (const TrimLoop& l : loops)
-    for (const Vec2& p : l.polyline) {
-      box.u0 = std::min(box.u0, p.x());
-      box.u1 = std::max(box.u1, p.x());
-      box.v0 = std::min(box.v0, p.y());
-      box.v1 = std::max(box.v1, p.y());
-    }
-  if (box.u0 > box.u1) return true;
-  Vec2 shift(0.0, 0.0);
-  bool ok = true;
-  for (int dir = 0; dir < 2; ++dir) {
-    const bool periodic = dir == 0 ? s.periodicU() : s.periodicV();
-    const double lo = dir == 0 ? d.u0 : d.v0, hi = dir == 0 ? d.u1 : d.v1;
-    double a = dir == 0 ? box.u0 : box.v0, b = dir == 0 ? box.u1 : box.v1;
-    const double slack = 1e-7 * (hi - lo);
-    if (a >= lo - slack && b <= hi + slack) continue;
-    if (!periodic) continue;  // a trim slightly past a closed domain's end is harmless
-    const double period = hi - lo;
-    const double k = std::floor((a - lo + slack) / period);
-    a -= k * period;
-    b -= k * period;
-    shift[dir] = -k * period;
-    if (b > hi + slack) ok = false;
-  }
-  if (shift.x() != 0.0 || shift.y() != 0.0)
-    for (TrimLoop& l : loops) {
-      for (TrimCurve& tc : l.curves) translate(tc.curve, shift);
-      for (Vec2& p : l.polyline) p += shift;
-    }
-  return ok;
 }
 
 ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const ConvertOptions& o) {
@@ -242,6 +205,7 @@ ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const 
       edges.push_back(fs.conversion ? TopoDS::Edge(fileEdge.Find(e)) : e);
     }
     if (loop.curves.empty()) continue;
+    joinAcrossSeams(loop.curves, *native);
     loop.polyline = loopPolyline(loop.curves, *native, tol3d);
     // Outer loop counter-clockwise, holes clockwise; the outer one first.
     const bool isOuter = w.IsSame(outer);
@@ -258,7 +222,13 @@ ConvertedFace convertWith(const TopoDS_Face& face, const FaceSurface& fs, const 
 
   ConvertedFace out;
   out.route = fs.route;
-  if (!shiftLoopsByPeriods(loops, *native)) out.warning = "its trim crosses the periodic seam of its surface";
+  switch (fitToDomain(loops, *native)) {
+    case PeriodicFit::Inside: break;
+    case PeriodicFit::Moved:  // the polygons follow the new domain's surface
+      for (TrimLoop& l : loops) l.polyline = loopPolyline(l.curves, *native, tol3d);
+      break;
+    case PeriodicFit::TooWide: out.warning = "its trim spans more than one period of its surface"; break;
+  }
   for (auto& edges : loopEdges) out.edges.insert(out.edges.end(), edges.begin(), edges.end());
   out.face.surface = native;
   if (!loops.empty()) {
