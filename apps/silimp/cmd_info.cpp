@@ -1,6 +1,7 @@
 // `silimp info FILE [--json]`: what a file holds once read — faces (degrees,
 // poles, rational, trims), meshes (vertices, triangles, boundary and
-// non-manifold edges), bounding box, unit, and what was skipped and why.
+// non-manifold edges), bounding box, unit, the faces that were skipped and
+// why, and the other warnings of reading.
 #include <nlohmann/json.hpp>
 
 #include <iomanip>
@@ -9,6 +10,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "io/cad_model.hpp"
 #include "io/load.hpp"
 #include "mesh/mesh_topology.hpp"
 
@@ -54,7 +56,7 @@ json boxJson(const Box3& b) {
 
 int runInfo(const InfoOptions& o) {
   const Scene scene = loadScene(o.file);
-  json faces = json::array(), meshes = json::array(), skipped = json::array();
+  json faces = json::array(), meshes = json::array(), skipped = json::array(), warnings = json::array();
   int rational = 0, trimmed = 0, triangles = 0;
   for (const SceneObject& obj : scene.objects) {
     for (const Face& f : obj.faces) {
@@ -69,13 +71,14 @@ int runInfo(const InfoOptions& o) {
                         {"boundary_edges", t.boundaryEdgeCount}, {"non_manifold_edges", t.nonManifoldEdgeCount}});
       triangles += obj.mesh->triangleCount();
     }
-    for (const auto& w : obj.warnings) skipped.push_back(w);
+    for (const auto& w : obj.warnings) (isSkippedFaceWarning(w) ? skipped : warnings).push_back(w);
   }
   const Box3 box = scene.bounds();
   if (o.json) {
     json j{{"file", o.file}, {"kind", fileFormatName(detectFileFormat(o.file))}, {"unit", scene.unit},
            {"objects", scene.objects.size()}, {"faces", faces.size()}, {"surfaces", faces},
-           {"meshes", meshes}, {"bbox", boxJson(box)}, {"skipped", skipped}};
+           {"meshes", meshes}, {"bbox", boxJson(box)}, {"skipped_faces", skipped.size()}, {"skipped", skipped},
+           {"warnings", warnings}};
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
@@ -102,7 +105,9 @@ int runInfo(const InfoOptions& o) {
   if (!box.empty())
     s << "  bbox      [" << box.lo.x() << ", " << box.lo.y() << ", " << box.lo.z() << "] .. [" << box.hi.x() << ", "
       << box.hi.y() << ", " << box.hi.z() << "]\n";
-  for (const json& w : skipped) s << "  skipped   " << w.get<std::string>() << "\n";
+  if (!skipped.empty()) s << "  skipped   " << skipped.size() << (skipped.size() == 1 ? " face" : " faces") << "\n";
+  for (const json& w : skipped) s << "    " << w.get<std::string>() << "\n";
+  for (const json& w : warnings) s << "  warning   " << w.get<std::string>() << "\n";
   std::cout << s.str();
   return kExitOk;
 }
@@ -111,7 +116,9 @@ const CommandRegistration reg(10, "info", "What a geometry or scene file holds",
   auto o = std::make_shared<InfoOptions>();
   sub.add_option("FILE", o->file, "STEP, IGES, native surface JSON, scene JSON, mesh (OBJ/PLY/STL/OFF) or teapot file")
       ->required();
-  sub.add_flag("--json", o->json, "Print JSON (key \"faces\" holds the number of faces)");
+  sub.add_flag("--json", o->json,
+               "Print JSON (\"faces\": the number of faces drawn, \"skipped_faces\": of those not drawn, "
+               "\"skipped\": why, \"warnings\": the other notes of reading)");
   return [o] { return runInfo(*o); };
 });
 

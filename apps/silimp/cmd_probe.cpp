@@ -3,6 +3,8 @@
 // given (face, u, v), one JSON object per line.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -17,6 +19,20 @@ namespace {
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
+// (u, v) in the surface's domain (to rounding), taken modulo the period in
+// periodic directions; NaN when outside.
+std::pair<double, double> inDomain(const ParametricSurface& s, double u, double v) {
+  const Domain d = s.domain();
+  const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
+  const auto fit = [slack](double x, double lo, double hi, bool periodic) {
+    if (periodic && (x < lo - slack || x > hi + slack)) x -= std::floor((x - lo) / (hi - lo)) * (hi - lo);
+    return x >= lo - slack && x <= hi + slack ? std::clamp(x, lo, hi) : std::nan("");
+  };
+  const double fu = fit(u, d.u0, d.u1, s.periodicU()), fv = fit(v, d.v0, d.v1, s.periodicV());
+  if (std::isnan(fu) || std::isnan(fv)) return {std::nan(""), std::nan("")};
+  return {fu, fv};
+}
+
 struct ProbeOptions {
   std::string file, points;
 };
@@ -24,9 +40,10 @@ struct ProbeOptions {
 int runProbe(const ProbeOptions& o) {
   const SceneObject obj = loadGeometry(o.file);
   if (obj.faces.empty()) throw InputError(o.file + ": has no surfaces to probe");
-  // Faces are addressed by their number in the file.
-  std::map<int, const Face*> byIndex;
-  for (const Face& f : obj.faces) byIndex[f.sourceIndex] = &f;
+  // Faces are addressed by their number in the file; the pieces of a face
+  // that was split share it (and the file's (u, v)).
+  std::multimap<int, const Face*> byIndex;
+  for (const Face& f : obj.faces) byIndex.emplace(f.sourceIndex, &f);
 
   std::ifstream in(o.points);
   if (!in) throw InputError(o.points + ": cannot open file");
@@ -46,21 +63,30 @@ int runProbe(const ProbeOptions& o) {
     std::string rest;
     if (!(ls >> u >> v) || (ls >> rest))
       throw InputError(o.points + ":" + std::to_string(lineNo) + ": expected \"face u v\"");
-    const auto it = byIndex.find(static_cast<int>(face));
-    if (face < 0 || face > 1 << 30 || it == byIndex.end())
+    const auto [first, last] = byIndex.equal_range(static_cast<int>(face));
+    if (face < 0 || face > 1 << 30 || first == last)
       throw InputError(o.points + ":" + std::to_string(lineNo) + ": no face " + std::to_string(face) + " in " + o.file);
-    const ParametricSurface& s = *it->second->surface;
-    const Domain d = s.domain();
-    const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
-    if (!(u >= d.u0 - slack && u <= d.u1 + slack && v >= d.v0 - slack && v <= d.v1 + slack)) {
+    const Face* hit = nullptr;
+    double pu = u, pv = v;
+    for (auto it = first; it != last && !(hit && hit->inside(pu, pv)); ++it) {
+      const auto [qu, qv] = inDomain(*it->second->surface, u, v);
+      if (!std::isnan(qu) && (!hit || it->second->inside(qu, qv))) {
+        hit = it->second;
+        pu = qu;
+        pv = qv;
+      }
+    }
+    if (!hit) {
+      const Domain d = first->second->surface->domain();
       std::ostringstream msg;
       msg.precision(17);
       msg << o.points << ":" << lineNo << ": (" << u << ", " << v << ") outside face " << face << "'s domain ["
           << d.u0 << ", " << d.u1 << "] x [" << d.v0 << ", " << d.v1 << "]";
       throw InputError(msg.str());
     }
-    const SurfacePoint sp = s.evaluate(u, v);
-    const Curvature c = s.curvatureAt(u, v);
+    const ParametricSurface& s = *hit->surface;
+    const SurfacePoint sp = s.evaluate(pu, pv);
+    const Curvature c = s.curvatureAt(pu, pv);
     nlohmann::json j{{"face", face}, {"u", u}, {"v", v}, {"p", vec(sp.d.p)}, {"su", vec(sp.d.su)},
                      {"sv", vec(sp.d.sv)}, {"suu", vec(sp.d.suu)}, {"suv", vec(sp.d.suv)}, {"svv", vec(sp.d.svv)},
                      {"n", vec(sp.f.n)}, {"nu", vec(sp.f.nu)}, {"nv", vec(sp.f.nv)}, {"k1", c.k1}, {"k2", c.k2}};
@@ -80,8 +106,10 @@ const CommandRegistration reg(
           "Output keys: face, u, v, p, su, sv, suu, suv, svv, n, nu, nv, k1, k2 (vectors as [x,y,z]).\n"
           "n = S_u x S_v / |S_u x S_v| (not flipped by face orientation); nu, nv its analytic partials;\n"
           "k1 >= k2 the principal curvatures with respect to n. Faces are numbered from 0 in file order\n"
-          "(STEP/IGES: TopExp_Explorer order over the reader's shape). \"degenerate\": true marks points\n"
-          "where S_u x S_v = 0 (n is then the limit from inside the domain).");
+          "(STEP/IGES: TopExp_Explorer order over the reader's shape; a skipped face keeps its number, and\n"
+          "the pieces of a split face share it: (u, v) picks the piece that holds it). In periodic directions\n"
+          "u and v are taken modulo the period. \"degenerate\": true marks points where S_u x S_v = 0 (n is\n"
+          "then the limit from inside the domain).");
       return [o] { return runProbe(*o); };
     });
 

@@ -16,6 +16,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "io/cad_model.hpp"
 #include "io/load.hpp"
 #include "render/cairo_output.hpp"
 #include "render/lines_json.hpp"
@@ -158,6 +159,10 @@ int runRender(const RenderCliOptions& o) {
   if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
     throw InputError("picture size must be between 1x1 and 16384x16384 pixels");
 
+  std::size_t skipped = 0;  // faces of the input missing from the drawing
+  for (const SceneObject& obj : scene.objects)
+    for (const std::string& w : obj.warnings) skipped += isSkippedFaceWarning(w);
+
   ProgressBar bar(!o.common.quiet && ::isatty(STDERR_FILENO));
   RenderOptions ro;
   ro.bufferScale = o.scale;
@@ -186,11 +191,13 @@ int runRender(const RenderCliOptions& o) {
   if (!o.common.quiet) {
     std::size_t visible = 0;
     for (const StrokePiece& p : r.pieces) visible += p.visible;
+    const std::string missing =
+        skipped == 0 ? "" : ", " + std::to_string(skipped) + (skipped == 1 ? " face skipped" : " faces skipped");
     std::fprintf(stderr,
-                 "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths; %.0f ms "
+                 "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths%s; %.0f ms "
                  "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",
                  o.output.c_str(), r.camera.width(), r.camera.height(), r.strokes.size(), visible,
-                 r.drawing.pathCount(),
+                 r.drawing.pathCount(), missing.c_str(),
                  r.ms.tessellate + r.ms.depth + r.ms.importance + r.ms.strokes + r.ms.visibility + r.ms.style,
                  r.ms.tessellate, r.ms.depth, r.ms.importance, r.ms.strokes, r.ms.visibility, r.ms.style);
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "io/cad_sniff.hpp"  // looksLikeStep, looksLikeIges, cadFormat
@@ -18,11 +19,21 @@ struct CadModel {
   // faces leave gaps). Trim curves' neighborFace/neighborCurve index into
   // this vector and that face's Trim::flatIndex.
   std::vector<Face> faces;
-  std::vector<std::string> warnings;  // one line per skipped face or repair, naming the face
+  // One line per skipped face, repeated face or repair, naming the face
+  // first ("face N ('name'): ..."); see isSkippedFaceWarning.
+  std::vector<std::string> warnings;
   std::string unit = "mm";            // the scene's single length unit
   double metersPerUnit = 0.001;
   int sourceFaceCount = 0;            // faces in the file, converted or not
 };
+
+// A warning about a face of the file that is not drawn at all ("face N
+// ('name'): skipped (why)"), as opposed to a repair or a repeated face
+// (drawn once). Warnings reach scenes as text: this is how commands count
+// the faces that are missing from a drawing.
+inline bool isSkippedFaceWarning(std::string_view w) {
+  return w.substr(0, 5) == "face " && w.find(": skipped (") != std::string_view::npos;
+}
 
 // Reads a STEP or IGES file (recognised by content) through the CAD module,
 // which is opened on first use. Throws InputError naming the file and the

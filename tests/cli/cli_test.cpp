@@ -145,6 +145,59 @@ TEST(Cli, InfoOnSharedCadFiles) {
   const RunResult r = runSilimp({"info", sharedData("cad/step/linkrods.step"), "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["faces"], 37);
+  EXPECT_EQ(json::parse(r.out)["skipped_faces"], 0);
+}
+
+// marsCapsule.igs holds its 18 faces twice (IGES groups): each drawn once,
+// none skipped, the repeats named among the warnings.
+TEST(Cli, InfoCountsRepeatedFacesApartFromSkippedOnes) {
+  SILIMP_NEED_SHARED_DATA();
+  const std::string file = sharedData("cad/iges/marsCapsule.igs");
+  const RunResult r = runSilimp({"info", file, "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["faces"], 18);
+  EXPECT_EQ(j["skipped_faces"], 0);
+  EXPECT_TRUE(j["skipped"].empty());
+  ASSERT_EQ(j["warnings"].size(), 18u);
+  for (const json& w : j["warnings"]) EXPECT_NE(w.get<std::string>().find("drawn once"), std::string::npos) << w;
+  const RunResult text = runSilimp({"info", file});
+  ASSERT_EQ(text.status, 0) << text.err;
+  EXPECT_EQ(text.out.find("skipped"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  warning   face 18 "), std::string::npos) << text.out;
+}
+
+// In a periodic direction probe takes u modulo the period: a point given a
+// period (or two) away is the same point.
+TEST(Cli, ProbeTakesPeriodicParametersModuloThePeriod) {
+  TempDir t;
+  const auto surf = t.write("cyl.json", R"({"faces": [{"type": "cylinder", "radius": 1.5, "height": 2}]})");
+  const RunResult info = runSilimp({"info", surf, "--json"});
+  ASSERT_EQ(info.status, 0) << info.err;
+  const json face = json::parse(info.out)["surfaces"][0];
+  ASSERT_EQ(face["periodic"][0], true);
+  const double u0 = face["domain"][0], u1 = face["domain"][1], v0 = face["domain"][2], v1 = face["domain"][3];
+  const double u = u0 + 0.3 * (u1 - u0), v = 0.5 * (v0 + v1), period = u1 - u0;
+  std::ostringstream pts;
+  pts.precision(17);
+  pts << "0 " << u << " " << v << "\n0 " << u + period << " " << v << "\n0 " << u - 2 * period << " " << v << "\n";
+  const RunResult r = runSilimp({"probe", surf, "--points", t.write("pts.txt", pts.str())});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string line;
+  std::vector<json> out;
+  while (std::getline(lines, line)) out.push_back(json::parse(line));
+  ASSERT_EQ(out.size(), 3u);
+  for (int k = 1; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(out[k]["p"][c].get<double>(), out[0]["p"][c].get<double>(), 1e-12);
+      EXPECT_NEAR(out[k]["su"][c].get<double>(), out[0]["su"][c].get<double>(), 1e-12);
+    }
+  // Not so in v (not periodic): past the domain is bad input.
+  const RunResult bad =
+      runSilimp({"probe", surf, "--points", t.write("bad.txt", "0 " + std::to_string(u) + " " + std::to_string(v1 + 1.0) + "\n")});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("outside face 0's domain"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <Geom2d_Line.hxx>
 #include <GeomConvert.hxx>
 #include <Geom_BezierCurve.hxx>
+#include <Geom_BezierSurface.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_ConicalSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
@@ -36,6 +37,7 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array1OfPnt2d.hxx>
+#include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopExp.hxx>
@@ -385,6 +387,35 @@ std::vector<Case> cases() {
 
 INSTANTIATE_TEST_SUITE_P(Seams, CadFaces, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return caseName(info.param); });
+
+// A face the native evaluator cannot hold (degree 16) is skipped and named,
+// and keeps its number: the face after it is still face 1. A face met twice
+// is drawn once, and its warning is not a skipped face's.
+TEST(CadFacesSkipped, KeepTheirNumbersAndAreNamed) {
+  TColgp_Array2OfPnt poles(1, 17, 1, 2);
+  for (int i = 1; i <= 17; ++i)
+    for (int j = 1; j <= 2; ++j) poles(i, j) = gp_Pnt(i, j, std::sin(0.4 * i));
+  const TopoDS_Face high = BRepBuilderAPI_MakeFace(new Geom_BezierSurface(poles), Precision::Confusion()).Face();
+  const TopoDS_Shape cyl = faceOn(new Geom_CylindricalSurface(kAxes, 1.5), -30 * kDeg, 60 * kDeg, 0, 2);
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, high);
+  b.Add(c, cyl);
+  b.Add(c, cyl);
+  occt::CadDocument doc;
+  doc.shape = c;
+  const CadModel m = occt::convertDocument("skips", doc);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].sourceIndex, 1);
+  EXPECT_EQ(m.sourceFaceCount, 3);
+  ASSERT_EQ(m.warnings.size(), 2u);
+  EXPECT_EQ(m.warnings[0].rfind("face 0: skipped (", 0), 0u) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find("degree 16"), std::string::npos) << m.warnings[0];
+  EXPECT_TRUE(isSkippedFaceWarning(m.warnings[0]));
+  EXPECT_EQ(m.warnings[1], "face 2: the same face as face 1 (drawn once)");
+  EXPECT_FALSE(isSkippedFaceWarning(m.warnings[1]));
+}
 
 }  // namespace
 }  // namespace silimp

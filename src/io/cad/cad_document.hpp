@@ -41,9 +41,10 @@ void configureReader(STEPCAFControl_Reader& r, bool attributes);
 void configureReader(IGESCAFControl_Reader& r, bool attributes);
 
 // Converts every face (in parallel; the result does not depend on the
-// thread count). Faces that fail are skipped with a warning; a repeated
-// face (the same face twice in the shape, as IGES groups can make) is
-// skipped too. Throws InputError "<file>: no faces" when none is left.
+// thread count). Faces that fail are skipped with a warning ("face N:
+// skipped (why)"); a repeated face (the same face twice in the shape, as
+// IGES groups can make) is drawn once, with a warning naming both. Throws
+// InputError "<file>: no faces" when none is left.
 CadModel convertDocument(const std::string& path, const CadDocument& doc, const ConvertOptions& options = {});
 
 }  // namespace silimp::occt

@@ -243,7 +243,7 @@ CadModel convertDocument(const std::string& path, const CadDocument& doc, const 
     std::string label = "face " + std::to_string(i);
     if (style && !style->name.empty()) label += " ('" + style->name + "')";
     if (first[i] >= 0) {
-      model.warnings.push_back(label + ": the same face as face " + std::to_string(first[i]) + "; skipped");
+      model.warnings.push_back(label + ": the same face as face " + std::to_string(first[i]) + " (drawn once)");
       continue;
     }
     Result& r = results[i];
