@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/text_file.hpp"
+#include "io/trim_orientation.hpp"
 #include "io/units.hpp"
 #include "nurbs/construct.hpp"
 
@@ -212,13 +213,7 @@ Face parseFace(const json& j, const std::string& where) {
       TrimLoop loop;
       loop.curves = parseLoop(T[l], where + ".trim[" + std::to_string(l) + "]");
       loop.polyline = loopPolyline(loop.curves, *surf, tol);
-      // Outer loop counter-clockwise, holes clockwise (classification is even-odd either way).
-      const bool ccw = signedArea(loop.polyline) > 0.0;
-      if (ccw != (l == 0)) {
-        std::reverse(loop.polyline.begin(), loop.polyline.end());
-        std::reverse(loop.curves.begin(), loop.curves.end());
-        for (auto& c : loop.curves) c.curve = c.curve.reversed();
-      }
+      orientLoop(loop, l == 0);  // the first loop is the outer one (classification is even-odd either way)
       loops.push_back(std::move(loop));
     }
     if (!loops.empty()) face.trim = std::make_shared<Trim>(std::move(loops), tol);
