@@ -9,13 +9,14 @@
 // Header-only: the CAD library (io/cad) uses it without linking silimp_io.
 namespace silimp {
 
-enum class FileFormat { Step, Iges, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
+enum class FileFormat { Step, Iges, Irit, SurfaceJson, SceneJson, Teapot, Mesh, Unknown };
 
-// "STEP", "IGES", "surface JSON", "scene JSON", "Bezier teapot", "mesh", "unknown".
+// "STEP", "IGES", "IRIT", "surface JSON", "scene JSON", "Bezier teapot", "mesh", "unknown".
 inline const char* fileFormatName(FileFormat f) {
   switch (f) {
     case FileFormat::Step: return "STEP";
     case FileFormat::Iges: return "IGES";
+    case FileFormat::Irit: return "IRIT";
     case FileFormat::SurfaceJson: return "surface JSON";
     case FileFormat::SceneJson: return "scene JSON";
     case FileFormat::Teapot: return "Bezier teapot";

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/cad_model.hpp"
 #include "io/cad_sniff.hpp"
+#include "io/irit_reader.hpp"
 #include "io/mesh_reader.hpp"
 #include "io/mesh_sniff.hpp"
 #include "io/scene_json.hpp"
@@ -65,8 +66,10 @@ FileFormat detectFileFormat(const std::string& path) {
       return looksLikeSceneJson(head) ? FileFormat::SceneJson : FileFormat::SurfaceJson;  // the parser names the error
     }
   }
+  if (looksLikeIrit(head)) return FileFormat::Irit;
   if (looksLikeTeapot(head)) return FileFormat::Teapot;
   if (looksLikeMesh(path, head)) return FileFormat::Mesh;
+  if (lowerExtension(path) == ".itd") return FileFormat::Irit;  // damaged IRIT, but named so: precise errors
   return cadFormat(path, head);  // damaged STEP or IGES, but named so: precise errors
 }
 
@@ -85,6 +88,13 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
       obj.warnings = std::move(m.warnings);
       obj.metersPerUnit = m.metersPerUnit;
       break;
+    }
+    case FileFormat::Irit: {
+      IritModel m = readIrit(path);
+      obj.faces = std::move(m.faces);
+      obj.mesh = std::move(m.mesh);
+      obj.warnings = std::move(m.warnings);
+      break;  // IRIT states no length unit: metersPerUnit stays 0
     }
     case FileFormat::SurfaceJson: {
       SurfaceFile f = readSurfaceFile(path);
@@ -111,8 +121,8 @@ SceneObject loadGeometry(const std::string& path, const LoadOptions& options) {
     case FileFormat::SceneJson:
       throw InputError(path + ": is a scene file; give it where a scene is expected (e.g. silimp render)");
     case FileFormat::Unknown:
-      throw InputError(path + ": not a recognised format (STEP, IGES, surface or scene JSON, OBJ, PLY, STL, OFF, "
-                       "teapot)");
+      throw InputError(path + ": not a recognised format (STEP, IGES, IRIT .itd, surface or scene JSON, OBJ, PLY, STL, "
+                       "OFF, teapot)");
   }
   return obj;
 }

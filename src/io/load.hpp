@@ -1,6 +1,7 @@
-// One entry point for every input the program takes: STEP, IGES, native
-// surface JSON, scene JSON, meshes (OBJ/PLY/STL/OFF), subdivision control
-// meshes and Newell's teapot format, recognised by content first.
+// One entry point for every input the program takes: STEP, IGES, IRIT text
+// (.itd), native surface JSON, scene JSON, meshes (OBJ/PLY/STL/OFF),
+// subdivision control meshes and Newell's teapot format, recognised by
+// content first.
 #pragma once
 
 #include <optional>
