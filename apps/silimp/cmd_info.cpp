@@ -109,7 +109,7 @@ int runInfo(const InfoOptions& o) {
 
 const CommandRegistration reg(10, "info", "What a geometry or scene file holds", [](CLI::App& sub) {
   auto o = std::make_shared<InfoOptions>();
-  sub.add_option("FILE", o->file, "STEP, IGES, native surface JSON, scene JSON, mesh (OBJ/PLY/STL/OFF) or teapot file")
+  sub.add_option("FILE", o->file, "STEP, IGES, IRIT (.itd), native surface JSON, scene JSON, mesh (OBJ/PLY/STL/OFF) or teapot file")
       ->required();
   sub.add_flag("--json", o->json, "Print JSON (key \"faces\" holds the number of faces)");
   return [o] { return runInfo(*o); };

@@ -200,7 +200,7 @@ int runRender(const RenderCliOptions& o) {
 const CommandRegistration reg(
     30, "render", "Line drawing of a scene or geometry file as SVG, PDF or PNG (paper Fig. 12)", [](CLI::App& sub) {
       auto o = std::make_shared<RenderCliOptions>();
-      sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, surface JSON, mesh or teapot file")->required();
+      sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")->required();
       sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension)")->required();
       sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(CLI::Range(16, 16384));
       sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(CLI::Range(16, 16384));
