@@ -7,6 +7,8 @@
 //                                           its two halves, ReadDocument and
 //                                           ConvertFaces)
 //   bench_cad --benchmark_filter=Classify   queries per second
+//   bench_cad --benchmark_filter=Irit       IRIT's text (io/irit_reader) against
+//                                           the same surfaces converted to STEP
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <IGESCAFControl_Reader.hxx>
@@ -31,6 +33,7 @@
 #include "io/cad/cad_document.hpp"
 #include "io/cad/cad_reader.hpp"
 #include "io/cad/occt_session.hpp"
+#include "io/irit_reader.hpp"
 
 namespace silimp {
 namespace {
@@ -77,6 +80,13 @@ void BM_ReadCad(benchmark::State& state, const std::string& path) {
   ThreadLimit limit(static_cast<int>(state.range(0)));
   std::size_t faces = 0;
   for (auto _ : state) faces = occt::readCad(path).faces.size();
+  state.counters["faces"] = static_cast<double>(faces);
+}
+
+// The IRIT reader on the whole file.
+void BM_ReadIrit(benchmark::State& state, const std::string& path) {
+  std::size_t faces = 0;
+  for (auto _ : state) faces = readIrit(path).faces.size();
   state.counters["faces"] = static_cast<double>(faces);
 }
 
@@ -177,5 +187,14 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("Classify/TrimInside/" + name).c_str(), BM_ClassifyTrimInside, path);
     benchmark::RegisterBenchmark(("Classify/OcctFClass2d/" + name).c_str(), BM_ClassifyOcctFClass2d, path);
   }
+  // The B-58 as IRIT wrote it, and as OCCT converted it to STEP.
+  const std::string itd = bench::sharedData("cad/irit/ai_b58.itd"), step = bench::sharedData("cad/irit/ai_b58.step");
+  if (!itd.empty())
+    benchmark::RegisterBenchmark("Irit/ReadIrit/ai_b58.itd", BM_ReadIrit, itd)->Unit(benchmark::kMillisecond)->UseRealTime();
+  if (!step.empty())
+    benchmark::RegisterBenchmark("Irit/ReadCad/ai_b58.step", BM_ReadCad, step)
+        ->Arg(1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   return bench::benchmarkMain(argc, argv);
 }
