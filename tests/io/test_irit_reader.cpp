@@ -38,31 +38,28 @@ double smallestSpan(const std::vector<double>& knots) {
   return m;
 }
 
-// The affine change t -> a + b t taking [s0, s1] onto [t0, t1].
-struct Affine {
-  double a = 0, b = 1;
-  Affine(double s0, double s1, double t0, double t1) : a(t0 - (t1 - t0) / (s1 - s0) * s0), b((t1 - t0) / (s1 - s0)) {}
-  double operator()(double s) const { return a + b * s; }
-};
-
 // Relative 1e-12: points and poles to the net's largest coordinate; S_u
 // (S_v) to the largest the net allows (that coordinate times the degree over
 // the smallest knot span) or meets on the grid; knots to the domain's width.
-// (The STEP text carries 12 decimals, so its poles are off by up to 5e-13:
-// against a thin part's own |S_u|, such as the B-58's antenna, that is 4e-11.) When the two domains differ, IRIT's (u,
-// v) are carried to the STEP face's by the affine change between them (and S_u, S_v scaled).
+// The STEP text carries 12 decimals, so its poles are off by up to 5e-13:
+// against a thin part's own |S_u|, such as the B-58's antenna, that is 4e-11.
+// OCCT kept IRIT's parameters: the domains are the same (checked exactly),
+// so (u, v) need no change between the two.
 void expectSameSurface(const NurbsSurface& irit, const NurbsSurface& step, const std::string& what) {
   SCOPED_TRACE(what);
   constexpr double kRel = 1e-12;
   const Domain di = irit.domain(), ds = step.domain();
-  const Affine mu(di.u0, di.u1, ds.u0, ds.u1), mv(di.v0, di.v1, ds.v0, ds.v1);
+  EXPECT_EQ(di.u0, ds.u0);
+  EXPECT_EQ(di.u1, ds.u1);
+  EXPECT_EQ(di.v0, ds.v0);
+  EXPECT_EQ(di.v1, ds.v1);
   const int n = 13;
   std::vector<SurfaceDerivs> a, b;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const double u = di.u0 + di.width() * i / (n - 1), v = di.v0 + di.height() * j / (n - 1);
       a.push_back(irit.derivs(u, v, 1));
-      b.push_back(step.derivs(mu(u), mv(v), 1));
+      b.push_back(step.derivs(u, v, 1));
     }
   const double scale = netScale(irit);
   double suMax = scale * irit.degreeU() / smallestSpan(irit.knotsU()),
@@ -71,8 +68,8 @@ void expectSameSurface(const NurbsSurface& irit, const NurbsSurface& step, const
   double ep = 0, eu = 0, ev = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
     ep = std::max(ep, (a[k].p - b[k].p).norm() / scale);
-    eu = std::max(eu, (a[k].su - mu.b * b[k].su).norm() / suMax);
-    ev = std::max(ev, (a[k].sv - mv.b * b[k].sv).norm() / svMax);
+    eu = std::max(eu, (a[k].su - b[k].su).norm() / suMax);
+    ev = std::max(ev, (a[k].sv - b[k].sv).norm() / svMax);
   }
   EXPECT_LE(ep, kRel);
   EXPECT_LE(eu, kRel);
@@ -83,14 +80,14 @@ void expectSameSurface(const NurbsSurface& irit, const NurbsSurface& step, const
   ASSERT_EQ(irit.nU(), step.nU());
   ASSERT_EQ(irit.nV(), step.nV());
   EXPECT_EQ(irit.rational(), step.rational());
-  // The first and last knot do not enter the basis on the domain (the CAD
-  // reader does not keep OCCT's values there).
+  // The first and last knot do not enter the basis on the domain (the STEP
+  // face's surface, as the CAD reader hands it over, has others there).
   ASSERT_EQ(irit.knotsU().size(), step.knotsU().size());
   ASSERT_EQ(irit.knotsV().size(), step.knotsV().size());
   for (std::size_t k = 1; k + 1 < irit.knotsU().size(); ++k)
-    EXPECT_NEAR(mu(irit.knotsU()[k]), step.knotsU()[k], kRel * ds.width()) << "u knot " << k;
+    EXPECT_NEAR(irit.knotsU()[k], step.knotsU()[k], kRel * ds.width()) << "u knot " << k;
   for (std::size_t k = 1; k + 1 < irit.knotsV().size(); ++k)
-    EXPECT_NEAR(mv(irit.knotsV()[k]), step.knotsV()[k], kRel * ds.height()) << "v knot " << k;
+    EXPECT_NEAR(irit.knotsV()[k], step.knotsV()[k], kRel * ds.height()) << "v knot " << k;
   double pole = 0, weight = 0;
   for (int i = 0; i < irit.nU(); ++i)
     for (int j = 0; j < irit.nV(); ++j) {
