@@ -1,5 +1,5 @@
-// Reading IRIT's text data format (.itd), the format of Gershon Elber's
-// modeller in which the paper's models were made: freeform input of paper §2.2.
+// Reading IRIT's text data format (.itd), written by Gershon Elber's modeller,
+// the paper's own system: freeform input of paper §2.2.
 #pragma once
 
 #include <memory>
