@@ -10,7 +10,8 @@
 
 #include "core/error.hpp"
 #include "io/irit_lexer.hpp"
-#include "io/mesh_welding.hpp"
+#include "io/irit_mesh.hpp"
+#include "io/irit_nets.hpp"
 #include "io/raw_polygons.hpp"
 #include "io/text_file.hpp"
 #include "io/trim_orientation.hpp"
@@ -49,90 +50,11 @@ bool isOtherObject(std::string_view kw) {
   return false;
 }
 
-// E<n>: n Cartesian coordinates; P<n>: a weight, then n coordinates times it.
-struct PointType {
-  bool rational = false;
-  int dims = 0;
-  int numbers() const { return dims + (rational ? 1 : 0); }
-};
-
-// A curve (one direction) or surface (two) as the file states it.
-struct ControlNet {
-  int line = 0;
-  int count[2] = {1, 1};  // points per direction
-  int order[2] = {2, 2};
-  bool periodic[2] = {false, false};
-  std::vector<double> knots[2];  // empty for Bézier
-  PointType type;
-  std::vector<double> numbers;  // type.numbers() per point, u fastest
-  // Points per direction once a periodic direction repeats its first order - 1.
-  int poles(int d) const { return count[d] + (periodic[d] ? order[d] - 1 : 0); }
-  int degree(int d) const { return order[d] - 1; }
-  // The file's point k as (w x, w y, w z, w), absent coordinates 0.
-  Vec4 homogeneous(std::size_t k) const {
-    const double* p = numbers.data() + k * static_cast<std::size_t>(type.numbers());
-    Vec4 h(0.0, 0.0, 0.0, 1.0);
-    if (type.rational) {
-      h[3] = p[0];
-      for (int c = 0; c < type.dims; ++c) h[c] = p[1 + c];
-    } else {
-      for (int c = 0; c < type.dims; ++c) h[c] = p[c];
-    }
-    return h;
-  }
-  std::vector<double> flatKnots(int d) const {
-    return knots[d].empty() ? clampedUniformKnots(degree(d), poles(d), 0.0, 1.0) : knots[d];
-  }
-};
-
 // What an object hands down to the objects and surfaces inside it.
 struct Context {
   std::string name;
   std::optional<Vec3> color;
 };
-
-// The flat KVP vector continues the spacing of its domain's knots past both
-// ends (periodicToFlatKnots of those knots gives it back): only then do the
-// wrapped poles close the direction smoothly.
-bool periodicSpacing(const std::vector<double>& flat, int degree, int distinctPoles) {
-  const std::vector<double> period(flat.begin() + degree, flat.begin() + degree + distinctPoles + 1);
-  const std::vector<double> expected = periodicToFlatKnots(period, degree);
-  const double tol = 1e-12 * std::max(1.0, std::abs(period.back()) + std::abs(period.front()));
-  for (std::size_t i = 0; i < flat.size(); ++i)
-    if (std::abs(flat[i] - expected[i]) > tol) return false;
-  return true;
-}
-
-// The first and last pole rows across direction u (alongU) or v coincide
-// and S_u (S_v) agrees on both sides of that seam, to 1e-5 of its largest
-// value there: IRIT writes 6 significant digits, so the 45-degree weights
-// and poles of a full turn make the tangents differ by about 1e-6.
-bool closesSmoothly(const NurbsSurface& s, bool alongU) {
-  const int n = alongU ? s.nU() : s.nV(), m = alongU ? s.nV() : s.nU();
-  double scale = 0.0;
-  for (const Vec4& h : s.homogeneousPoles()) scale = std::max(scale, h.cwiseAbs().maxCoeff());
-  for (int k = 0; k < m; ++k) {
-    const Vec4& a = alongU ? s.hpole(0, k) : s.hpole(k, 0);
-    const Vec4& b = alongU ? s.hpole(n - 1, k) : s.hpole(k, n - 1);
-    if ((a - b).cwiseAbs().maxCoeff() > 1e-12 * scale) return false;
-  }
-  const Domain d = s.domain();
-  const double lo = alongU ? d.u0 : d.v0, hi = alongU ? d.u1 : d.v1;
-  const double a0 = alongU ? d.v0 : d.u0, a1 = alongU ? d.v1 : d.u1;
-  const int samples = 4 * m + 1;
-  std::vector<std::pair<Vec3, Vec3>> across;
-  double largest = 0.0;
-  for (int k = 0; k < samples; ++k) {
-    const double t = a0 + (a1 - a0) * k / (samples - 1);
-    const SurfaceDerivs e0 = alongU ? s.derivs(lo, t, 1) : s.derivs(t, lo, 1);
-    const SurfaceDerivs e1 = alongU ? s.derivs(hi, t, 1) : s.derivs(t, hi, 1);
-    across.emplace_back(alongU ? e0.su : e0.sv, alongU ? e1.su : e1.sv);
-    largest = std::max({largest, across.back().first.norm(), across.back().second.norm()});
-  }
-  for (const auto& [d0, d1] : across)
-    if (!((d0 - d1).norm() <= 1e-5 * largest)) return false;
-  return true;
-}
 
 class Parser {
  public:
@@ -308,10 +230,10 @@ class Parser {
     }
   }
 
-  PointType pointType(const std::string& what) {
+  IritPointType pointType(const std::string& what) {
     const int line = lex_.peek().line;
     const std::string_view w = word("the point type of the " + what);
-    PointType p;
+    IritPointType p;
     if (w.size() == 2 && (w[0] == 'E' || w[0] == 'P' || w[0] == 'e' || w[0] == 'p') && w[1] >= '1' && w[1] <= '9') {
       p.rational = w[0] == 'P' || w[0] == 'p';
       p.dims = w[1] - '0';
@@ -323,7 +245,7 @@ class Parser {
   }
 
   // [KV ...] or [KVP ...] for `n` points of `order`.
-  std::vector<double> knotVector(ControlNet& net, int d, const std::string& what) {
+  std::vector<double> knotVector(IritNet& net, int d, const std::string& what) {
     const IritToken open = take("a knot vector");
     if (open.kind != Kind::Open)
       fail(open.line, "expected the " + what + " knot vector [KV ...], found " + describe(open));
@@ -354,7 +276,7 @@ class Parser {
     }
     return knots;
   }
-  static std::string sizeRule(const ControlNet& net, int d) {
+  static std::string sizeRule(const IritNet& net, int d) {
     const std::string n = std::to_string(net.count[d]), o = std::to_string(net.order[d]);
     return net.periodic[d] ? "(KVP: " + n + " points + 2 x order " + o + " - 1)"
                            : "(" + n + " points + order " + o + ")";
@@ -362,8 +284,8 @@ class Parser {
 
   // After "[SURFACE" or "[CURVE": the rest of it, up to and with its ']'.
   // nullopt for the power basis, which is read past.
-  std::optional<ControlNet> net(int directions, int line, const std::string& what) {
-    ControlNet net;
+  std::optional<IritNet> net(int directions, int line, const std::string& what) {
+    IritNet net;
     net.line = line;
     const std::string_view type = word("BSPLINE or BEZIER after " + what);
     const bool bezier = sameWord(type, "BEZIER");
@@ -398,7 +320,7 @@ class Parser {
     return net;
   }
 
-  void controlPoint(ControlNet& net, long long k) {
+  void controlPoint(IritNet& net, long long k) {
     const std::string which = "control point " + std::to_string(k + 1);
     const IritToken open = take(which);
     if (open.kind != Kind::Open) fail(open.line, "expected " + which + " '[', found " + describe(open));
@@ -419,37 +341,16 @@ class Parser {
     return std::string(buf, r.ptr);
   }
 
-  std::shared_ptr<NurbsSurface> buildSurface(const ControlNet& net) {
-    const int nu = net.poles(0), nv = net.poles(1);
-    std::vector<Vec4> h(static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv));
-    for (int i = 0; i < nu; ++i)
-      for (int j = 0; j < nv; ++j)
-        h[static_cast<std::size_t>(i) * nv + j] =
-            net.homogeneous(static_cast<std::size_t>(j % net.count[1]) * net.count[0] + i % net.count[0]);
-    std::shared_ptr<NurbsSurface> s;
+  std::shared_ptr<NurbsSurface> surfaceOf(const IritNet& net) const {
     try {
-      s = std::make_shared<NurbsSurface>(NurbsSurface::fromHomogeneous(net.degree(0), net.degree(1), net.flatKnots(0),
-                                                                       net.flatKnots(1), nu, nv, std::move(h)));
+      return std::make_shared<NurbsSurface>(buildSurface(net));
     } catch (const InputError& e) {
       fail(net.line, e.what());
     }
-    bool periodic[2];
-    for (int d = 0; d < 2; ++d)
-      periodic[d] =
-          net.periodic[d] ? periodicSpacing(net.knots[d], net.degree(d), net.count[d]) : closesSmoothly(*s, d == 0);
-    s->setPeriodic(periodic[0], periodic[1]);
-    return s;
   }
-
-  NurbsCurve2 buildCurve(const ControlNet& net) {
-    const int n = net.poles(0);
-    std::vector<Vec3> h(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      const Vec4 p = net.homogeneous(static_cast<std::size_t>(i % net.count[0]));
-      h[static_cast<std::size_t>(i)] = Vec3(p[0], p[1], p[3]);  // (w u, w v, w): a z in parameter space is dropped
-    }
+  NurbsCurve2 curveOf(const IritNet& net) const {
     try {
-      return NurbsCurve2::fromHomogeneous(net.degree(0), net.flatKnots(0), std::move(h));
+      return buildCurve(net);
     } catch (const InputError& e) {
       fail(net.line, e.what());
     }
@@ -458,13 +359,13 @@ class Parser {
   // After "[SURFACE".
   void surface(const Context& ctx, int line) {
     const int index = model_.surfaceCount++;
-    const std::optional<ControlNet> n = net(2, line, "SURFACE");
+    const std::optional<IritNet> n = net(2, line, "SURFACE");
     if (!n) {
       skipped_.push_back("surface " + std::to_string(index) + faceName(ctx) + " (line " + std::to_string(line) +
                          "): power-basis surfaces are not supported");
       return;
     }
-    model_.faces.push_back(makeFace(ctx, index, buildSurface(*n)));
+    model_.faces.push_back(makeFace(ctx, index, surfaceOf(*n)));
   }
 
   Face makeFace(const Context& ctx, int index, std::shared_ptr<NurbsSurface> s) const {
@@ -501,9 +402,9 @@ class Parser {
         if (surf) fail(at, "a second SURFACE in one TRIMSRF");
         Scope scope(*this, "SURFACE", at);
         index = model_.surfaceCount++;
-        const std::optional<ControlNet> n = net(2, at, "SURFACE");
+        const std::optional<IritNet> n = net(2, at, "SURFACE");
         if (!n) fail(at, "power-basis surfaces are not supported");
-        surf = buildSurface(*n);
+        surf = surfaceOf(*n);
       } else if (sameWord(kw, "TRIMCRV")) {
         Scope scope(*this, "TRIMCRV", at);
         loops.push_back(trimLoop(at));
@@ -531,10 +432,10 @@ class Parser {
       items("TRIMCRVSEG", [&](std::string_view ckw, int cat) {
         if (!sameWord(ckw, "CURVE")) return attribute(ckw, unused, cat);
         Scope curveScope(*this, "CURVE", cat);
-        const std::optional<ControlNet> n = net(1, cat, "CURVE");
+        const std::optional<IritNet> n = net(1, cat, "CURVE");
         if (!n) fail(cat, "power-basis trimming curves are not supported");
         if (n->type.dims < 2) fail(cat, "a trimming curve needs (u, v) points (E2/P2 or more)");
-        if (!have) curves.push_back(TrimCurve{buildCurve(*n)});
+        if (!have) curves.push_back(TrimCurve{curveOf(*n)});
         have = true;
       });
       if (!have) fail(at, "TRIMCRVSEG without a CURVE");
@@ -606,44 +507,17 @@ class Parser {
     close("POLYGON (more vertices than its count " + std::to_string(n) + ")");
   }
 
-  // Polygons become one welded mesh, each fanned from its first corner.
   void finish() {
     for (const std::string& s : skipped_) model_.warnings.push_back("skipped " + s);
     for (const auto& [kw, n] : ignored_)
       model_.warnings.push_back("ignored " + std::to_string(n) + " " + kw +
                                 " object(s): " + (kw == "CURVE" ? "curves are not faces" : "not a surface or polygon"));
     if (!polys_.faceSizes.empty()) {
-      weldAndCompact(polys_, true, &model_.warnings);
-      auto mesh = std::make_shared<TriMesh>();
-      mesh->positions = std::move(polys_.positions);
-      std::size_t at = 0, concave = 0;
-      bool polygons = false;
-      for (int size : polys_.faceSizes) {
-        const int* c = polys_.faceIndices.data() + at;
-        Vec3 normal = Vec3::Zero();  // Newell's normal
-        for (int k = 0; k < size; ++k) normal += mesh->positions[c[k]].cross(mesh->positions[c[(k + 1) % size]]);
-        bool convex = true;
-        for (int k = 0; k < size; ++k) {
-          const Vec3 &a = mesh->positions[c[k]], &b = mesh->positions[c[(k + 1) % size]],
-                     &d = mesh->positions[c[(k + 2) % size]];
-          convex = convex && (b - a).cross(d - b).dot(normal) >= 0.0;
-        }
-        concave += convex ? 0 : 1;
-        for (int k = 1; k + 1 < size; ++k) mesh->triangles.emplace_back(c[0], c[k], c[k + 1]);
-        polygons = polygons || size > 3;
-        at += static_cast<std::size_t>(size);
-      }
-      if (polygons) mesh->polygonSizes = polys_.faceSizes;
-      if (concave)
-        model_.warnings.push_back(std::to_string(concave) +
-                                  " non-convex polygon(s) cut into triangles from their first vertex (may overlap)");
-      if (!mesh->triangles.empty()) {
-        try {
-          validateMesh(*mesh);
-        } catch (const InputError& e) {
-          throw InputError(path_ + ": polygons: " + e.what());
-        }
-        model_.mesh = std::move(mesh);
+      try {
+        TriMesh mesh = polygonsToMesh(std::move(polys_), model_.warnings);
+        if (mesh.triangleCount() > 0) model_.mesh = std::make_shared<TriMesh>(std::move(mesh));
+      } catch (const InputError& e) {
+        throw InputError(path_ + ": polygons: " + e.what());
       }
     }
     if (model_.faces.empty() && !model_.mesh)
