@@ -191,8 +191,10 @@ int runRender(const RenderCliOptions& o) {
   if (!o.common.quiet) {
     std::size_t visible = 0;
     for (const StrokePiece& p : r.pieces) visible += p.visible;
-    const std::string missing =
+    std::string missing =
         skipped == 0 ? "" : ", " + std::to_string(skipped) + (skipped == 1 ? " face skipped" : " faces skipped");
+    if (r.strokesCut > 0)
+      missing += ", " + std::to_string(r.strokesCut) + " strokes cut at non-finite points (an internal error)";
     std::fprintf(stderr,
                  "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths%s; %.0f ms "
                  "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",

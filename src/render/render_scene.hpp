@@ -61,6 +61,9 @@ struct RenderResult {
   Drawing drawing;
   RenderTimings ms;
   int triangles = 0;  // rasterised by the depth buffer's tessellation
+  // Strokes that reached visibility with a non-finite vertex (an internal
+  // error: debug builds stop; release cuts them there and says so).
+  int strokesCut = 0;
 };
 
 // Frames the camera on the parts' framing triangles, then tessellates each
@@ -69,7 +72,8 @@ SceneView prepareView(const PreparedScene& scene, const ViewRequest& view, const
 
 // Hidden-line removal and styling of given strokes on the scene's parts
 // (the back half of the pipeline; tests and tools may bring their own
-// strokes), drawn at the view's size.
+// strokes), drawn at the view's size. The one place strokes enter
+// visibility: non-finite vertices are caught here (RenderResult::strokesCut).
 RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
                            const RenderOptions& options);
 

@@ -2,6 +2,7 @@
 // that need no strokes of their own. SceneRenderer and renderScene, which
 // also call the importance and stroke stages, live in render_scene.cpp.
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 
@@ -31,6 +32,37 @@ std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
     if (p.framing) v[p.id.index] = p.framing->positions;
   for (const MeshPart& m : scene.meshes()) v[m.id.index] = m.data.mesh->positions;
   return v;
+}
+
+bool finite(const StrokeVertex& v) { return v.p.allFinite() && v.n.allFinite() && v.uv.allFinite() && v.mesh.bary.allFinite(); }
+
+// Strokes enter visibility here: a non-finite vertex is an internal error
+// (debug builds stop on it); in release the stroke is cut there into its
+// finite runs, and the number of strokes cut is reported.
+int cutAtNonFinite(std::vector<Stroke>& strokes) {
+  int cut = 0;
+  std::vector<Stroke> extra;
+  for (Stroke& s : strokes) {
+    if (std::all_of(s.points.begin(), s.points.end(), finite)) continue;
+    ++cut;
+    std::vector<StrokeVertex> all = std::move(s.points);
+    s.points.clear();
+    bool first = true;
+    for (std::size_t i = 0; i < all.size();) {
+      std::size_t j = i;
+      while (j < all.size() && finite(all[j])) ++j;
+      if (j > i) {
+        Stroke piece{s.kind, s.part, {all.begin() + static_cast<std::ptrdiff_t>(i), all.begin() + static_cast<std::ptrdiff_t>(j)},
+                     s.level};
+        if (first) s = std::move(piece), first = false;
+        else extra.push_back(std::move(piece));
+      }
+      i = j + 1;
+    }
+  }
+  assert(cut == 0 && "a stroke with a non-finite vertex reached visibility");
+  for (Stroke& s : extra) strokes.push_back(std::move(s));
+  return cut;
 }
 
 }  // namespace
@@ -69,6 +101,7 @@ RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, st
   r.triangles = view.tessellation.triangleCount();
   r.ms.tessellate = view.msTessellate;
   r.ms.depth = view.msDepth;
+  r.strokesCut = cutAtNonFinite(strokes);
   auto t0 = std::chrono::steady_clock::now();
   VisibilityOptions vo;
   vo.spacing = options.sampleSpacing;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
+#include "strokes/fields.hpp"
 #include "strokes/mesh_vertex.hpp"
 
 namespace silimp {
@@ -160,7 +161,8 @@ class Splitter {
            const VisibilityOptions& o, const MeshReach* reach)
       : st_(stroke), index_(index), kind_(scene.kind(stroke.part)), buf_(buf), o_(o), reach_(reach) {
     if (kind_ == PartKind::Surface) {
-      const ParametricSurface& surf = *scene.surface(stroke.part).face->surface;
+      face_ = scene.surface(stroke.part).face;
+      const ParametricSurface& surf = *face_->surface;
       surface_ = &surf;
       const Domain d = surf.domain();
       wrapU_ = surf.periodicU() ? d.width() : 0.0;
@@ -312,8 +314,16 @@ class Splitter {
       StrokeVertex v = at(g);
       // A cut between two vertices: the point on the surface at the
       // interpolated (u,v), not on the chord, so that p = S(uv) holds for
-      // every output point (lines JSON).
-      if (surface_ && g != std::floor(g)) v.p = surface_->point(v.uv.x(), v.uv.y());
+      // every output point (lines JSON); put back on the stroke's equation
+      // where it has one (silhouettes, isoclines).
+      if (surface_ && g != std::floor(g)) {
+        if (st_.level) {
+          Vec2 uv = v.uv;
+          if (pullOntoLevel(*surface_, surface_->domain(), *st_.level, uv)) v.uv = uv;
+          v.n = face_->outward(surface_->evaluate(v.uv.x(), v.uv.y()).f.n);
+        }
+        v.p = surface_->point(v.uv.x(), v.uv.y());
+      }
       if (!piece.points.empty() && (piece.points.back().p - v.p).squaredNorm() <= 1e-24 * (1.0 + v.p.squaredNorm()))
         return;
       piece.points.push_back(v);
@@ -334,7 +344,8 @@ class Splitter {
   const DepthBuffer& buf_;
   const VisibilityOptions& o_;
   const MeshReach* reach_;  // mesh silhouettes: their mesh's reach
-  const ParametricSurface* surface_ = nullptr;  // surface strokes: their face's surface
+  const Face* face_ = nullptr;                  // surface strokes: their face
+  const ParametricSurface* surface_ = nullptr;  // and its surface
   const MeshData* mesh_ = nullptr;              // mesh strokes: their mesh
   double wrapU_ = 0.0, wrapV_ = 0.0, u0_ = 0.0, v0_ = 0.0;
   std::vector<double> arc_;

@@ -64,4 +64,28 @@ std::optional<Vec2> levelCorrection(const SurfaceDerivs& d, const Inclination& f
   return Vec2(-(f.f - f0) / g2 * *g);
 }
 
+Inclination levelFunction(const StrokeLevel& level, const SurfacePoint& p) {
+  if (!level.eye) return inclination(p, level.d);
+  // g = N.w, w = (S - C)/r: g_u = N_u.w + N.(S_u - w (w.S_u))/r = N_u.w - g (w.S_u)/r.
+  const Vec3 w0 = p.d.p - *level.eye;
+  const double r = w0.norm();
+  if (!(r > 0.0)) return {};
+  const Vec3 w = w0 / r;
+  const double g = p.f.n.dot(w);
+  return {g, p.f.nu.dot(w) - g * w.dot(p.d.su) / r, p.f.nv.dot(w) - g * w.dot(p.d.sv) / r};
+}
+
+bool pullOntoLevel(const ParametricSurface& s, const Domain& domain, const StrokeLevel& level, Vec2& uv) {
+  SurfacePoint sp = s.evaluate(uv.x(), uv.y());
+  for (int it = 0; it < 8; ++it) {
+    const Inclination f = levelFunction(level, sp);
+    if (std::abs(f.f - level.f0) <= 1e-10) return true;
+    const std::optional<Vec2> delta = levelCorrection(sp.d, f, level.f0);
+    if (!delta || !delta->allFinite()) return false;
+    uv = domain.clamp(uv + *delta);
+    sp = s.evaluate(uv.x(), uv.y());
+  }
+  return std::abs(levelFunction(level, sp).f - level.f0) <= 1e-10;
+}
+
 }  // namespace silimp

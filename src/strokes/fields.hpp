@@ -6,6 +6,8 @@
 #include <optional>
 
 #include "nurbs/differential.hpp"
+#include "nurbs/parametric.hpp"
+#include "strokes/stroke.hpp"
 
 namespace silimp {
 
@@ -45,5 +47,12 @@ std::optional<Vec2> fieldDirection(const DirectionField& field, const SurfacePoi
 // surface gradient (the shortest 3-D correction): returns the parameter
 // change -(f - f0) G^-1 grad f / |grad f|^2, or null at a singular point.
 std::optional<Vec2> levelCorrection(const SurfaceDerivs& d, const Inclination& f, double f0);
+
+// The level function at p with its parameter partials.
+Inclination levelFunction(const StrokeLevel& level, const SurfacePoint& p);
+
+// Moves uv onto the level set by Newton steps along the surface gradient
+// (kept inside `domain`); true when |f - f0| <= 1e-10 after at most 8.
+bool pullOntoLevel(const ParametricSurface& s, const Domain& domain, const StrokeLevel& level, Vec2& uv);
 
 }  // namespace silimp

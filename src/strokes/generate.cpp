@@ -126,7 +126,7 @@ class Generator {
           so.chordTol = scene_.lineTolerance();
           for (auto& line : surfaceSilhouettes(*p.face, p.patches, view, so)) {
             sampleImportance(p, line);
-            jobs[j].push_back({StrokeKind::Silhouette, p.id, std::move(line)});
+            jobs[j].push_back({StrokeKind::Silhouette, p.id, std::move(line), silhouetteLevel(view)});
           }
         } else {
           const MeshPart& m = meshes[j - surfaces.size()];
@@ -329,8 +329,20 @@ class Generator {
       for (std::size_t i = a; i < b; ++i) traced[i] = trace(f, static_cast<int>(i), view);
     });
     if (style_.separation > 0.0) separateStrokes(traced, style_.separation * diag_);
-    for (std::size_t i = 0; i < traced.size(); ++i)
-      built.push_back({f.kind, f.seeds[i].part, std::move(traced[i].points)});
+    for (std::size_t i = 0; i < traced.size(); ++i) {
+      const Seed& seed = f.seeds[i];
+      built.push_back({f.kind, seed.part, std::move(traced[i].points), isoclineLevel(f, static_cast<int>(i), view)});
+    }
+  }
+
+  // An isocline on a surface part keeps N.d at its seed's value.
+  std::optional<StrokeLevel> isoclineLevel(const Family& f, int i, const ViewSpec* view) const {
+    const Seed& s = f.seeds[i];
+    if ((i % 2 ? f.odd : f.even) != FieldKind::Isocline || scene_.kind(s.part) != PartKind::Surface) return std::nullopt;
+    StrokeLevel level;
+    level.d = directionFor(f, s, view);
+    level.f0 = scene_.surface(s.part).face->surface->evaluate(s.uv.x(), s.uv.y()).f.n.dot(level.d);
+    return level;
   }
 
   // The direction d of f = N.d for a seed: perspective isoclines keep the

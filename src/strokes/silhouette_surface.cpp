@@ -15,18 +15,18 @@ double silhouetteFunction(const ViewSpec& view, const SurfacePoint& p) {
   return r > 0.0 ? p.f.n.dot(w) / r : 0.0;
 }
 
+StrokeLevel silhouetteLevel(const ViewSpec& view) {
+  StrokeLevel level;
+  level.d = view.direction;
+  if (view.projection == Projection::Perspective) level.eye = view.eye;
+  return level;
+}
+
 namespace {
 
 // The function with its parameter partials.
 Inclination silhouetteWithPartials(const ViewSpec& view, const SurfacePoint& p) {
-  if (view.projection == Projection::Orthographic) return inclination(p, view.direction);
-  // g = N.w, w = (S - C)/r: g_u = N_u.w + N.(S_u - w (w.S_u))/r = N_u.w - g (w.S_u)/r.
-  const Vec3 w0 = p.d.p - view.eye;
-  const double r = w0.norm();
-  if (!(r > 0.0)) return {};
-  const Vec3 w = w0 / r;
-  const double g = p.f.n.dot(w);
-  return {g, p.f.nu.dot(w) - g * w.dot(p.d.su) / r, p.f.nv.dot(w) - g * w.dot(p.d.sv) / r};
+  return levelFunction(silhouetteLevel(view), p);
 }
 
 struct CurvePoint {

@@ -17,6 +17,8 @@ namespace silimp {
 // direction) or N.(S - C)/|S - C| (perspective): the cosine between the
 // normal and the line of sight, zero on the silhouette.
 double silhouetteFunction(const ViewSpec& view, const SurfacePoint& p);
+// The same as the equation of the view's silhouettes.
+StrokeLevel silhouetteLevel(const ViewSpec& view);
 
 struct SilhouetteOptions {
   double chordTol = 1e-4;  // 3-D: chords of the polylines stay this close to the curve

@@ -2,6 +2,7 @@
 // per-vertex surface data, and per stroke its kind (paper §3, Algorithm 1).
 #pragma once
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -32,10 +33,23 @@ struct StrokeVertex {
   float tone = 0.0f;       // shading tone 1 - max(0, N.L) in [0, 1]
 };
 
+// The equation a stroke's points satisfy, where it has one (paper §3):
+// N.d = f0 (isoclines of a fixed direction, orthographic silhouettes with
+// f0 = 0), or, with an eye C, N.(S - C)/|S - C| = 0 (perspective
+// silhouettes). N is the surface's own S_u x S_v normal, unflipped.
+struct StrokeLevel {
+  Vec3 d = Vec3::UnitZ();
+  double f0 = 0.0;
+  std::optional<Vec3> eye;
+};
+
 struct Stroke {
   StrokeKind kind = StrokeKind::Isocline;
   PartId part;  // the part it lies on (PreparedScene)
   std::vector<StrokeVertex> points;
+  // Surface silhouettes and isoclines: their equation (points that visibility
+  // cuts between vertices are put back on it).
+  std::optional<StrokeLevel> level;
 };
 
 }  // namespace silimp
