@@ -118,8 +118,10 @@ HlrLines hiddenLines(const std::string& path, const HlrView& view, const HlrOpti
     }
     // Edges whose faces meet at less than the crease angle are smooth joins.
     if (options.smoothAngleDegrees > 0.0) encodeSmoothJoins(shape, options.smoothAngleDegrees * M_PI / 180.0);
-    // The projector's z points towards the viewer.
-    const gp_Ax2 axes(gp_Pnt(view.target.x(), view.target.y(), view.target.z()), dir(-view.forward), dir(view.right));
+    // The projector's z points towards the viewer. Its origin is the world's:
+    // the exact algorithm's output leaves out the projector's translation
+    // while the polygonal one applies it, and an orthographic view needs none.
+    const gp_Ax2 axes(gp_Pnt(0.0, 0.0, 0.0), dir(-view.forward), dir(view.right));
     const HLRAlgo_Projector projector(axes);
     if (options.exact) {
       Handle(HLRBRep_Algo) algo = new HLRBRep_Algo();
