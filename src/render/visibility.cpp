@@ -54,6 +54,19 @@ struct Probe {
     return false;
   }
 
+  // The primitive of the pixel at (bx, by) covers that very position and
+  // lies nearer than the point by more than `margin` buffer pixels beyond
+  // the tolerances: a surface well in front, not the faces the point lies on.
+  bool farBehind(double bx, double by, double margin) const {
+    const int x = static_cast<int>(std::floor(bx)), y = static_cast<int>(std::floor(by));
+    if (!buf.inside(x, y)) return false;
+    const int prim = buf.primitive(x, y);
+    if (prim < 0 || !buf.covers(prim, bx, by)) return false;
+    const double dz = z - std::max<double>(buf.depth(x, y), buf.planeDepth(prim, bx, by));
+    const double slope = buf.depthSlope(prim) / pix;
+    return dz / std::sqrt(1.0 + slope * slope) > margin * pix + tolPerp + 1.5 * buf.partTolerance(buf.partOf(prim));
+  }
+
   // The pixel at (bx, by) shows the point's own surface facing the other
   // way, nearer than the point.
   bool foldInFront(double bx, double by) const {
@@ -134,6 +147,11 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
       for (double k : {0.75, 1.5})
         if (!probe.occluded(bx + k * out.x(), by + k * out.y())) return true;
   } else if (kind == StrokeKind::Boundary || kind == StrokeKind::Crease) {
+    // An edge lies on its faces' outlines, so a pixel beside it may show it
+    // where its own pixel shows one of those faces; not where a surface
+    // well in front covers it (an edge just inside the outline of another
+    // face, seen at a grazing angle, would come through in pieces).
+    if (probe.farBehind(bx, by, 3.0)) return false;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if ((dx || dy) && !probe.occluded(bx + dx, by + dy)) return true;
@@ -299,11 +317,14 @@ class Splitter {
     return v;
   }
 
+  // Position along the stroke's whole line (its share of it when the line
+  // runs on across parts).
   double arcAt(double g) const {
     const int last = static_cast<int>(arc_.size()) - 1;
-    if (last <= 0 || !(total_ > 0.0)) return 0.0;
+    if (last <= 0 || !(total_ > 0.0)) return st_.arcBegin;
     const StrokeParam q = paramAt(g, last);
-    return (arc_[q.i] + q.t * (arc_[q.i + 1] - arc_[q.i])) / total_;
+    const double own = (arc_[q.i] + q.t * (arc_[q.i + 1] - arc_[q.i])) / total_;
+    return st_.arcBegin + own * (st_.arcEnd - st_.arcBegin);
   }
 
   void emit(double g0, double g1, bool visible, std::vector<StrokePiece>& out) const {
