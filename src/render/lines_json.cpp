@@ -27,6 +27,7 @@ std::string linesJson(const Camera& camera, const PreparedScene& scene, const st
     e["type"] = std::string(strokeKindName(s.kind));
     e["part"] = s.part.index;
     e["object"] = scene.objectOf(s.part);
+    if (s.line) e["line"] = *s.line;
     json p3 = json::array(), p2 = json::array();
     for (std::size_t i = 0; i < piece.points.size(); ++i) {
       p3.push_back(vec3(piece.points[i].p));

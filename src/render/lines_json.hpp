@@ -13,14 +13,15 @@ namespace silimp {
 
 // {"view": {"projection": "orthographic"|"perspective", "direction": [x,y,z],
 //   "eye": [x,y,z]},
-//  "strokes": [{"type": kind name, "part": index, "object": index,
+//  "strokes": [{"type": kind name, "part": index, "object": index, "line": n,
 //   surface parts: "face": index, "uv": [[u,v]...];
 //   mesh parts: "triangle": [t...], "barycentric": [[b1,b2]...];
 //   "points3d": [[x,y,z]...], "points2d": [[x,y]...]}]}
 // One entry per visible piece, in the pieces' order: the part (PartId) it
 // lies on, that part's object and face (the object's face index) or, per
-// point, the mesh triangle and barycentrics; points2d in output pixels (y
-// down). Hidden pieces are left out.
+// point, the mesh triangle and barycentrics; "line" (only for strokes that
+// run on across parts, Stroke::line) numbers the line among the strokes of
+// its type; points2d in output pixels (y down). Hidden pieces are left out.
 std::string linesJson(const Camera& camera, const PreparedScene& scene, const std::vector<Stroke>& strokes,
                       const std::vector<StrokePiece>& pieces);
 

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "strokes/edges.hpp"
+#include "strokes/line_joins.hpp"
 #include "strokes/mesh_tracer.hpp"
+#include "strokes/seam_crossing.hpp"
 #include "strokes/separation.hpp"
 #include "strokes/shading.hpp"
 #include "strokes/silhouette_mesh.hpp"
@@ -60,7 +63,8 @@ std::vector<Stroke> finished(std::vector<Stroke> built, std::span<const Light> l
 
 class Generator {
  public:
-  explicit Generator(const PreparedScene& scene) : scene_(scene), style_(scene.scene().style) {
+  explicit Generator(const PreparedScene& scene)
+      : scene_(scene), style_(scene.scene().style), seams_(std::make_unique<SeamIndex>(scene)) {
     diag_ = scene.diagonal();
     if (scene.scene().objects.empty()) return;
     if (!(diag_ > 0.0) || !std::isfinite(diag_))
@@ -137,6 +141,8 @@ class Generator {
     });
     for (auto& job : jobs)
       for (Stroke& s : job) out.push_back(std::move(s));
+    // Silhouettes that run on from face to face are one line.
+    joinLines(out, 4.0 * scene_.lineTolerance(), 0);
     return out;
   }
 
@@ -329,9 +335,77 @@ class Generator {
       for (std::size_t i = a; i < b; ++i) traced[i] = trace(f, static_cast<int>(i), view);
     });
     if (style_.separation > 0.0) separateStrokes(traced, style_.separation * diag_);
-    for (std::size_t i = 0; i < traced.size(); ++i) {
-      const Seed& seed = f.seeds[i];
-      built.push_back({f.kind, seed.part, std::move(traced[i].points), isoclineLevel(f, static_cast<int>(i), view)});
+    // Strokes that leave their face through a smooth join run on across it.
+    std::vector<std::vector<Stroke>> lines(traced.size());
+    parallelFor(traced.size(), 16, [&](std::size_t a, std::size_t b) {
+      for (std::size_t i = a; i < b; ++i) lines[i] = strokeLine(f, static_cast<int>(i), view, std::move(traced[i]));
+    });
+    int next = 0;
+    for (auto& line : lines) {
+      if (line.size() > 1) {
+        for (Stroke& s : line) s.line = next;
+        ++next;
+      }
+      for (Stroke& s : line) built.push_back(std::move(s));
+    }
+  }
+
+  // The stroke of seed i and, where it leaves its face through a smooth
+  // join, the strokes that continue it on the faces beyond (at most
+  // kMaxCrossings each way), in order along the line.
+  static constexpr int kMaxCrossings = 8;
+  std::vector<Stroke> strokeLine(const Family& f, int i, const ViewSpec* view, TracedStroke t) const {
+    const Seed& seed = f.seeds[i];
+    std::vector<Stroke> line;
+    const FieldKind kind = i % 2 ? f.odd : f.even;
+    const bool crosses = kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
+    std::vector<Stroke> before, after;
+    if (crosses && t.points.size() >= 2) {
+      const DirectionField field{kind, directionFor(f, seed, view), diag_};
+      continueLine(f, seed.part, t.exitBefore, field, before);
+      continueLine(f, seed.part, t.exitAfter, field, after);
+    }
+    for (auto it = before.rbegin(); it != before.rend(); ++it) {
+      std::reverse(it->points.begin(), it->points.end());
+      line.push_back(std::move(*it));
+    }
+    line.push_back({f.kind, seed.part, std::move(t.points), isoclineLevel(f, i, view)});
+    for (Stroke& s : after) line.push_back(std::move(s));
+    if (line.size() > 1) {
+      std::vector<double> length(line.size(), 0.0);
+      double total = 0.0;
+      for (std::size_t k = 0; k < line.size(); ++k) {
+        for (std::size_t v = 1; v < line[k].points.size(); ++v)
+          length[k] += (line[k].points[v].p - line[k].points[v - 1].p).norm();
+        total += length[k];
+      }
+      double at = 0.0;
+      for (std::size_t k = 0; k < line.size() && total > 0.0; ++k) {
+        line[k].arcBegin = at / total;
+        at += length[k];
+        line[k].arcEnd = at / total;
+      }
+    }
+    return line;
+  }
+
+  // Follows an exit across smooth joins, appending one stroke per face.
+  void continueLine(const Family& f, PartId part, std::optional<TraceExit> exit, const DirectionField& field,
+                    std::vector<Stroke>& out) const {
+    for (int hop = 0; hop < kMaxCrossings && exit; ++hop) {
+      const std::optional<SeamEntry> entry = seams_->across(scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
+      if (!entry) return;
+      const SurfacePart& p = scene_.surface(entry->part);
+      TraceOptions to = traceOptions(f, p);
+      TracedStroke t = continueOnSurface(*p.face, entry->uv, exit->tangent, exit->remaining, field, to);
+      if (t.points.size() < 2) return;
+      std::optional<StrokeLevel> level;
+      if (field.kind == FieldKind::Isocline) {
+        level = StrokeLevel{field.d, p.face->surface->evaluate(entry->uv.x(), entry->uv.y()).f.n.dot(field.d), {}};
+      }
+      out.push_back({f.kind, p.id, std::move(t.points), level});
+      part = p.id;
+      exit = t.exitAfter;
     }
   }
 
@@ -357,6 +431,15 @@ class Generator {
     return Vec3::UnitZ();  // unused by curvature and iso-parametric lines
   }
 
+  TraceOptions traceOptions(const Family& f, const SurfacePart& p) const {
+    TraceOptions to;
+    to.length = length_;
+    to.chordTol = tol_;
+    to.importance = p.importance;
+    if (f.importanceStroke && style_.threshold > 0.0) to.threshold = style_.threshold;
+    return to;
+  }
+
   TracedStroke trace(const Family& f, int i, const ViewSpec* view) const {
     const Seed& s = f.seeds[i];
     const DirectionField field{i % 2 ? f.odd : f.even, directionFor(f, s, view), diag_};
@@ -379,11 +462,7 @@ class Generator {
       return traceOnMesh(m.data, s.mesh, field, mo);
     }
     const SurfacePart& p = scene_.surface(s.part);
-    TraceOptions to;
-    to.length = length_;
-    to.chordTol = tol_;
-    to.importance = p.importance;
-    if (imp && style_.threshold > 0.0) to.threshold = style_.threshold;
+    TraceOptions to = traceOptions(f, p);
     const float seedImportance = p.importance ? p.importance->sample(s.uv.x(), s.uv.y()) : 0.0f;
     // Seeds go by texel values; the threshold applies to the interpolated
     // importance along the stroke, the seed included.
@@ -397,6 +476,7 @@ class Generator {
 
   const PreparedScene& scene_;
   const Style& style_;
+  std::unique_ptr<const SeamIndex> seams_;
   double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
 };
 

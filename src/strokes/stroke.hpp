@@ -50,6 +50,12 @@ struct Stroke {
   // Surface silhouettes and isoclines: their equation (points that visibility
   // cuts between vertices are put back on it).
   std::optional<StrokeLevel> level;
+  // A line that runs on across parts (a stroke continued over a smooth
+  // seam) is several strokes, one per part: `line` numbers it among the
+  // strokes of its kind, and [arcBegin, arcEnd] is this stroke's share of
+  // the line's 3-D length, so that its width and taper run on unbroken.
+  std::optional<int> line;
+  double arcBegin = 0.0, arcEnd = 1.0;
 };
 
 }  // namespace silimp

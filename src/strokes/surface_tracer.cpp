@@ -33,11 +33,25 @@ class Tracer {
     std::vector<StrokeVertex> back, fwd;
     // A closed curve (isoclines round a bump, parallels) ends where it
     // started: then there is no other way to go.
-    if (!march(uv0, sp0, *dir0, fwd)) march(uv0, sp0, -*dir0, back);
+    if (!march(uv0, sp0, *dir0, 0.5 * o_.length, fwd, out.exitAfter))
+      march(uv0, sp0, -*dir0, 0.5 * o_.length, back, out.exitBefore);
     out.points.assign(back.rbegin(), back.rend());
     out.seedIndex = static_cast<int>(out.points.size());
     out.points.push_back(vertex(uv0, sp0));
     out.points.insert(out.points.end(), fwd.begin(), fwd.end());
+    return out;
+  }
+
+  TracedStroke runFrom(const Vec2& start, const Vec3& tangent, double length) {
+    TracedStroke out;
+    const Vec2 uv0 = evalPoint(start);
+    const SurfacePoint sp0 = s_.evaluate(uv0.x(), uv0.y());
+    const std::optional<Vec2> dir0 = direction(sp0, tangent);
+    if (!dir0) return out;
+    f0_ = inclination(sp0, field_.d).f;
+    out.points.push_back(vertex(uv0, sp0));
+    march(uv0, sp0, *dir0, length, out.points, out.exitAfter);
+    if (out.points.size() < 2) out.points.clear();
     return out;
   }
 
@@ -136,13 +150,14 @@ class Tracer {
     return false;
   }
 
-  // Appends the curve's vertices from (uv, sp) along dir; true when it came
-  // back to its start (the start is then repeated as the last vertex).
-  bool march(Vec2 uv, SurfacePoint sp, Vec2 dir, std::vector<StrokeVertex>& out) const {
+  // Appends the curve's vertices from (uv, sp) along dir for length L; true
+  // when it came back to its start (the start is then repeated as the last
+  // vertex). Where it leaves through the face's boundary, `exit` says so.
+  bool march(Vec2 uv, SurfacePoint sp, Vec2 dir, double L, std::vector<StrokeVertex>& out,
+             std::optional<TraceExit>& exit) const {
     const Vec2 uvStart = uv;
     const SurfacePoint spStart = sp;
     double travelled = 0.0;
-    const double L = 0.5 * o_.length;
     const double maxStep = o_.maxStep > 0.0 ? o_.maxStep : o_.length / 4.0;
     const double tol = o_.chordTol;
     const double hmin = 1e-9 * std::max(o_.length, 1e-300);
@@ -201,7 +216,11 @@ class Tracer {
       if (!onFace || !inside(uv2)) {
         Vec2 ub;
         SurfacePoint sb;
-        if (boundaryPoint(uv, uv2, sp.d.p, ub, sb) && keep(ub)) out.push_back(vertex(wrap(ub), sb));
+        if (boundaryPoint(uv, uv2, sp.d.p, ub, sb) && keep(ub)) {
+          out.push_back(vertex(wrap(ub), sb));
+          const double left = remaining - (sb.d.p - sp.d.p).norm();
+          if (left > 1e-9 * L) exit = TraceExit{wrap(ub), T.normalized(), left};
+        }
         return false;
       }
       if (!keep(uv2)) return false;
@@ -248,6 +267,11 @@ class Tracer {
 TracedStroke traceOnSurface(const Face& face, const Vec2& seedUv, const DirectionField& field,
                             const TraceOptions& options) {
   return Tracer(face, field, options).run(seedUv);
+}
+
+TracedStroke continueOnSurface(const Face& face, const Vec2& start, const Vec3& tangent, double length,
+                               const DirectionField& field, const TraceOptions& options) {
+  return Tracer(face, field, options).runFrom(start, tangent, length);
 }
 
 }  // namespace silimp

@@ -3,6 +3,7 @@
 // prescribed directions"), in parameter space with 3-D step control.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "importance/scene_importance.hpp"
@@ -21,11 +22,24 @@ struct TraceOptions {
   int maxSteps = 4000;      // per direction (guards against spirals into singular points)
 };
 
+// Where a direction of a stroke left its face through the face's boundary
+// with length still to go: the last point's (u, v), the 3-D direction of
+// travel there, and the length left.
+struct TraceExit {
+  Vec2 uv = Vec2::Zero();
+  Vec3 tangent = Vec3::UnitX();
+  double remaining = 0.0;
+};
+
 // A polyline on the face: vertices carry p, outward n, uv and importance
-// (tone is left for the caller). points[seedIndex] is the seed.
+// (tone is left for the caller). points[seedIndex] is the seed. The exits,
+// where a direction ended at the face's boundary (not at a singular point,
+// the threshold or its length): first the one before the seed (at
+// points.front()), then the one after it (at points.back()).
 struct TracedStroke {
   std::vector<StrokeVertex> points;
   int seedIndex = 0;
+  std::optional<TraceExit> exitBefore, exitAfter;
 };
 
 // Traces both ways from seedUv. Heun steps in (u, v) of 3-D length h: a step
@@ -43,5 +57,12 @@ struct TracedStroke {
 // Empty when the seed is outside the face or singular.
 TracedStroke traceOnSurface(const Face& face, const Vec2& seedUv, const DirectionField& field,
                             const TraceOptions& options);
+
+// One direction only, from a point on the face's boundary into the face
+// (a stroke continued from a neighbouring face): the field oriented along
+// `tangent`, for `length` (options.length is ignored), isoclines on the
+// level N.d at `start`. points.front() is the start; exitAfter as above.
+TracedStroke continueOnSurface(const Face& face, const Vec2& start, const Vec3& tangent, double length,
+                               const DirectionField& field, const TraceOptions& options);
 
 }  // namespace silimp

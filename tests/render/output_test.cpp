@@ -365,7 +365,9 @@ TEST_P(RenderOutput, LinesJsonHasTheDocumentedKeys) {
   for (const json& s : j["strokes"]) {
     const int object = s.at("object");
     ASSERT_TRUE(object == 0 || object == 1) << object;
-    EXPECT_EQ(keysOf(s), object == 0 ? surfaceKeys : meshKeys);
+    std::set<std::string> keys = keysOf(s);
+    keys.erase("line");  // only on strokes that run on across parts
+    EXPECT_EQ(keys, object == 0 ? surfaceKeys : meshKeys);
     const PartId part{s.at("part").get<int>()};
     ASSERT_GE(part.index, 0);
     ASSERT_LT(part.index, prepared.partCount());
