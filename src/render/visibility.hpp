@@ -24,7 +24,7 @@ struct StrokePiece {
   bool visible = true;
   std::vector<StrokeVertex> points;
   std::vector<ScreenPoint> screen;  // output pixels and depth, per point
-  std::vector<double> arc;          // position along the whole stroke by 3-D length, in [0, 1]
+  std::vector<double> arc;          // position along the stroke's whole line by 3-D length, in [0, 1]
 };
 
 // A point of a stroke to test: position, outward normal, the stroke's kind
