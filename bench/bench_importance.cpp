@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "bench_support.hpp"
-#include "core/huge_pages.hpp"
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 #include "core/rng.hpp"
 #include "importance/mesh_importance.hpp"
@@ -40,14 +40,14 @@ void BM_MeshEdgeImportance(benchmark::State& state) {
   const long faults = bench::minorFaults();
   for (auto _ : state) {
     const MeshTopology topo = buildTopology(m);
-    HugeArray<Vec3> fn(m.triangles.size());  // as meshImportance allocates it
-    faceNormals(m, {fn.get(), fn.size()});
+    ScratchArray<Vec3> fn(m.triangles.size());  // as meshImportance allocates it
+    faceNormals(m, fn);
     // The output on huge pages, as meshImportance allocates it.
     std::vector<float> edge;
     std::vector<std::uint8_t> info;
     resizeHuge(edge, topo.edgeCount());
     resizeHuge(info, topo.edgeCount());
-    edgeImportance(m, topo, {fn.get(), fn.size()}, edge, info);
+    edgeImportance(m, topo, fn, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
   state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);

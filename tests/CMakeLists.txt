@@ -23,6 +23,7 @@ function(silimp_test name dir)
     PROPERTIES TIMEOUT 900)
 endfunction()
 
+silimp_test(test_core core silimp_core)
 silimp_test(test_nurbs nurbs silimp_nurbs silimp_cad)
 silimp_test(test_mesh mesh silimp_mesh silimp_io)
 silimp_test(test_io io silimp_io silimp_cad)

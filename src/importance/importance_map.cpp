@@ -8,12 +8,20 @@
 #include <immintrin.h>
 #endif
 
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 #include "importance/mesh_importance.hpp"
 #include "importance/quantile.hpp"
 #include "importance/surface_importance.hpp"
 
 namespace silimp {
+
+// The blocks of a set of maps, handed out as float channels.
+struct TexelStorage {
+  BlockArena blocks;
+  std::span<float> texels(std::size_t n) { return blocks.take<float>(n); }
+};
+
 namespace {
 
 // Texels per task: enough to amortise a derivsGrid call, small enough to
@@ -23,7 +31,10 @@ constexpr int kTexelsPerTask = 8192;
 // Corner coordinate k of n cells over [a, b], exactly b at the end.
 double cornerAt(double a, double b, int k, int n) { return k == n ? b : a + (b - a) * k / n; }
 
-void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
+// Sets f's size, domain and seams and takes its channels from `storage`,
+// unset: mapRows writes every texel, zeros included.
+void allocateMap(const MapJob& job, unsigned channels, const std::shared_ptr<TexelStorage>& storage,
+                 FaceImportance& f) {
   const ParametricSurface& s = *job.face->surface;
   const Domain sd = s.domain();
   f = FaceImportance{};
@@ -32,21 +43,21 @@ void resizeOutputs(const MapJob& job, unsigned channels, FaceImportance& f) {
   f.domain = job.domain;
   f.periodicU = s.periodicU() && job.domain.u0 <= sd.u0 && job.domain.u1 >= sd.u1;
   f.periodicV = s.periodicV() && job.domain.v0 <= sd.v0 && job.domain.v1 >= sd.v1;
+  f.storage = storage;
   const std::size_t n =
       static_cast<std::size_t>(std::max(job.width, 0)) * static_cast<std::size_t>(std::max(job.height, 0));
-  // Unset (TexelArray): mapRows writes every texel, zeros included.
-  f.value.resize(n);
-  f.coverage.resize(n);
-  f.area.resize(n);
-  if (channels & kMapPaper) f.paper.resize(n);
-  if (channels & kMapExact) f.exact.resize(n);
-  if (channels & kMapIntrinsic) f.intrinsic.resize(n);
+  f.value = storage->texels(n);
+  f.coverage = storage->texels(n);
+  f.area = storage->texels(n);
+  if (channels & kMapPaper) f.paper = storage->texels(n);
+  if (channels & kMapExact) f.exact = storage->texels(n);
+  if (channels & kMapIntrinsic) f.intrinsic = storage->texels(n);
 }
 
 // The channels mapRows writes beside the coverage (those allocated).
 int outputChannels(FaceImportance& f, std::array<float*, 5>& out) {
   int n = 0;
-  for (TexelArray* a : {&f.value, &f.area, &f.paper, &f.exact, &f.intrinsic})
+  for (const std::span<float>* a : {&f.value, &f.area, &f.paper, &f.exact, &f.intrinsic})
     if (!a->empty()) out[n++] = a->data();
   return n;
 }
@@ -214,6 +225,13 @@ int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trim
 // Values this far below the largest count as none (planes give rounding noise).
 constexpr double kNegligible = 1e-9;
 
+// `channel` when it has a texel per value, else a new one from f's storage.
+std::span<float> channelOfSize(FaceImportance& f, std::span<float> channel) {
+  if (channel.size() == f.value.size()) return channel;
+  if (!f.storage) throw std::invalid_argument("normalizeFaces: a map without storage");
+  return f.storage->texels(f.value.size());
+}
+
 double largest(std::span<const std::span<const float>> values) {
   double m = 0.0;
   for (const auto& v : values)
@@ -303,13 +321,14 @@ void rowCoverage(const Trim& trim, const Domain& D, int width, double v0, double
 
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out) {
-  // Face by face: a face's arrays are allocated (zeroed: the first touch of
-  // fresh pages) just before its rows fill them, while they are still in
-  // cache; its row chunks run in parallel (nested) for scenes of few faces.
+  // Face by face: a face's channels are taken just before its rows fill
+  // them (the first touches of fresh pages, then in cache); its row chunks
+  // run in parallel (nested) for scenes of few faces.
+  const auto storage = std::make_shared<TexelStorage>();
   parallelFor(jobs.size(), 1, [&](std::size_t k0, std::size_t k1) {
     for (std::size_t k = k0; k < k1; ++k) {
       const MapJob& job = jobs[k];
-      resizeOutputs(job, channels, out[k]);
+      allocateMap(job, channels, storage, out[k]);
       if (job.width <= 0 || job.height <= 0) continue;
       const int rows = std::max(1, kTexelsPerTask / job.width);
       const std::size_t tasks = static_cast<std::size_t>((job.height + rows - 1) / rows);
@@ -323,6 +342,29 @@ void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMet
       for (int w : wide) out[k].wideTexels += w;
     }
   });
+}
+
+FaceImportance standaloneFaceMap(int width, int height, const Domain& domain, unsigned channels) {
+  FaceImportance f;
+  f.width = width;
+  f.height = height;
+  f.domain = domain;
+  f.storage = std::make_shared<TexelStorage>();
+  const std::size_t n = static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(height, 0));
+  const auto zeros = [&] {
+    const std::span<float> t = f.storage->texels(n);
+    std::fill(t.begin(), t.end(), 0.0f);
+    return t;
+  };
+  f.value = zeros();
+  f.normalized = zeros();
+  f.seedWeight = zeros();
+  f.coverage = zeros();
+  f.area = zeros();
+  if (channels & kMapPaper) f.paper = zeros();
+  if (channels & kMapExact) f.exact = zeros();
+  if (channels & kMapIntrinsic) f.intrinsic = zeros();
+  return f;
 }
 
 double normalizeFaces(std::span<FaceImportance* const> faces, double q) {
@@ -339,7 +381,7 @@ double normalizeFaces(std::span<FaceImportance* const> faces, double q) {
   parallelFor(faces.size(), 1, [&](std::size_t k0, std::size_t k1) {
     for (std::size_t k = k0; k < k1; ++k) {
       FaceImportance& f = *faces[k];
-      f.seedWeight.resize(f.value.size());
+      f.seedWeight = channelOfSize(f, f.seedWeight);
       for (std::size_t i = 0; i < f.value.size(); ++i)
         f.seedWeight[i] = f.value[i] > floor ? f.area[i] * f.coverage[i] : 0.0f;
     }
@@ -351,7 +393,7 @@ double normalizeFaces(std::span<FaceImportance* const> faces, double q) {
     for (std::size_t k = k0; k < k1; ++k) {
       FaceImportance& f = *faces[k];
       const std::size_t n = f.value.size();
-      f.normalized.resize(n);
+      f.normalized = channelOfSize(f, f.normalized);
       for (std::size_t i = 0; i < n; ++i) {
         f.normalized[i] = f.coverage[i] > 0.0f ? std::clamp(f.value[i] * inv, 0.0f, 1.0f) : 0.0f;
         f.seedWeight[i] = f.normalized[i] * f.area[i] * f.coverage[i];

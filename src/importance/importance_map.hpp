@@ -40,13 +40,19 @@ struct MapJob {
 // Fills out[k] (width, height, domain, coverage, area, the requested raw
 // channels and `value` = the channel of `method`) for every job, in
 // parallel over faces and row chunks; the result does not depend on the
-// thread count. The normalised arrays are left empty (normalizeFaces).
+// thread count. The maps share one new storage. The normalised channels are
+// left empty (normalizeFaces).
 // Texel values follow surface_importance.hpp on the texel's own cell, and
 // are 0 where the texel is wholly outside the trim. A partly covered texel
 // keeps the value of its whole cell (importance is a property of the surface
 // there); its coverage scales what it contributes (seed weights, integrals).
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out);
+
+// A map made by hand (tests, pictures of given values) with storage of its
+// own: width x height texels over `domain`, value, normalized, seedWeight,
+// coverage and area (and the raw channels in `channels`) all zero.
+FaceImportance standaloneFaceMap(int width, int height, const Domain& domain, unsigned channels = 0);
 
 // Fraction of each of `width` texels of the row [v0, v1] inside the trim
 // (exact along u from Trim::spans, sampled at `samples` sub-rows in v).
@@ -59,7 +65,8 @@ void rowCoverage(const Trim& trim, const Domain& domain, int width, double v0, d
 // largest), so that planes do not pull it to 0 and isolated spikes (poles,
 // apexes) do not set the scale: 1 - q of that area saturates. q = 1: the
 // largest value. Fills normalized = min(1, value / normaliser) and
-// seedWeight = normalized x area x coverage; returns the normaliser.
+// seedWeight = normalized x area x coverage (taken from the map's storage
+// when empty); returns the normaliser.
 double normalizeFaces(std::span<FaceImportance* const> faces, double q);
 // The same over mesh triangles (weighted by triangle area), then
 // normalizeMesh on each; returns the normaliser.

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/huge_pages.hpp"
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 #include "importance/spherical.hpp"
 
@@ -120,11 +120,11 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
 MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule) {
   MeshImportance m;
   const std::size_t nt = mesh.triangles.size(), ne = static_cast<std::size_t>(topo->edgeCount());
-  HugeArray<Vec3> fn(nt);
-  faceNormals(mesh, {fn.get(), nt});
+  ScratchArray<Vec3> fn(nt);
+  faceNormals(mesh, fn);
   resizeHuge(m.edge, ne);
   resizeHuge(m.informative, ne);
-  edgeImportance(mesh, *topo, {fn.get(), nt}, m.edge, m.informative);
+  edgeImportance(mesh, *topo, fn, m.edge, m.informative);
 
   resizeHuge(m.triangle, nt);
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {

@@ -5,9 +5,9 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
-#include "core/block_pool.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "nurbs/parametric.hpp"
 #include "scene/scene.hpp"
@@ -35,27 +35,31 @@ struct ImportanceOptions {
   bool allChannels = false;
 };
 
-// One channel of a face's map: pooled storage that resize() leaves unset
-// (the map code writes every texel; core/block_pool.hpp).
-using TexelArray = PoolVector<float>;
+// The blocks that maps' channels view (importance_map.cpp).
+struct TexelStorage;
 
 // A face's map: width x height texels over its domain, row r at
 // v = v0 + (r + 0.5) * dv, column c at u = u0 + (c + 0.5) * du.
+// The channels are views (width x height floats, or empty when not
+// computed) into `storage`, which every copy of the map shares; they are
+// written once, by the code that makes the map, and read-only afterwards.
 struct FaceImportance {
   int width = 0, height = 0;
   Domain domain;                  // the surface's domain, narrowed to the trim's extent
   bool periodicU = false, periodicV = false;  // sample() wraps across these seams
-  TexelArray value;       // the chosen method's raw value per texel (0 outside the trim)
-  TexelArray normalized;  // value / the scene's normaliser, clamped to [0, 1]
-  TexelArray seedWeight;  // normalized x the texel's 3-D area, 0 outside the trim
-  TexelArray coverage;    // fraction of the texel inside the trim, in [0, 1] (the "mask" channel)
-  TexelArray area;        // |S_u x S_v| du dv at the texel's centre (whole texel, before coverage)
+  std::span<float> value;       // the chosen method's raw value per texel (0 outside the trim)
+  std::span<float> normalized;  // value / the scene's normaliser, clamped to [0, 1]
+  std::span<float> seedWeight;  // normalized x the texel's 3-D area, 0 outside the trim
+  std::span<float> coverage;    // fraction of the texel inside the trim, in [0, 1] (the "mask" channel)
+  std::span<float> area;        // |S_u x S_v| du dv at the texel's centre (whole texel, before coverage)
   // All three methods (filled when ImportanceOptions::allChannels is set;
   // the chosen method's channel always equals `value`).
-  TexelArray paper, exact, intrinsic;
+  std::span<float> paper, exact, intrinsic;
   // Texels whose corner normals do not lie in an open hemisphere (the exact
   // method then gives 1: the map is too coarse there).
   int wideTexels = 0;
+  // Owns the texels (shared by the maps of one computeImportance).
+  std::shared_ptr<TexelStorage> storage;
   double du() const { return domain.width() / width; }
   double dv() const { return domain.height() / height; }
   // Bilinear interpolation of `normalized` at (u, v) between texel centres,

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/huge_pages.hpp"
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 
 // Both tables come from one stable counting sort of the 3T corners (corner
@@ -147,8 +147,8 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
   //    index order), with their vertex's offset in the bucket and the two
   //    other corners' vertices (step 3 then reads no triangle: those reads
   //    would be scattered, here they are sequential).
-  auto corner = HugeArray<Corner>(nh);
-  auto cornerLow = HugeArray<u16>(nh);
+  auto corner = ScratchArray<Corner>(nh);
+  auto cornerLow = ScratchArray<u16>(nh);
   parallelFor(nt, kTriangleGrain, [&](std::size_t t0, std::size_t t1) {
     u32* cat = cornerCursor.data() + (t0 / kTriangleGrain) * L.buckets;
     for (std::size_t t = t0; t < t1; ++t) {
@@ -170,8 +170,8 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
     inParallel({[&] { resizeHuge(topo.vertexTriangleStart, nv + 1); },
                 [&] { resizeHuge(topo.vertexTriangles, nh); }});
   }
-  auto half = HugeArray<HalfEdge>(nh);
-  auto vertexEdgeStart = HugeArray<int>(nv + 1);  // first half-edge of each smaller vertex
+  auto half = ScratchArray<HalfEdge>(nh);
+  auto vertexEdgeStart = ScratchArray<int>(nv + 1);  // first half-edge of each smaller vertex
   std::vector<int> bucketEdges(L.buckets + 1, 0);
   parallelFor(L.buckets, 1, [&](std::size_t b0, std::size_t b1) {
     // Per-thread scratch, kept between calls: buckets are separate tasks,
@@ -197,12 +197,12 @@ MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options) 
           topo.vertexTriangles[c0 + j] = static_cast<int>(sorted[j].id / 3);
 
       // count[k] now ends key k's corners.
-      HalfEdge* out = half.get() + edgeBucket[b];
+      HalfEdge* out = half.data() + edgeBucket[b];
       int edges = 0;
       std::size_t j = 0;
       for (std::size_t k = 0; k < keys; ++k) {
         const u32 v = static_cast<u32>(k0 + k);
-        vertexEdgeStart[v] = static_cast<int>(out - half.get());
+        vertexEdgeStart[v] = static_cast<int>(out - half.data());
         HalfEdge* first = out;
         for (; j < count[k]; ++j) {
           const Corner& c = sorted[j];

@@ -59,7 +59,7 @@ struct TopologyOptions {
 
 // Builds the adjacency with one stable counting sort of the corners by
 // vertex, from which each vertex gathers the edges to its larger neighbours;
-// parallel over fixed index chunks, big arrays on huge pages (core/huge_pages).
+// parallel over fixed index chunks, big arrays on huge pages (core/memory).
 // Linear in the mesh size; no hashing. Throws InputError when the mesh fails
 // validateMesh's index checks (out of range or repeated within a triangle).
 MeshTopology buildTopology(const TriMesh& mesh, const TopologyOptions& options = {});

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 
 namespace silimp {
@@ -43,6 +44,7 @@ DepthBuffer::DepthBuffer(const SceneTessellation& scene, const Camera& camera, i
 }
 
 void DepthBuffer::rasterize(const SceneTessellation& scene) {
+  const auto storage = std::make_shared<BlockArena>();
   const bool persp = camera_.projection() == Projection::Perspective;
   const double nearZ = camera_.nearDepth();
   const double s = scale_;
@@ -180,7 +182,7 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   // from outside means clockwise on the y-down screen when the outside
   // faces the viewer.
   perspective_ = persp;
-  planes_ = HugeArray<PrimPlanes>(tris_.size());
+  planes_ = storage->take<PrimPlanes>(tris_.size());
   parallelFor(tris_.size(), 4096, [&](std::size_t b, std::size_t e) {
     for (std::size_t t = b; t < e; ++t) {
       const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
@@ -250,14 +252,14 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
   });
 
   const std::size_t pixels = static_cast<std::size_t>(width_) * height_;
-  depth_ = HugeArray<float>(pixels);
-  prim_ = HugeArray<std::int32_t>(pixels);
+  depth_ = storage->take<float>(pixels);
+  prim_ = storage->take<std::int32_t>(pixels);
   parallelFor(bands, 1, [&](std::size_t b0, std::size_t b1) {
     for (std::size_t band = b0; band < b1; ++band) {
       const int y0 = static_cast<int>(band) * kBandRows, y1 = std::min(height_, y0 + kBandRows) - 1;
       const std::size_t p0 = static_cast<std::size_t>(y0) * width_, p1 = static_cast<std::size_t>(y1 + 1) * width_;
-      std::fill(depth_.get() + p0, depth_.get() + p1, kEmpty);
-      std::fill(prim_.get() + p0, prim_.get() + p1, -1);
+      std::fill(depth_.begin() + p0, depth_.begin() + p1, kEmpty);
+      std::fill(prim_.begin() + p0, prim_.begin() + p1, -1);
       for (int it = count[band]; it < count[band + 1]; ++it) {
         const int t = binned[it];
         const Vec3 &p0 = verts_[tris_[t][0]], &p1 = verts_[tris_[t][1]], &p2 = verts_[tris_[t][2]];
@@ -322,6 +324,7 @@ void DepthBuffer::rasterize(const SceneTessellation& scene) {
       }
     }
   });
+  storage_ = storage;
 }
 
 Vec3 DepthBuffer::barycentric(int prim, double bx, double by) const {

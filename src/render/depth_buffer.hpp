@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
-#include "core/huge_pages.hpp"
 #include "render/camera.hpp"
 #include "render/scene_tessellation.hpp"
 
@@ -82,10 +82,12 @@ class DepthBuffer {
   int scale_ = 1, width_ = 0, height_ = 0;
   // Pixels and per-primitive data are allocated without initialisation and
   // first written by the parallel passes (so page faults are spread), on
-  // huge pages where the system offers them (first-touch faults of 4 KiB
-  // pages were most of the rasterisation's time in a fresh process).
-  HugeArray<float> depth_;
-  HugeArray<std::int32_t> prim_;
+  // huge pages where the system offers them (first touches of fresh 4 KiB
+  // pages are costly where page faults are slow). The spans view blocks
+  // that storage_ owns.
+  std::shared_ptr<const void> storage_;
+  std::span<float> depth_;
+  std::span<std::int32_t> prim_;
   // Projected geometry: vertices (x, y in buffer pixels; depth) and their
   // (u,v); triangles with their part, source triangle and depth slope.
   std::vector<Vec3> verts_;
@@ -102,7 +104,7 @@ class DepthBuffer {
     double slope;  // HUGE_VAL: degenerate on screen, never drawn
     std::uint8_t front;
   };
-  HugeArray<PrimPlanes> planes_;
+  std::span<PrimPlanes> planes_;
   bool perspective_ = false;
   std::vector<int> partObject_, partFace_;
   std::vector<double> partTol_;

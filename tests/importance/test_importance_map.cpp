@@ -25,6 +25,9 @@ Face faceOf(std::shared_ptr<const ParametricSurface> s, std::shared_ptr<const Tr
   return f;
 }
 
+// A channel's texels, for comparisons that print what differs.
+std::vector<float> channelValues(std::span<const float> channel) { return {channel.begin(), channel.end()}; }
+
 FaceImportance mapOf(const Face& f, int w, int h, unsigned channels = kMapPaper | kMapExact | kMapIntrinsic,
                      SurfaceMethod method = SurfaceMethod::Paper) {
   const MapJob job{&f, mapDomain(f), w, h};
@@ -217,9 +220,9 @@ TEST(SceneImportance, ReversedFacesHaveTheSameMaps) {
   for (Face& f : sc.objects[0].faces) f.reversed = !f.reversed;
   const SceneImportance b = computeImportance(sc, o);
   for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(a.objects[0].faces[k].paper, b.objects[0].faces[k].paper);
-    EXPECT_EQ(a.objects[0].faces[k].exact, b.objects[0].faces[k].exact);
-    EXPECT_EQ(a.objects[0].faces[k].intrinsic, b.objects[0].faces[k].intrinsic);
+    EXPECT_EQ(channelValues(a.objects[0].faces[k].paper), channelValues(b.objects[0].faces[k].paper));
+    EXPECT_EQ(channelValues(a.objects[0].faces[k].exact), channelValues(b.objects[0].faces[k].exact));
+    EXPECT_EQ(channelValues(a.objects[0].faces[k].intrinsic), channelValues(b.objects[0].faces[k].intrinsic));
   }
 }
 
@@ -243,12 +246,12 @@ TEST(SceneImportance, OneAndTwoThreadsGiveIdenticalResults) {
     const FaceImportance &x = one.objects[0].faces[k], &y = two.objects[0].faces[k];
     EXPECT_EQ(x.width, y.width);
     EXPECT_EQ(x.height, y.height);
-    EXPECT_EQ(x.value, y.value);
-    EXPECT_EQ(x.normalized, y.normalized);
-    EXPECT_EQ(x.seedWeight, y.seedWeight);
-    EXPECT_EQ(x.exact, y.exact);
-    EXPECT_EQ(x.intrinsic, y.intrinsic);
-    EXPECT_EQ(x.coverage, y.coverage);
+    EXPECT_EQ(channelValues(x.value), channelValues(y.value));
+    EXPECT_EQ(channelValues(x.normalized), channelValues(y.normalized));
+    EXPECT_EQ(channelValues(x.seedWeight), channelValues(y.seedWeight));
+    EXPECT_EQ(channelValues(x.exact), channelValues(y.exact));
+    EXPECT_EQ(channelValues(x.intrinsic), channelValues(y.intrinsic));
+    EXPECT_EQ(channelValues(x.coverage), channelValues(y.coverage));
   }
   EXPECT_EQ(one.objects[1].mesh->edge, two.objects[1].mesh->edge);
   EXPECT_EQ(one.objects[1].mesh->vertex, two.objects[1].mesh->vertex);

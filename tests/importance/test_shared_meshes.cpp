@@ -16,6 +16,9 @@
 namespace silimp {
 namespace {
 
+// A channel's texels, for comparisons that print what differs.
+std::vector<float> channelValues(std::span<const float> channel) { return {channel.begin(), channel.end()}; }
+
 TEST(SharedData, BunnyExpectedSilhouetteEdgesMatchRandomViews) {
   SILIMP_NEED_SHARED_DATA();
   const SceneObject obj = loadGeometry(test::sharedData("mesh/stanford-bunny.obj"));
@@ -68,8 +71,8 @@ TEST(SharedData, TeapotMapsAreFiniteNormalisedAndThreadIndependent) {
   for (std::size_t ob = 0; ob < one.objects.size(); ++ob)
     for (std::size_t k = 0; k < one.objects[ob].faces.size(); ++k) {
       const FaceImportance &a = one.objects[ob].faces[k], &b = two.objects[ob].faces[k];
-      EXPECT_EQ(a.normalized, b.normalized);
-      EXPECT_EQ(a.exact, b.exact);
+      EXPECT_EQ(channelValues(a.normalized), channelValues(b.normalized));
+      EXPECT_EQ(channelValues(a.exact), channelValues(b.exact));
       for (std::size_t i = 0; i < a.value.size(); ++i) {
         ASSERT_TRUE(std::isfinite(a.paper[i]) && std::isfinite(a.exact[i]) && std::isfinite(a.intrinsic[i]));
         ASSERT_GE(a.normalized[i], 0.0f);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "importance/importance_map.hpp"
 #include "render/camera.hpp"
 #include "render/importance_view.hpp"
 #include "render/render_scene.hpp"
@@ -20,14 +21,13 @@ namespace {
 SceneImportance halfAndHalf(const Scene& scene) {
   SceneImportance si;
   si.objects.resize(scene.objects.size());
-  FaceImportance f;
-  f.width = f.height = 8;
-  f.domain = scene.objects[0].faces[0].surface->domain();
+  FaceImportance f = standaloneFaceMap(8, 8, scene.objects[0].faces[0].surface->domain());
   for (int r = 0; r < 8; ++r)
     for (int c = 0; c < 8; ++c) {
-      f.normalized.push_back(c < 4 ? 0.0f : 1.0f);
-      f.value.push_back(f.normalized.back());
-      f.coverage.push_back(1.0f);
+      const std::size_t k = static_cast<std::size_t>(r) * 8 + c;
+      f.normalized[k] = c < 4 ? 0.0f : 1.0f;
+      f.value[k] = f.normalized[k];
+      f.coverage[k] = 1.0f;
     }
   si.objects[0].faces.push_back(f);
   return si;

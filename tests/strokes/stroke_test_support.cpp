@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/rng.hpp"
+#include "importance/importance_map.hpp"
 #include "mesh/mesh_normals.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "nurbs/construct.hpp"
@@ -65,18 +66,9 @@ std::vector<SurfaceCase> surfaceCases() {
 }
 
 FaceImportance handMadeMap(const Face& face, int width, int height, const std::function<double(double, double)>& value) {
-  FaceImportance m;
-  m.width = width;
-  m.height = height;
-  m.domain = face.surface->domain();
+  FaceImportance m = standaloneFaceMap(width, height, face.surface->domain());
   m.periodicU = face.surface->periodicU();
   m.periodicV = face.surface->periodicV();
-  const std::size_t n = std::size_t(width) * height;
-  m.value.resize(n);
-  m.normalized.resize(n);
-  m.seedWeight.resize(n);
-  m.coverage.resize(n);
-  m.area.resize(n);
   for (int r = 0; r < height; ++r)
     for (int c = 0; c < width; ++c) {
       const std::size_t k = std::size_t(r) * width + c;
