@@ -76,7 +76,15 @@ class DepthBuffer {
   static constexpr float kEmpty = std::numeric_limits<float>::infinity();
 
  private:
+  // rasterize's steps, in order (depth_buffer.cpp).
+  struct Bins;
   void rasterize(const SceneTessellation& scene);
+  std::vector<std::size_t> projectVertices(const SceneTessellation& scene);
+  void clipTriangles(const SceneTessellation& scene, const std::vector<std::size_t>& vertexStart);
+  void setUpPlanes(const SceneTessellation& scene);
+  Bins binByBands() const;
+  void drawBands(const Bins& bins);
+  void drawTriangle(int t, int y0, int y1, const Bins& bins);
 
   Camera camera_;
   int scale_ = 1, width_ = 0, height_ = 0;
