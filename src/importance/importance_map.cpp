@@ -24,15 +24,15 @@ struct TexelStorage {
 
 namespace {
 
-// Texels per task: enough to amortise a derivsGrid call, small enough to
-// balance 40 faces over 2 cores.
+// Texels per task: enough to amortise a derivsGrid call, small enough that
+// scenes of few faces still spread over the threads.
 constexpr int kTexelsPerTask = 8192;
 
 // Corner coordinate k of n cells over [a, b], exactly b at the end.
 double cornerAt(double a, double b, int k, int n) { return k == n ? b : a + (b - a) * k / n; }
 
 // Sets f's size, domain and seams and takes its channels from `storage`,
-// unset: mapRows writes every texel, zeros included.
+// unset: the map code writes every texel, zeros included.
 void allocateMap(const MapJob& job, unsigned channels, const std::shared_ptr<TexelStorage>& storage,
                  FaceImportance& f) {
   const ParametricSurface& s = *job.face->surface;
@@ -54,170 +54,214 @@ void allocateMap(const MapJob& job, unsigned channels, const std::shared_ptr<Tex
   if (channels & kMapIntrinsic) f.intrinsic = storage->texels(n);
 }
 
-// The channels mapRows writes beside the coverage (those allocated).
-int outputChannels(FaceImportance& f, std::array<float*, 5>& out) {
-  int n = 0;
-  for (const std::span<float>* a : {&f.value, &f.area, &f.paper, &f.exact, &f.intrinsic})
-    if (!a->empty()) out[n++] = a->data();
-  return n;
-}
+// One chunk of rows [r0, r1) of one map, and what it needs.
+struct Chunk {
+  const ParametricSurface& s;
+  const MapJob& job;
+  int r0, r1;
+  double du, dv;
+  SurfaceMethod method;
+  bool paper;       // Eq. 3: a channel, or the method
+  unsigned which;   // what cellImportance computes per texel (kMapExact, kMapIntrinsic)
+  int colLo = 0, colHi = -1;  // the columns any row of the chunk needs evaluated
+  int rows() const { return r1 - r0; }
+  int cols() const { return colHi - colLo + 1; }
+};
+
+// One row's raw values, per column of the map (0 outside the covered
+// texels), before they go to the channels: |N_u|^2 and |N_v|^2 per
+// evaluated column (then, in place, their square roots).
+struct RowValues {
+  std::vector<double> nu, nv;
+  std::vector<float> area, paper, exact, intrinsic;  // empty when not wanted
+};
 
 // Per-thread scratch, kept between tasks (fresh memory costs page faults).
 struct Scratch {
-  std::vector<double> us, vs, cu, cv, nu2, nv2;
-  std::vector<SurfaceDerivs> d, cd;
-  std::vector<Vec3> corner;
-  std::vector<int> lo, hi;
+  std::vector<int> lo, hi;  // the covered columns of each row of the chunk
+  std::vector<double> cu, cv, us, vs;
+  std::vector<SurfaceDerivs> cd, d;  // at the corners and at the centres
+  std::vector<Vec3> corner;          // unit normals at the corners
+  RowValues row;
 };
 
-// Eq. 3 (paperCellProbability) for n texels from |N_u|^2 and |N_v|^2; 0
-// where the coverage is 0. The same operations in the same order, so the
-// same values, but free of branches: the compiler vectorises it.
-// Square roots in place: std::sqrt's errno keeps GCC from vectorising them,
-// so AVX does four at a time (IEEE square roots: the same values).
-void sqrtInPlace(double* x, int n) {
-  int c = 0;
-#if defined(__AVX__)
-  for (; c + 4 <= n; c += 4) _mm256_storeu_pd(x + c, _mm256_sqrt_pd(_mm256_loadu_pd(x + c)));
-#endif
-  for (; c < n; ++c) x[c] = std::sqrt(x[c]);
-}
-
-void paperRow(double* nu2, double* nv2, const float* cov, double du, double dv, int n, float* out) {
-  sqrtInPlace(nu2, n);
-  sqrtInPlace(nv2, n);
-  const double au = std::abs(du), av = std::abs(dv);
-  for (int c = 0; c < n; ++c) {
-    const double p = paperProbability(nu2[c], nv2[c], au, av);
-    out[c] = cov[c] > 0.0f ? static_cast<float>(p) : 0.0f;
-  }
-}
-
-// One chunk of rows of one face. Returns the number of wide texels.
-int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trimSamples, int r0, int r1,
-            FaceImportance& f) {
-  thread_local Scratch S;
-  const ParametricSurface& s = *job.face->surface;
-  const Trim* trim = job.face->trim && !job.face->trim->empty() ? job.face->trim.get() : nullptr;
-  const Domain& D = job.domain;
-  const int W = job.width, H = job.height, rows = r1 - r0;
-  const double du = D.width() / W, dv = D.height() / H;
-  const bool wantExact = (channels & kMapExact) || method == SurfaceMethod::Exact;
-  const bool wantSigma = (channels & kMapIntrinsic) || method == SurfaceMethod::Intrinsic;
-
-  // Coverage of every row, and the columns that need evaluating.
-  S.lo.assign(rows, W);
-  S.hi.assign(rows, -1);
-  int colLo = W, colHi = -1;
-  for (int r = r0; r < r1; ++r) {
-    float* cov = f.coverage.data() + static_cast<std::size_t>(r) * W;
+// The coverage of the chunk's rows (into the map's channel), each row's
+// covered columns [lo, hi] (lo > hi: none), and the chunk's columns.
+void coverRows(const Trim* trim, int trimSamples, Chunk& k, std::span<float> coverage, Scratch& S) {
+  const Domain& D = k.job.domain;
+  const int W = k.job.width, H = k.job.height;
+  S.lo.assign(k.rows(), W);
+  S.hi.assign(k.rows(), -1);
+  k.colLo = W;
+  k.colHi = -1;
+  for (int r = k.r0; r < k.r1; ++r) {
+    const std::span<float> cov = coverage.subspan(static_cast<std::size_t>(r) * W, W);
     if (trim) {
-      rowCoverage(*trim, D, W, cornerAt(D.v0, D.v1, r, H), cornerAt(D.v0, D.v1, r + 1, H), trimSamples,
-                  {cov, std::size_t(W)});
+      rowCoverage(*trim, D, W, cornerAt(D.v0, D.v1, r, H), cornerAt(D.v0, D.v1, r + 1, H), trimSamples, cov);
     } else {
-      std::fill(cov, cov + W, 1.0f);
+      std::fill(cov.begin(), cov.end(), 1.0f);
     }
     int a = 0, b = W - 1;
     while (a < W && cov[a] <= 0.0f) ++a;
     while (b >= a && cov[b] <= 0.0f) --b;
-    S.lo[r - r0] = a;
-    S.hi[r - r0] = b;
-    if (a <= b) colLo = std::min(colLo, a), colHi = std::max(colHi, b);
+    S.lo[r - k.r0] = a;
+    S.hi[r - k.r0] = b;
+    if (a <= b) k.colLo = std::min(k.colLo, a), k.colHi = std::max(k.colHi, b);
   }
-  std::array<float*, 5> outs;
-  const int nOuts = outputChannels(f, outs);
-  if (colLo > colHi) {
-    const std::size_t a = static_cast<std::size_t>(r0) * W, b = static_cast<std::size_t>(r1) * W;
-    for (int k = 0; k < nOuts; ++k) std::fill(outs[k] + a, outs[k] + b, 0.0f);
+}
+
+// Unit normals at the texel corners of rows [r0, r1] and columns
+// [colLo, colHi + 1], (cols + 1) to a row.
+void cornerNormals(const Chunk& k, Scratch& S) {
+  const Domain& D = k.job.domain;
+  const int cw = k.cols() + 1;
+  S.cu.resize(cw);
+  S.cv.resize(k.rows() + 1);
+  for (int c = 0; c < cw; ++c) S.cu[c] = cornerAt(D.u0, D.u1, k.colLo + c, k.job.width);
+  for (int r = k.r0; r <= k.r1; ++r) S.cv[r - k.r0] = cornerAt(D.v0, D.v1, r, k.job.height);
+  S.cd.resize(S.cu.size() * S.cv.size());
+  k.s.derivsGrid(S.cu, S.cv, S.cd, 1);
+  S.corner.resize(S.cd.size());
+  for (std::size_t j = 0; j < S.cv.size(); ++j)
+    for (int c = 0; c < cw; ++c) S.corner[j * cw + c] = k.s.frameAt(S.cu[c], S.cv[j], S.cd[j * cw + c]).n;
+}
+
+// Second-order derivatives at the texel centres of the chunk's rows and
+// columns, in one call (the u basis is computed once).
+void centreDerivatives(const Chunk& k, Scratch& S) {
+  const Domain& D = k.job.domain;
+  S.us.resize(k.cols());
+  S.vs.resize(k.rows());
+  for (int c = 0; c < k.cols(); ++c) S.us[c] = D.u0 + (k.colLo + c + 0.5) * k.du;
+  for (int r = 0; r < k.rows(); ++r) S.vs[r] = D.v0 + (k.r0 + r + 0.5) * k.dv;
+  S.d.resize(static_cast<std::size_t>(k.cols()) * k.rows());
+  k.s.derivsGrid(S.us, S.vs, S.d, 2);
+}
+
+// The normal frame of a texel centre: normalFrame, frameAt's own first
+// step, inlined; frameAt only where that fails.
+NormalFrame texelFrame(const ParametricSurface& s, double u, double v, const SurfaceDerivs& d) {
+  NormalFrame f = normalFrame(d);
+  if (f.degenerate) f = s.frameAt(u, v, d);
+  return f;
+}
+
+// Room for one row's values, all 0.
+void clearRow(const Chunk& k, RowValues& row) {
+  const std::size_t W = static_cast<std::size_t>(k.job.width);
+  const auto clear = [](std::vector<float>& v, std::size_t n) { v.assign(n, 0.0f); };
+  clear(row.area, W);
+  clear(row.paper, k.paper ? W : 0);
+  clear(row.exact, k.which & kMapExact ? W : 0);
+  clear(row.intrinsic, k.which & kMapIntrinsic ? W : 0);
+  row.nu.resize(std::max(k.cols(), 0));
+  row.nv.resize(std::max(k.cols(), 0));
+}
+
+// Row r's texels in [lo, hi]: frame, area, |N_u|^2, |N_v|^2 and
+// cellImportance's exact and intrinsic values, where the coverage is not
+// 0. Returns the number of wide texels.
+int texelRow(const Chunk& k, int r, int lo, int hi, std::span<const float> coverage, Scratch& S) {
+  RowValues& row = S.row;
+  const int cw = k.cols() + 1;
+  const double v = S.vs[r - k.r0];
+  int wide = 0;
+  for (int c = lo; c <= hi; ++c) {
+    const int e = c - k.colLo;  // the evaluated column
+    row.nu[e] = row.nv[e] = 0.0;
+    if (coverage[c] <= 0.0f) continue;  // every value stays 0
+    const double u = S.us[e];
+    const SurfaceDerivs& d = S.d[static_cast<std::size_t>(r - k.r0) * k.cols() + e];
+    const NormalFrame f = texelFrame(k.s, u, v, d);
+    row.area[c] = static_cast<float>(f.area * k.du * k.dv);
+    row.nu[e] = f.nu.squaredNorm();
+    row.nv[e] = f.nv.squaredNorm();
+    if (!k.which) continue;
+    std::array<Vec3, 4> corners;
+    if (k.which & kMapExact) {
+      const std::size_t j = static_cast<std::size_t>(r - k.r0) * cw + e;
+      corners = {S.corner[j], S.corner[j + 1], S.corner[j + cw + 1], S.corner[j + cw]};
+    }
+    const CellImportance ci = cellImportance(k.s, u, v, d, f, k.du, k.dv, corners, k.which);
+    if (k.which & kMapExact) row.exact[c] = static_cast<float>(ci.exact);
+    if (k.which & kMapIntrinsic) row.intrinsic[c] = static_cast<float>(ci.intrinsic);
+    wide += !ci.inHemisphere;
+  }
+  return wide;
+}
+
+// Square roots in place: std::sqrt's errno keeps GCC from vectorising them,
+// so AVX does four at a time (IEEE square roots: the same values).
+void sqrtInPlace(std::span<double> x) {
+  std::size_t c = 0;
+#if defined(__AVX__)
+  for (; c + 4 <= x.size(); c += 4) _mm256_storeu_pd(x.data() + c, _mm256_sqrt_pd(_mm256_loadu_pd(x.data() + c)));
+#endif
+  for (; c < x.size(); ++c) x[c] = std::sqrt(x[c]);
+}
+
+// Eq. 3 over a row's covered texels, from their |N_u|^2 and |N_v|^2 (left
+// as |N_u|, |N_v|); 0 where the coverage is 0. paperProbability without
+// branches, so the compiler vectorises it (the texel loop would make the
+// square roots and the division one latency chain per texel).
+void paperRow(std::span<double> nu2, std::span<double> nv2, std::span<const float> coverage, double du, double dv,
+              std::span<float> out) {
+  sqrtInPlace(nu2);
+  sqrtInPlace(nv2);
+  const double au = std::abs(du), av = std::abs(dv);
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    const double p = paperProbability(nu2[c], nv2[c], au, av);
+    out[c] = coverage[c] > 0.0f ? static_cast<float>(p) : 0.0f;
+  }
+}
+
+// Row r's values into the map's channels (those it has), `value` from the
+// method's.
+void storeRow(const Chunk& k, int r, const RowValues& row, FaceImportance& f) {
+  const std::size_t W = static_cast<std::size_t>(k.job.width), at = static_cast<std::size_t>(r) * W;
+  const auto put = [&](std::span<float> channel, const std::vector<float>& from) {
+    if (!channel.empty()) std::copy(from.begin(), from.begin() + W, channel.begin() + at);
+  };
+  put(f.area, row.area);
+  put(f.paper, row.paper);
+  put(f.exact, row.exact);
+  put(f.intrinsic, row.intrinsic);
+  put(f.value, k.method == SurfaceMethod::Paper   ? row.paper
+               : k.method == SurfaceMethod::Exact ? row.exact
+                                                  : row.intrinsic);
+}
+
+// One chunk of rows of one map: coverage, then (where any texel is
+// covered) corner normals and centre derivatives, then row by row the
+// texels, Eq. 3 and the channels. Returns the number of wide texels.
+int mapRows(const MapJob& job, unsigned channels, SurfaceMethod method, int trimSamples, int r0, int r1,
+            FaceImportance& f) {
+  thread_local Scratch S;
+  const unsigned wanted = channels | channelOf(method);
+  Chunk k{*job.face->surface, job, r0, r1, job.domain.width() / job.width, job.domain.height() / job.height,
+          method, (wanted & kMapPaper) != 0, wanted & (kMapExact | kMapIntrinsic)};
+  const Trim* trim = job.face->trim && !job.face->trim->empty() ? job.face->trim.get() : nullptr;
+  coverRows(trim, trimSamples, k, f.coverage, S);
+  if (k.colLo > k.colHi) {  // nothing covered: every channel 0
+    clearRow(k, S.row);
+    for (int r = r0; r < r1; ++r) storeRow(k, r, S.row, f);
     return 0;
   }
-  const int cols = colHi - colLo + 1;
-
-  // Corner normals of the rows [r0, r1] and columns [colLo, colHi + 1].
-  const int cw = cols + 1;
-  if (wantExact) {
-    S.cu.resize(cw);
-    S.cv.resize(rows + 1);
-    for (int c = 0; c < cw; ++c) S.cu[c] = cornerAt(D.u0, D.u1, colLo + c, W);
-    for (int r = r0; r <= r1; ++r) S.cv[r - r0] = cornerAt(D.v0, D.v1, r, H);
-    S.cd.resize(S.cu.size() * S.cv.size());
-    s.derivsGrid(S.cu, S.cv, S.cd, 1);
-    S.corner.resize(S.cd.size());
-    for (std::size_t j = 0; j < S.cv.size(); ++j)
-      for (int c = 0; c < cw; ++c) S.corner[j * cw + c] = s.frameAt(S.cu[c], S.cv[j], S.cd[j * cw + c]).n;
-  }
-
-  // Centres of the whole rectangle in one call (the u basis is computed once).
-  S.us.resize(cols);
-  S.vs.resize(rows);
-  for (int c = 0; c < cols; ++c) S.us[c] = D.u0 + (colLo + c + 0.5) * du;
-  for (int r = 0; r < rows; ++r) S.vs[r] = D.v0 + (r0 + r + 0.5) * dv;
-  S.d.resize(static_cast<std::size_t>(cols) * rows);
-  s.derivsGrid(S.us, S.vs, S.d, 2);
-
-  // Eq. 3 goes in a second, vectorised pass over each row: the frame pass
-  // leaves |N_u|^2, |N_v|^2 per texel (its square roots and the division
-  // would otherwise be one latency chain per texel).
-  S.nu2.resize(cols);
-  S.nv2.resize(cols);
-  float* const paperOut = !f.paper.empty() ? f.paper.data() : method == SurfaceMethod::Paper ? f.value.data() : nullptr;
-  float* const paperCopy = !f.paper.empty() && method == SurfaceMethod::Paper ? f.value.data() : nullptr;
+  if (k.which & kMapExact) cornerNormals(k, S);
+  centreDerivatives(k, S);
+  const std::size_t W = static_cast<std::size_t>(job.width);
   int wide = 0;
   for (int r = r0; r < r1; ++r) {
-    const double v = S.vs[r - r0];
     const int lo = S.lo[r - r0], hi = S.hi[r - r0];
-    // Outside [lo, hi] every channel is 0 (an empty row: all of it).
-    {
-      const std::size_t row = static_cast<std::size_t>(r) * W;
-      const int a = lo <= hi ? lo : W, b = lo <= hi ? hi + 1 : W;
-      for (int k = 0; k < nOuts; ++k) {
-        std::fill(outs[k] + row, outs[k] + row + a, 0.0f);
-        std::fill(outs[k] + row + b, outs[k] + row + W, 0.0f);
-      }
+    const std::span<const float> coverage = std::span<const float>(f.coverage).subspan(r * W, W);
+    clearRow(k, S.row);
+    wide += texelRow(k, r, lo, hi, coverage, S);
+    if (k.paper && lo <= hi) {
+      const std::size_t n = static_cast<std::size_t>(hi - lo + 1), e = static_cast<std::size_t>(lo - k.colLo);
+      paperRow(std::span<double>(S.row.nu).subspan(e, n), std::span<double>(S.row.nv).subspan(e, n),
+               coverage.subspan(lo, n), k.du, k.dv, std::span<float>(S.row.paper).subspan(lo, n));
     }
-    for (int c = lo; c <= hi; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * W + c;
-      S.nu2[c - colLo] = S.nv2[c - colLo] = 0.0;
-      if (f.coverage[i] <= 0.0f) {
-        // Paper channels get their 0 from paperRow.
-        f.area[i] = 0.0f;
-        if (!f.exact.empty()) f.exact[i] = 0.0f;
-        if (!f.intrinsic.empty()) f.intrinsic[i] = 0.0f;
-        if (method != SurfaceMethod::Paper) f.value[i] = 0.0f;
-        continue;
-      }
-      const double u = S.us[c - colLo];
-      const SurfaceDerivs& dd = S.d[static_cast<std::size_t>(r - r0) * cols + (c - colLo)];
-      // frameAt's own first step, inlined; it is called only where that fails.
-      NormalFrame fr = normalFrame(dd);
-      if (fr.degenerate) fr = s.frameAt(u, v, dd);
-      f.area[i] = static_cast<float>(fr.area * du * dv);
-      S.nu2[c - colLo] = fr.nu.squaredNorm();
-      S.nv2[c - colLo] = fr.nv.squaredNorm();
-      float exact = 0.0f, sigma = 0.0f;
-      if (wantExact) {
-        const std::size_t j = static_cast<std::size_t>(r - r0) * cw + (c - colLo);
-        const std::array<Vec3, 4> n4 = {S.corner[j], S.corner[j + 1], S.corner[j + cw + 1], S.corner[j + cw]};
-        bool in = true;
-        exact = static_cast<float>(exactCellProbability(n4, &in));
-        wide += !in;
-      }
-      if (wantSigma) {
-        const Vec2 k = fr.degenerate ? Vec2::Zero() : principalCurvatures(dd, fr.n);
-        sigma =
-            static_cast<float>(fr.degenerate ? intrinsicDensity(s.curvatureAt(u, v)) : intrinsicDensity(k.x(), k.y()));
-      }
-      if (!f.exact.empty()) f.exact[i] = exact;
-      if (!f.intrinsic.empty()) f.intrinsic[i] = sigma;
-      if (method == SurfaceMethod::Exact) f.value[i] = exact;
-      if (method == SurfaceMethod::Intrinsic) f.value[i] = sigma;
-    }
-    if (paperOut && lo <= hi) {
-      const std::size_t row = static_cast<std::size_t>(r) * W;
-      paperRow(S.nu2.data() + (lo - colLo), S.nv2.data() + (lo - colLo), f.coverage.data() + row + lo, du, dv,
-               hi - lo + 1, paperOut + row + lo);
-      if (paperCopy) std::copy(paperOut + row + lo, paperOut + row + hi + 1, paperCopy + row + lo);
-    }
+    storeRow(k, r, S.row, f);
   }
   return wide;
 }

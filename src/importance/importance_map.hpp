@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "importance/scene_importance.hpp"
+#include "importance/surface_importance.hpp"
 #include "nurbs/face.hpp"
 
 namespace silimp {
 
-// Which raw channels to compute (bit set).
-enum MapChannel : unsigned { kMapPaper = 1u, kMapExact = 2u, kMapIntrinsic = 4u };
+// The raw channel (MapChannel bit) of a method.
 unsigned channelOf(SurfaceMethod m);
 
 // The parameter rectangle a face's map covers: the surface's domain,
@@ -41,11 +41,11 @@ struct MapJob {
 // channels and `value` = the channel of `method`) for every job, in
 // parallel over faces and row chunks; the result does not depend on the
 // thread count. The maps share one new storage. The normalised channels are
-// left empty (normalizeFaces).
-// Texel values follow surface_importance.hpp on the texel's own cell, and
-// are 0 where the texel is wholly outside the trim. A partly covered texel
-// keeps the value of its whole cell (importance is a property of the surface
-// there); its coverage scales what it contributes (seed weights, integrals).
+// left empty (normalizeFaces). Texel values are cellImportance's on the
+// texel's own cell, and 0 where the texel is wholly outside the trim. A
+// partly covered texel keeps the value of its whole cell (importance is a
+// property of the surface there); its coverage scales what it contributes
+// (seed weights, integrals).
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out);
 

@@ -173,20 +173,12 @@ Vec2 principalCurvatures(const SurfaceDerivs& d, const Vec3& n) {
 }
 
 CellImportance cellImportance(const ParametricSurface& s, const Domain& cell) {
-  CellImportance r;
   const std::array<Vec3, 4> corners = {s.evaluate(cell.u0, cell.v0).f.n, s.evaluate(cell.u1, cell.v0).f.n,
                                        s.evaluate(cell.u1, cell.v1).f.n, s.evaluate(cell.u0, cell.v1).f.n};
-  r.exact = exactCellProbability(corners, &r.inHemisphere);
   const Vec2 m = cell.center();
   const SurfacePoint sp = s.evaluate(m.x(), m.y());
-  r.paper = paperCellProbability(sp.f, cell.width(), cell.height());
-  if (sp.f.degenerate) {
-    r.intrinsic = intrinsicDensity(s.curvatureAt(m.x(), m.y()));
-  } else {
-    const Vec2 k = principalCurvatures(sp.d, sp.f.n);
-    r.intrinsic = intrinsicDensity(k.x(), k.y());
-  }
-  return r;
+  return cellImportance(s, m.x(), m.y(), sp.d, sp.f, cell.width(), cell.height(), corners,
+                        kMapPaper | kMapExact | kMapIntrinsic);
 }
 
 }  // namespace silimp

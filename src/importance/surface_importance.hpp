@@ -61,4 +61,32 @@ struct CellImportance {
 };
 CellImportance cellImportance(const ParametricSurface& s, const Domain& cell);
 
+// Which of the three to compute, as a bit set (a map's raw channels).
+enum MapChannel : unsigned { kMapPaper = 1u, kMapExact = 2u, kMapIntrinsic = 4u };
+
+// The same from what has been evaluated for the cell: second-order
+// derivatives d and their frame f (ParametricSurface::frameAt) at its centre
+// (u, v), its size du x dv, and its four corner normals in cyclic order
+// (read for `exact` only). Only the values in `which` are computed; the
+// others stay 0. cellImportance(s, cell) evaluates one cell and calls it;
+// maps call it per texel with the values of grid evaluations (Eq. 3 they
+// take a row at a time, through paperProbability). Inline: maps call it
+// per texel.
+inline CellImportance cellImportance(const ParametricSurface& s, double u, double v, const SurfaceDerivs& d,
+                                     const NormalFrame& f, double du, double dv, std::span<const Vec3> corners,
+                                     unsigned which) {
+  CellImportance r;
+  if (which & kMapPaper) r.paper = paperCellProbability(f, du, dv);
+  if (which & kMapExact) r.exact = exactCellProbability(corners, &r.inHemisphere);
+  if (which & kMapIntrinsic) {
+    if (f.degenerate) {
+      r.intrinsic = intrinsicDensity(s.curvatureAt(u, v));
+    } else {
+      const Vec2 k = principalCurvatures(d, f.n);
+      r.intrinsic = intrinsicDensity(k.x(), k.y());
+    }
+  }
+  return r;
+}
+
 }  // namespace silimp
