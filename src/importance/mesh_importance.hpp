@@ -6,7 +6,7 @@
 #include <span>
 
 #include "importance/scene_importance.hpp"
-#include "importance/spherical.hpp"
+#include "mesh/mesh_normals.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "mesh/trimesh.hpp"
 
@@ -15,12 +15,6 @@ namespace silimp {
 // Outward face normals (b - a) x (c - a), not normalised (length = twice the
 // area); exactly zero for triangles whose corners are collinear.
 void faceNormals(const TriMesh& mesh, std::span<Vec3> out);
-
-// Area of triangle t, |(b - a) x (c - a)| / 2.
-inline double triangleArea(const TriMesh& m, std::size_t t) {
-  const Eigen::Vector3i& f = m.triangles[t];
-  return 0.5 * (m.positions[f[1]] - m.positions[f[0]]).cross(m.positions[f[2]] - m.positions[f[0]]).norm();
-}
 
 // Theorem 1: alpha / pi, alpha the angle between two outward face normals
 // of any (non-zero) length, in the robust form atan2(|n1 x n2|, n1.n2).

@@ -1,28 +1,17 @@
 // Small exact helpers on the Gaussian sphere S^2 shared by the importance
-// code (paper §2: angles between normals, Theorems 1 and 2).
+// code (paper §2: arcs between normals, Theorems 1 and 2).
 #pragma once
 
 #include <cmath>
 
 #include "core/vec.hpp"
+#include "mesh/mesh_normals.hpp"
 
 namespace silimp {
 
-// Angle between two non-zero vectors (any lengths), accurate for tiny and
-// for nearly opposite angles alike: atan2(|a x b|, a.b). Small angles (most
-// mesh edges) take the arctangent series of t = |a x b| / a.b instead
-// (t < 0.1: truncation below 1e-13 relative), twice as fast as atan2.
-inline double angleBetween(const Vec3& a, const Vec3& b) {
-  const double s = a.cross(b).norm(), c = a.dot(b);
-  if (c > 0.0 && s < 0.1 * c) {
-    const double t = s / c, t2 = t * t;
-    return t * (1.0 - t2 * (1.0 / 3 - t2 * (1.0 / 5 - t2 * (1.0 / 7 - t2 * (1.0 / 9 - t2 * (1.0 / 11))))));
-  }
-  return std::atan2(s, c);
-}
-
 // Great-arc length between unit vectors, 2 asin(|a - b| / 2): a short series
-// for the small arcs of map cells (relative error < 1e-12), atan2 otherwise.
+// for the small arcs of map cells (relative error < 1e-12), angleBetween
+// (mesh/mesh_normals.hpp) otherwise.
 inline double arcLength(const Vec3& a, const Vec3& b) {
   const double x = 0.5 * (a - b).norm();
   if (x < 0.1) {

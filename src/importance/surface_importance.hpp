@@ -42,8 +42,8 @@ inline double paperCellProbability(const NormalFrame& centre, double du, double 
 // expected silhouette length per unit area (parametrisation-free, 1/length):
 // a quarter of the perimeter of the ellipse with semi-axes |k1|, |k2|, over
 // pi. Computed with the arithmetic-geometric mean (Gauss-Kummer), about
-// five times faster than std::comp_ellint_2 (nurbs' silhouetteDensity, the
-// tests' reference) at the same precision: maps evaluate it per texel.
+// five times faster than std::comp_ellint_2 (the tests' reference) at the
+// same precision: maps evaluate it per texel.
 double intrinsicDensity(double k1, double k2);
 double intrinsicDensity(const Curvature& c);
 

@@ -10,9 +10,6 @@ namespace {
 
 constexpr std::size_t kGrain = 8192;
 
-// Angle between u and v, stable for small and near-pi angles.
-double angleBetween(const Vec3& u, const Vec3& v) { return std::atan2(u.cross(v).norm(), u.dot(v)); }
-
 }  // namespace
 
 FaceGeometry faceGeometry(const TriMesh& mesh) {

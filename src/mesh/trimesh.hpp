@@ -24,6 +24,12 @@ struct TriMesh {
   Box3 bounds() const;
 };
 
+// Area of triangle t, |(b - a) x (c - a)| / 2.
+inline double triangleArea(const TriMesh& m, std::size_t t) {
+  const Eigen::Vector3i& f = m.triangles[t];
+  return 0.5 * (m.positions[f[1]] - m.positions[f[0]]).cross(m.positions[f[2]] - m.positions[f[0]]).norm();
+}
+
 // Throws InputError naming the first problem found (and the element): no
 // triangles, a non-finite coordinate, an index out of range or repeated
 // within a triangle, polygon sizes that are < 3 or do not add up.

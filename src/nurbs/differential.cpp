@@ -64,15 +64,4 @@ Curvature curvature(const SurfaceDerivs& d, const Vec3& n) {
   return c;
 }
 
-double silhouetteDensity(double k1, double k2) {
-  // (1/4pi) Int sqrt(a^2 cos^2 + b^2 sin^2) = a E(k) / pi, k^2 = 1 - b^2/a^2,
-  // with a = max(|k1|, |k2|), E the complete elliptic integral (2nd kind).
-  const double a = std::max(std::abs(k1), std::abs(k2));
-  const double b = std::min(std::abs(k1), std::abs(k2));
-  if (!(a > 0.0)) return 0.0;
-  const double ratio = b / a;
-  const double k = std::sqrt(std::max(0.0, 1.0 - ratio * ratio));
-  return a * std::comp_ellint_2(k) / M_PI;
-}
-
 }  // namespace silimp

@@ -110,9 +110,4 @@ struct Curvature {
 };
 Curvature curvature(const SurfaceDerivs& d, const Vec3& n);
 
-// Intrinsic importance density (MATH.md §3): expected silhouette length per
-// unit area, sigma = (1/4pi) Integral_0^2pi sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt,
-// evaluated in closed form with the complete elliptic integral of the second kind.
-double silhouetteDensity(double k1, double k2);
-
 }  // namespace silimp

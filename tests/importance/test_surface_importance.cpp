@@ -3,6 +3,7 @@
 // knot insertion and reparametrisation, and orientation independence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analytic_surfaces.hpp"
@@ -89,9 +90,16 @@ double sigmaByQuadrature(double k1, double k2) {
 // Thin ellipses: sigma = (a/pi) E(m), E = 1 + (r^2/2)(ln(4/r) - 1/2) + O(r^4 ln r), r = b/a.
 double sigmaThin(double a, double r) { return a / M_PI * (1.0 + 0.5 * r * r * (std::log(4.0 / r) - 0.5)); }
 
+// The closed form through the standard library: a E(sqrt(1 - b^2/a^2)) / pi
+// with a >= b the |k|s. std::comp_ellint_2 drifts to ~3e-13 on thin
+// ellipses, so it is only the coarse reference.
+double sigmaByEllipticIntegral(double k1, double k2) {
+  const double a = std::max(std::abs(k1), std::abs(k2)), b = std::min(std::abs(k1), std::abs(k2));
+  if (!(a > 0.0)) return 0.0;
+  return a * std::comp_ellint_2(std::sqrt(std::max(0.0, 1.0 - (b / a) * (b / a)))) / M_PI;
+}
+
 TEST(SurfaceImportance, AgmDensityMatchesClosedFormsAndQuadrature) {
-  // std::comp_ellint_2 (nurbs' silhouetteDensity) drifts to ~3e-13 on thin
-  // ellipses, so it is only the coarse reference here.
   Rng rng(25);
   for (double k : {0.3, 2.0, 7.0}) {
     EXPECT_NEAR(intrinsicDensity(k, 0.0), k / M_PI, 1e-16 * k);  // cylinder
@@ -101,7 +109,7 @@ TEST(SurfaceImportance, AgmDensityMatchesClosedFormsAndQuadrature) {
       const double want = sigmaByQuadrature(k, r * k);
       EXPECT_NEAR(intrinsicDensity(k, r * k), want, 1e-15 * k) << r;
       EXPECT_NEAR(intrinsicDensity(-r * k, k), want, 1e-15 * k) << r;
-      EXPECT_NEAR(intrinsicDensity(k, r * k), silhouetteDensity(k, r * k), 1e-12 * k) << r;
+      EXPECT_NEAR(intrinsicDensity(k, r * k), sigmaByEllipticIntegral(k, r * k), 1e-12 * k) << r;
     }
   }
   for (int i = 0; i < 200; ++i) {
@@ -109,7 +117,7 @@ TEST(SurfaceImportance, AgmDensityMatchesClosedFormsAndQuadrature) {
     if (std::min(std::abs(k1), std::abs(k2)) >= 0.01 * std::max(std::abs(k1), std::abs(k2))) {
       EXPECT_NEAR(intrinsicDensity(k1, k2), sigmaByQuadrature(k1, k2), 1e-15 * scale) << k1 << " " << k2;
     }
-    EXPECT_NEAR(intrinsicDensity(k1, k2), silhouetteDensity(k1, k2), 1e-12 * scale);
+    EXPECT_NEAR(intrinsicDensity(k1, k2), sigmaByEllipticIntegral(k1, k2), 1e-12 * scale);
   }
   EXPECT_EQ(intrinsicDensity(0.0, 0.0), 0.0);
 }
