@@ -73,7 +73,8 @@ double normalizeFaces(std::span<FaceImportance* const> faces, double q);
 double normalizeMeshes(std::span<MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes, double q);
 
 // Expected silhouette length of the face's trimmed part over random views,
-// sum of sigma x area x coverage (MATH.md §3; needs the intrinsic channel).
+// sum of sigma x area x coverage (docs/importance.md, "intrinsic"; needs the
+// intrinsic channel).
 double expectedSilhouetteLength(const FaceImportance& f);
 
 // Paper Fig. 7: the parts whose normalised importance reaches level t.

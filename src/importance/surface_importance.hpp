@@ -12,12 +12,12 @@
 namespace silimp {
 
 // Perimeter of the spherical convex hull of unit vectors that lie in an open
-// hemisphere (MATH.md §2). The gnomonic projection onto the plane normal to
-// a centre of that hemisphere maps great arcs to lines, so a 2-D hull of the
-// projected points gives the hull's vertices in order; the perimeter is the
-// sum of great-arc lengths between them (a hull that is a segment counts its
-// length twice, a point gives 0). Sets *inHemisphere to false, and returns
-// 2 pi, when no open hemisphere holds all the points.
+// hemisphere (docs/importance.md, "exact"). The gnomonic projection onto the
+// plane normal to a centre of that hemisphere maps great arcs to lines, so a
+// 2-D hull of the projected points gives the hull's vertices in order; the
+// perimeter is the sum of great-arc lengths between them (a hull that is a
+// segment counts its length twice, a point gives 0). Sets *inHemisphere to
+// false, and returns 2 pi, when no open hemisphere holds all the points.
 double sphericalHullPerimeter(std::span<const Vec3> unitNormals, bool* inHemisphere = nullptr);
 
 // Theorem 2, exact: the probability that a uniformly random view direction
@@ -38,12 +38,12 @@ inline double paperCellProbability(const NormalFrame& centre, double du, double 
   return paperProbability(centre.nu.norm(), centre.nv.norm(), std::abs(du), std::abs(dv));
 }
 
-// MATH.md §3: sigma = (1/4pi) Int sqrt(k1^2 cos^2 t + k2^2 sin^2 t) dt, the
-// expected silhouette length per unit area (parametrisation-free, 1/length):
-// a quarter of the perimeter of the ellipse with semi-axes |k1|, |k2|, over
-// pi. Computed with the arithmetic-geometric mean (Gauss-Kummer), about
-// five times faster than std::comp_ellint_2 (the tests' reference) at the
-// same precision: maps evaluate it per texel.
+// docs/importance.md, "intrinsic": sigma = (1/4pi) Int sqrt(k1^2 cos^2 t +
+// k2^2 sin^2 t) dt, the expected silhouette length per unit area
+// (parametrisation-free, 1/length): a quarter of the perimeter of the
+// ellipse with semi-axes |k1|, |k2|, over pi. Computed with the arithmetic-
+// geometric mean (Gauss-Kummer), about five times faster than
+// std::comp_ellint_2 at the same precision: maps evaluate it per texel.
 double intrinsicDensity(double k1, double k2);
 double intrinsicDensity(const Curvature& c);
 

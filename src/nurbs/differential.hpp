@@ -1,6 +1,6 @@
 // Differential geometry of a parametric surface at a point: the unit normal N
-// and its analytic partials N_u, N_v (paper §2.2; ../shared/notes/MATH.md §2),
-// fundamental forms and principal curvatures (MATH.md §3, §5).
+// and its analytic partials N_u, N_v, fundamental forms and principal
+// curvatures (paper §2.2; the formulas: docs/importance.md, "Surfaces").
 #pragma once
 
 #include <algorithm>
@@ -37,14 +37,14 @@ inline bool isDegenerate(double crossNorm, double suNorm, double svNorm) {
   return !(crossNorm > 1e-10 * s * s) || !(s > 0.0);
 }
 
-// N, N_u, N_v at a regular point (MATH.md §2):
+// N, N_u, N_v at a regular point:
 //   n_u = S_uu x S_v + S_u x S_uv,  n_v = S_uv x S_v + S_u x S_vv,
 //   N_u = (n_u - (N.n_u) N) / |n|,  N_v = (n_v - (N.n_v) N) / |n|.
 // At a degenerate point sets `degenerate` and leaves n, nu, nv to the caller
 // (ParametricSurface::evaluate supplies the limit).
-// Written out in scalars: Eigen's Vec3 cross products compile (GCC 12,
-// -march=native on this Zen 4) to stack round trips that stall store
-// forwarding; this form is ~3-4x faster and equal to rounding.
+// Written out in scalars: Eigen's Vec3 cross products can compile to stack
+// round trips that stall store forwarding; this form is several times
+// faster and equal to rounding.
 inline NormalFrame normalFrame(const SurfaceDerivs& d) {
   NormalFrame f;
   const double ax = d.su.x(), ay = d.su.y(), az = d.su.z();

@@ -1,5 +1,5 @@
 // Test-only surfaces with closed-form derivatives (trigonometric, not NURBS),
-// the independent truth for the importance tests (paper §2.2, MATH.md §2-3).
+// the independent truth for the importance tests (paper §2.2; docs/importance.md).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Closed forms of Eq. 3, the exact cell value and the intrinsic density on
-// spheres, planes, cylinders and tori (MATH.md §2-3), their behaviour under
+// spheres, planes, cylinders and tori (docs/importance.md), their behaviour under
 // knot insertion and reparametrisation, and orientation independence.
 #include <gtest/gtest.h>
 
@@ -159,10 +159,10 @@ TEST(SurfaceImportance, CylinderDensityIsOneOverPiR) {
   }
 }
 
-// MATH.md's worked torus values: cells of half-width 0.05 at v0, and
+// The worked torus values of docs/importance.md: cells of half-width 0.05 at v0, and
 // |N_u| = |cos v|, |N_v| = 1.
 struct TorusValue {
-  double v0, paper, exact;  // exact: Monte Carlo per MATH.md (4 x 10^6 directions, ~1e-4)
+  double v0, paper, exact;  // exact: Monte Carlo (4 x 10^6 directions, ~1e-4)
 };
 
 class WorkedTorus : public ::testing::TestWithParam<TorusValue> {};
@@ -180,7 +180,7 @@ INSTANTIATE_TEST_SUITE_P(Notes, WorkedTorus,
                          ::testing::Values(TorusValue{0.0, 0.06366, 0.0636}, TorusValue{1.2, 0.04337, 0.0433}));
 
 TEST(SurfaceImportance, TorusOnTheTopCircleNeedsTheExactForm) {
-  // MATH.md: at v0 = pi/2 the first-order form drifts (|cos v| has a kink
+  // docs/importance.md: at v0 = pi/2 the first-order form drifts (|cos v| has a kink
   // there; Eq. 3 sees |N_u| = 0 at the centre): 0.1 / pi = 0.0318 against
   // the exact (Monte Carlo) 0.0334.
   const test::TrigTorus s(2.0, 1.0);
