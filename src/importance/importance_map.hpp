@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "importance/scene_importance.hpp"
+#include "importance/surface_importance.hpp"
 #include "nurbs/face.hpp"
 
 namespace silimp {
 
-// Which raw channels to compute (bit set).
-enum MapChannel : unsigned { kMapPaper = 1u, kMapExact = 2u, kMapIntrinsic = 4u };
+// The raw channel (MapChannel bit) of a method.
 unsigned channelOf(SurfaceMethod m);
 
 // The parameter rectangle a face's map covers: the surface's domain,
@@ -40,13 +40,19 @@ struct MapJob {
 // Fills out[k] (width, height, domain, coverage, area, the requested raw
 // channels and `value` = the channel of `method`) for every job, in
 // parallel over faces and row chunks; the result does not depend on the
-// thread count. The normalised arrays are left empty (normalizeFaces).
-// Texel values follow surface_importance.hpp on the texel's own cell, and
-// are 0 where the texel is wholly outside the trim. A partly covered texel
-// keeps the value of its whole cell (importance is a property of the surface
-// there); its coverage scales what it contributes (seed weights, integrals).
+// thread count. The maps share one new storage. The normalised channels are
+// left empty (normalizeFaces). Texel values are cellImportance's on the
+// texel's own cell, and 0 where the texel is wholly outside the trim. A
+// partly covered texel keeps the value of its whole cell (importance is a
+// property of the surface there); its coverage scales what it contributes
+// (seed weights, integrals).
 void computeFaceMaps(std::span<const MapJob> jobs, unsigned channels, SurfaceMethod method, int trimSamples,
                      std::span<FaceImportance> out);
+
+// A map made by hand (tests, pictures of given values) with storage of its
+// own: width x height texels over `domain`, value, normalized, seedWeight,
+// coverage and area (and the raw channels in `channels`) all zero.
+FaceImportance standaloneFaceMap(int width, int height, const Domain& domain, unsigned channels = 0);
 
 // Fraction of each of `width` texels of the row [v0, v1] inside the trim
 // (exact along u from Trim::spans, sampled at `samples` sub-rows in v).
@@ -59,14 +65,16 @@ void rowCoverage(const Trim& trim, const Domain& domain, int width, double v0, d
 // largest), so that planes do not pull it to 0 and isolated spikes (poles,
 // apexes) do not set the scale: 1 - q of that area saturates. q = 1: the
 // largest value. Fills normalized = min(1, value / normaliser) and
-// seedWeight = normalized x area x coverage; returns the normaliser.
+// seedWeight = normalized x area x coverage (taken from the map's storage
+// when empty); returns the normaliser.
 double normalizeFaces(std::span<FaceImportance* const> faces, double q);
 // The same over mesh triangles (weighted by triangle area), then
 // normalizeMesh on each; returns the normaliser.
 double normalizeMeshes(std::span<MeshImportance* const> meshes, std::span<const TriMesh* const> triMeshes, double q);
 
 // Expected silhouette length of the face's trimmed part over random views,
-// sum of sigma x area x coverage (MATH.md §3; needs the intrinsic channel).
+// sum of sigma x area x coverage (docs/importance.md, "intrinsic"; needs the
+// intrinsic channel).
 double expectedSilhouetteLength(const FaceImportance& f);
 
 // Paper Fig. 7: the parts whose normalised importance reaches level t.
