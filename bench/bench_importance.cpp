@@ -40,14 +40,13 @@ void BM_MeshEdgeImportance(benchmark::State& state) {
   const long faults = bench::minorFaults();
   for (auto _ : state) {
     const MeshTopology topo = buildTopology(m);
-    ScratchArray<Vec3> fn(m.triangles.size());  // as meshImportance allocates it
-    faceNormals(m, fn);
+    const FaceGeometry faces = faceGeometry(m);  // as meshImportance computes them
     // The output on huge pages, as meshImportance allocates it.
     std::vector<float> edge;
     std::vector<std::uint8_t> info;
     resizeHuge(edge, topo.edgeCount());
     resizeHuge(info, topo.edgeCount());
-    edgeImportance(m, topo, fn, edge, info);
+    edgeImportance(m, topo, faces.normals, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
   state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);
@@ -69,14 +68,12 @@ void BM_MeshEdgesOnly(benchmark::State& state) {
   const TriMesh& m = bigMesh();
   ThreadLimit limit(static_cast<int>(state.range(0)));
   const MeshTopology topo = buildTopology(m);
-  std::vector<Vec3> fn(m.triangles.size());
   std::vector<float> edge(topo.edgeCount());
   std::vector<std::uint8_t> info(topo.edgeCount());
-  faceNormals(m, fn);  // first touch of fn outside the timing
+  const FaceGeometry faces = faceGeometry(m);
   const long faults = bench::minorFaults();
   for (auto _ : state) {
-    faceNormals(m, fn);
-    edgeImportance(m, topo, fn, edge, info);
+    edgeImportance(m, topo, faces.normals, edge, info);
     benchmark::DoNotOptimize(edge.data());
   }
   state.counters["faults"] = bench::faultCounter(bench::minorFaults() - faults);

@@ -189,9 +189,7 @@ CompareLevel compareLevel(const ParametricSurface& s, int n, const CompareOption
   }
   level.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (o.monteCarlo > 0) {
-    std::vector<Vec3> fn(nt);
-    faceNormals(g.mesh, fn);
-    monteCarlo(s, g, *topo, fn, o, level);
+    monteCarlo(s, g, *topo, faceGeometry(g.mesh).normals, o, level);
   }
   return level;
 }

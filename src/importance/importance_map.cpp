@@ -459,12 +459,12 @@ double normalizeMeshes(std::span<MeshImportance* const> meshes, std::span<const 
     m.triangleNormalized.resize(m.triangle.size());
     parallelFor(M.triangles.size(), std::size_t(1) << 15, [&](std::size_t t0, std::size_t t1) {
       for (std::size_t t = t0; t < t1; ++t)
-        m.triangleNormalized[t] = m.triangle[t] > floor ? static_cast<float>(triangleArea(M, t)) : 0.0f;
+        m.triangleNormalized[t] = m.triangle[t] > floor ? static_cast<float>(m.faces->areas[t]) : 0.0f;
     });
     w[k] = m.triangleNormalized;
   }
   const double normalizer = weightedQuantile(v, w, q);
-  for (std::size_t k = 0; k < meshes.size(); ++k) normalizeMesh(*meshes[k], *triMeshes[k], normalizer);
+  for (std::size_t k = 0; k < meshes.size(); ++k) normalizeMesh(*meshes[k], normalizer);
   return normalizer;
 }
 

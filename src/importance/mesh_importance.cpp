@@ -30,17 +30,6 @@ class FanScratch {
 
 }  // namespace
 
-void faceNormals(const TriMesh& mesh, std::span<Vec3> out) {
-  const Vec3* P = mesh.positions.data();
-  const Eigen::Vector3i* T = mesh.triangles.data();
-  parallelFor(mesh.triangles.size(), kGrain, [&](std::size_t t0, std::size_t t1) {
-    for (std::size_t t = t0; t < t1; ++t) {
-      const Vec3& a = P[T[t][0]];
-      out[t] = (P[T[t][1]] - a).cross(P[T[t][2]] - a);
-    }
-  });
-}
-
 double fanProbability(std::span<const Vec3> normals, const Vec3& edgeDirection) {
   const Vec3 e = edgeDirection.normalized();
   const Vec3 e1 = anyOrthogonal(e), e2 = e.cross(e1);
@@ -120,11 +109,10 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
 MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule) {
   MeshImportance m;
   const std::size_t nt = mesh.triangles.size(), ne = static_cast<std::size_t>(topo->edgeCount());
-  ScratchArray<Vec3> fn(nt);
-  faceNormals(mesh, fn);
+  m.faces = std::make_shared<const FaceGeometry>(faceGeometry(mesh));
   resizeHuge(m.edge, ne);
   resizeHuge(m.informative, ne);
-  edgeImportance(mesh, *topo, fn, m.edge, m.informative);
+  edgeImportance(mesh, *topo, m.faces->normals, m.edge, m.informative);
 
   resizeHuge(m.triangle, nt);
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
@@ -165,7 +153,7 @@ MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule) {
   return meshImportance(mesh, std::make_shared<const MeshTopology>(buildTopology(mesh)), rule);
 }
 
-void normalizeMesh(MeshImportance& m, const TriMesh& mesh, double normalizer) {
+void normalizeMesh(MeshImportance& m, double normalizer) {
   const float inv = normalizer > 0.0 ? static_cast<float>(1.0 / normalizer) : 0.0f;
   const auto scaled = [inv](const std::vector<float>& raw, std::vector<float>& out) {
     out.resize(raw.size());
@@ -174,11 +162,11 @@ void normalizeMesh(MeshImportance& m, const TriMesh& mesh, double normalizer) {
   scaled(m.edge, m.edgeNormalized);
   scaled(m.triangle, m.triangleNormalized);
   scaled(m.vertex, m.vertexNormalized);
-  const std::size_t nt = mesh.triangles.size();
+  const std::size_t nt = m.triangle.size();
   m.seedWeight.resize(nt);
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
-      m.seedWeight[t] = static_cast<float>(m.triangleNormalized[t] * triangleArea(mesh, t));
+      m.seedWeight[t] = static_cast<float>(m.triangleNormalized[t] * m.faces->areas[t]);
     }
   });
 }

@@ -12,10 +12,6 @@
 
 namespace silimp {
 
-// Outward face normals (b - a) x (c - a), not normalised (length = twice the
-// area); exactly zero for triangles whose corners are collinear.
-void faceNormals(const TriMesh& mesh, std::span<Vec3> out);
-
 // Theorem 1: alpha / pi, alpha the angle between two outward face normals
 // of any (non-zero) length, in the robust form atan2(|n1 x n2|, n1.n2).
 inline double dihedralProbability(const Vec3& n1, const Vec3& n2) { return angleBetween(n1, n2) / M_PI; }
@@ -33,20 +29,21 @@ double fanProbability(std::span<const Vec3> normals, const Vec3& edgeDirection);
 // Per edge of `topo`: out[e] = the probability above, informative[e] = 1
 // when at least two faces with a non-zero normal meet there. Boundary edges
 // (one face) and edges whose other faces are degenerate get 0 and are not
-// informative. faceNormals as from faceNormals(). Parallel, thread-count
-// independent.
+// informative. faceNormals of any length (FaceGeometry's unit ones; zero for
+// degenerate triangles). Parallel, thread-count independent.
 void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<const Vec3> faceNormals,
                     std::span<float> out, std::span<std::uint8_t> informative);
 
 // Edges, triangles (average or maximum over the triangle's informative
 // edges; 0 if it has none) and vertices (average of the informative incident
 // edges weighted by their length). The normalised arrays and seed weights
-// are left empty: normalizeMesh fills them.
+// are left empty: normalizeMesh fills them. The face normals and areas are
+// computed here once and kept (MeshImportance::faces) for the later stages.
 MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule);
 MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule = TriangleRule::Average);
 
 // Divides by `normalizer` (clamped to [0, 1]; 0 gives all zeros) and sets
 // seedWeight = triangleNormalized x triangle area.
-void normalizeMesh(MeshImportance& m, const TriMesh& mesh, double normalizer);
+void normalizeMesh(MeshImportance& m, double normalizer);
 
 }  // namespace silimp

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "mesh/mesh_normals.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "nurbs/parametric.hpp"
 #include "scene/scene.hpp"
@@ -70,6 +71,8 @@ struct FaceImportance {
 struct MeshImportance {
   // The adjacency the edge indices refer to (shared, read-only).
   std::shared_ptr<const MeshTopology> topology;
+  // Unit face normals and areas (shared, read-only; MeshData uses them too).
+  std::shared_ptr<const FaceGeometry> faces;
   std::vector<float> edge;        // alpha / pi per edge of the mesh's topology (0 on boundary edges)
   std::vector<float> triangle;    // per triangle (average or maximum of its edges)
   std::vector<float> vertex;      // edge-length-weighted

@@ -2,13 +2,14 @@
 
 namespace silimp {
 
-MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology, bool withCurvature) {
+MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology,
+                     std::shared_ptr<const FaceGeometry> faces, bool withCurvature) {
   MeshData m;
   m.mesh = &mesh;
   m.topology = topology ? std::move(topology) : std::make_shared<const MeshTopology>(buildTopology(mesh));
-  m.faces = faceGeometry(mesh);
-  m.vertexNormals = vertexNormals(mesh, *m.topology, m.faces);
-  if (withCurvature) m.curvature = meshCurvature(mesh, *m.topology, m.faces, m.vertexNormals);
+  m.faces = faces ? std::move(faces) : std::make_shared<const FaceGeometry>(faceGeometry(mesh));
+  m.vertexNormals = vertexNormals(mesh, *m.topology, *m.faces);
+  if (withCurvature) m.curvature = meshCurvature(mesh, *m.topology, *m.faces, m.vertexNormals);
   return m;
 }
 

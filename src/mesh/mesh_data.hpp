@@ -16,12 +16,13 @@ namespace silimp {
 struct MeshData {
   const TriMesh* mesh = nullptr;
   std::shared_ptr<const MeshTopology> topology;
-  FaceGeometry faces;
+  std::shared_ptr<const FaceGeometry> faces;  // unit normals and areas
   std::vector<Vec3> vertexNormals;         // outward, unit
   std::optional<MeshCurvature> curvature;  // when asked for
 };
 
-// `topology` may be given (e.g. MeshImportance::topology) or null (built here).
-MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology, bool withCurvature);
+// `topology` and `faces` may be given (MeshImportance's) or null (built here).
+MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology,
+                     std::shared_ptr<const FaceGeometry> faces, bool withCurvature);
 
 }  // namespace silimp

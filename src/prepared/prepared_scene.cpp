@@ -100,7 +100,7 @@ void PreparedScene::build() {
       MeshPart& m = meshes_[i];
       const SceneObject& obj = scene_.objects[m.object];
       m.data = prepareMesh(*obj.mesh, m.importance ? m.importance->topology : nullptr,
-                           curvatureLines && obj.importance);
+                           m.importance ? m.importance->faces : nullptr, curvatureLines && obj.importance);
     }
   });
   edges_.resize(scene_.objects.size());

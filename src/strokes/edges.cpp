@@ -94,7 +94,7 @@ std::vector<std::vector<StrokeVertex>> meshCreases(const MeshData& m, double ang
     const auto faces = topo.facesOf(e);
     bool crease = topo.isNonManifold(e);
     if (faces.size() == 2) {
-      const Vec3 &a = m.faces.normals[faces[0]], &b = m.faces.normals[faces[1]];
+      const Vec3 &a = m.faces->normals[faces[0]], &b = m.faces->normals[faces[1]];
       crease = a.squaredNorm() > 0.0 && b.squaredNorm() > 0.0 && a.dot(b) < cosLimit;
     }
     if (crease) segs.emplace_back(topo.edges[e][0], topo.edges[e][1]);

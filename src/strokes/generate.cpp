@@ -279,9 +279,9 @@ class Generator {
       w.resize(n);
       dens.resize(n);
       for (int tri = 0; tri < n; ++tri) {
-        const float tone = shadingTone(m.data.faces.normals[tri], scene.lights);
+        const float tone = shadingTone(m.data.faces->normals[tri], scene.lights);
         dens[tri] = style_.inverseShading ? 1.0f - tone : tone;
-        w[tri] = static_cast<float>(dens[tri] * m.data.faces.areas[tri]);
+        w[tri] = static_cast<float>(dens[tri] * m.data.faces->areas[tri]);
       }
       SeedTarget t = meshTarget(m);
       t.weight = w;

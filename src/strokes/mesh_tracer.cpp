@@ -38,8 +38,8 @@ class MeshWalker {
   // Gradients of the barycentric coordinates: grad b_i = n x e_i / (2 area),
   // e_i the edge opposite corner i, counter-clockwise.
   bool baryGradients(int t, std::array<Vec3, 3>& g) const {
-    const Vec3& n = m_.faces.normals[t];
-    const double twiceArea = 2.0 * m_.faces.areas[t];
+    const Vec3& n = m_.faces->normals[t];
+    const double twiceArea = 2.0 * m_.faces->areas[t];
     if (!(twiceArea > 0.0) || n.squaredNorm() == 0.0) return false;
     const Vec3 &A = pos(t, 0), &B = pos(t, 1), &C = pos(t, 2);
     g[0] = n.cross(C - B) / twiceArea;
@@ -51,7 +51,7 @@ class MeshWalker {
   // Unit direction of the field in t at b (not yet oriented for isoclines),
   // zero at singular triangles.
   Vec3 direction(int t, const Vec3& b, const std::array<Vec3, 3>& g, const Vec3& ref) const {
-    const Vec3& n = m_.faces.normals[t];
+    const Vec3& n = m_.faces->normals[t];
     if (field_ == FieldKind::Isocline || field_ == FieldKind::Orthocline) {
       double lo = 1e300, hi = -1e300;
       Vec3 grad = Vec3::Zero();

@@ -19,7 +19,7 @@ StrokeVertex meshVertex(const MeshData& m, int t, const Vec3& b, std::span<const
     if (!vertexImportance.empty()) imp += b[k] * vertexImportance[tri[k]];
   }
   const double len = n.norm();
-  v.n = len > 0.0 ? Vec3(n / len) : (m.faces.normals[t].squaredNorm() > 0.0 ? m.faces.normals[t] : Vec3::UnitZ());
+  v.n = len > 0.0 ? Vec3(n / len) : (m.faces->normals[t].squaredNorm() > 0.0 ? m.faces->normals[t] : Vec3::UnitZ());
   v.mesh.bary = Vec2(b[1], b[2]);
   v.mesh.triangle = t;
   v.importance = static_cast<float>(std::clamp(imp, 0.0, 1.0));

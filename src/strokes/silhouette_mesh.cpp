@@ -11,7 +11,7 @@ std::vector<std::vector<StrokeVertex>> meshSilhouetteEdges(const MeshData& m, co
   // +1 front, -1 back, 0 degenerate.
   std::vector<signed char> facing(mesh.triangleCount(), 0);
   for (int t = 0; t < mesh.triangleCount(); ++t) {
-    const Vec3& n = m.faces.normals[t];
+    const Vec3& n = m.faces->normals[t];
     if (n.squaredNorm() == 0.0) continue;
     const Eigen::Vector3i& tri = mesh.triangles[t];
     const Vec3 c = (mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3.0;

@@ -135,8 +135,7 @@ TEST(MeshImportance, TriangleRulesAndVertexWeights) {
                            {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}});
   const MeshImportance avg = meshImportance(m, TriangleRule::Average);
   const MeshImportance mx = meshImportance(m, TriangleRule::Maximum);
-  std::vector<Vec3> fn(4);
-  faceNormals(m, fn);
+  const std::vector<Vec3> fn = faceGeometry(m).normals;
   const auto alpha = [&](int f, int g) { return dihedralProbability(fn[f], fn[g]); };
   const double e04 = alpha(3, 0), e14 = alpha(0, 1), e24 = alpha(1, 2), e34 = alpha(2, 3);
   // Triangle 0 has edges (0,1) boundary, (1,4), (4,0).
@@ -178,10 +177,10 @@ TEST(MeshImportance, IndependentOfOrientationAndThreads) {
 TEST(MeshImportance, NormalisationAndSeedWeights) {
   const TriMesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 1}}, {{0, 1, 2}, {1, 0, 3}});
   MeshImportance mi = meshImportance(m);
-  normalizeMesh(mi, m, 0.5 * mi.triangle[0]);
+  normalizeMesh(mi, 0.5 * mi.triangle[0]);
   for (float t : mi.triangleNormalized) EXPECT_EQ(t, 1.0f);  // clamped
   EXPECT_NEAR(mi.seedWeight[0], triangleArea(m, 0), 1e-6);
-  normalizeMesh(mi, m, 0.0);
+  normalizeMesh(mi, 0.0);
   for (float t : mi.triangleNormalized) EXPECT_EQ(t, 0.0f);
 }
 

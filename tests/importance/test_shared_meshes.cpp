@@ -29,8 +29,7 @@ TEST(SharedData, BunnyExpectedSilhouetteEdgesMatchRandomViews) {
   double expected = 0.0;
   for (std::size_t e = 0; e < mi.edge.size(); ++e)
     if (mi.informative[e]) expected += mi.edge[e];
-  std::vector<Vec3> fn(m.triangles.size());
-  faceNormals(m, fn);
+  const std::vector<Vec3>& fn = mi.faces->normals;
   const ViewDirections dirs = randomViewDirections(300, 77);
   double sum = 0.0, sum2 = 0.0;
   for (std::size_t k = 0; k < dirs.size(); ++k) {

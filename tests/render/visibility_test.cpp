@@ -134,7 +134,7 @@ TEST_P(CoarseMeshSilhouette, OutlineSeenExceptBehindTheOccluder) {
   RenderOptions opt;
   const PreparedScene prepared = prepareTestScene(t);
   const SceneView view = prepareView(prepared, viewOf(t), opt);
-  const MeshData md = prepareMesh(*mesh, nullptr, false);
+  const MeshData md = prepareMesh(*mesh, nullptr, nullptr, false);
   for (auto& line : meshSmoothSilhouettes(md, view.camera.view(), {})) {
     if (line.empty() || line.front().mesh.triangle >= ownTriangles) continue;  // the coarse sphere's only
     Stroke s;

@@ -29,7 +29,7 @@ Vec3 interpolatedPosition(const MeshData& m, const StrokeVertex& v) {
 
 class MeshStrokes : public ::testing::Test {
  protected:
-  MeshStrokes() : mesh(test::sphereMesh(Vec3(0.1, 0.2, -0.3), 1.5, 24)), data(prepareMesh(mesh, nullptr, true)) {}
+  MeshStrokes() : mesh(test::sphereMesh(Vec3(0.1, 0.2, -0.3), 1.5, 24)), data(prepareMesh(mesh, nullptr, nullptr, true)) {}
   // Strokes from random seeds along random directions d.
   std::vector<std::pair<Vec3, TracedStroke>> randomStrokes(FieldKind field, int n, double length, std::uint64_t key,
                                                            bool randomBary) const {
@@ -95,7 +95,7 @@ TEST_F(MeshStrokes, OrthoclinesFollowTheTriangleGradient) {
 
 TEST(MeshCurvatureLines, CylinderLinesRunAlongAndAround) {
   const TriMesh mesh = test::openCylinderMesh(1.0, 4.0, 48, 24);
-  const MeshData data = prepareMesh(mesh, nullptr, true);
+  const MeshData data = prepareMesh(mesh, nullptr, nullptr, true);
   MeshTraceOptions o;
   o.length = 1.5;
   Rng rng(23, 1);
@@ -162,7 +162,7 @@ TEST_F(MeshStrokes, SilhouetteEdgesSeparateFrontFromBack) {
   int expect = 0;
   for (int e = 0; e < topo.edgeCount(); ++e) {
     const auto f = topo.facesOf(e);
-    if (f.size() == 2 && (data.faces.normals[f[0]].dot(view.direction) > 0) != (data.faces.normals[f[1]].dot(view.direction) > 0))
+    if (f.size() == 2 && (data.faces->normals[f[0]].dot(view.direction) > 0) != (data.faces->normals[f[1]].dot(view.direction) > 0))
       ++expect;
   }
   EXPECT_EQ(edges, expect);
@@ -170,7 +170,7 @@ TEST_F(MeshStrokes, SilhouetteEdgesSeparateFrontFromBack) {
 
 TEST(MeshEdges, CubeHasTwelveCreaseEdges) {
   const TriMesh mesh = test::cubeMesh(2.0);
-  const MeshData data = prepareMesh(mesh, nullptr, false);
+  const MeshData data = prepareMesh(mesh, nullptr, nullptr, false);
   const auto creases = meshCreases(data, 30.0);
   int edges = 0;
   for (const auto& l : creases) {
@@ -184,7 +184,7 @@ TEST(MeshEdges, CubeHasTwelveCreaseEdges) {
 
 TEST(MeshEdges, OpenCylinderHasTwoBoundaryCircles) {
   const TriMesh mesh = test::openCylinderMesh(1.0, 2.0, 32, 4);
-  const MeshData data = prepareMesh(mesh, nullptr, false);
+  const MeshData data = prepareMesh(mesh, nullptr, nullptr, false);
   const auto b = meshBoundaries(data);
   ASSERT_EQ(b.size(), 2u);
   for (const auto& l : b) {
