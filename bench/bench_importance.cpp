@@ -1,10 +1,10 @@
 // Silhouette importance at scale (paper §2.1, §2.2, §3), each beside a
 // baseline from the same run (the machine is shared and noisy):
 //  * Theorem 1 on a ~1.1M-triangle mesh, adjacency included (target <= 60 ms
-//    on 2 cores), beside the same pass on 1 thread and a plain loop over the
+//    on 2 threads), beside the same pass on 1 thread and a plain loop over the
 //    triangle normals;
 //  * the importance maps of a 40-surface scene at 256 x 256 per surface
-//    (target <= 50 ms on 2 cores), beside 1 thread. --scene=FILE benchmarks a
+//    (target <= 50 ms on 2 threads), beside 1 thread. --scene=FILE benchmarks a
 //    scene file (e.g. scenes/dinner/dinner.json) instead of the synthetic one.
 #include <benchmark/benchmark.h>
 

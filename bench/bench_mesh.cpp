@@ -2,8 +2,9 @@
 // (the bunny split 1:4 twice), normals and curvature, and OpenSubdiv limit
 // patches of the spot control mesh (§2.2 on subdivision surfaces).
 //
-// This VM pays ~7 us per page fault, so every fresh 100 MB costs ~150 ms
-// before any work is done. glibc gives large freed blocks back to the kernel,
+// Page faults can dominate: at a few microseconds each, every fresh 100 MB
+// costs on the order of 100 ms before any work is done. glibc gives large
+// freed blocks back to the kernel,
 // so each iteration of a build-and-free loop faults its ~150 MB in again.
 // --keep-freed-memory sets M_MMAP_THRESHOLD and M_TRIM_THRESHOLD high first,
 // so freed memory is reused, as in a long-running program: run both ways to

@@ -1,6 +1,6 @@
 // Render speed (paper §3 Algorithm 1 and §4, Fig. 12): the dinner scene to a
 // 1024 x 1024 SVG (target: at most 500 ms wall for the whole `silimp render`
-// on 2 cores), stage by stage, against OpenCASCADE's hidden-line removal of
+// on 2 threads), stage by stage, against OpenCASCADE's hidden-line removal of
 // the same STEP shape seen from the same camera in the same run: discrete
 // (BRepMesh_IncrementalMesh + HLRBRep_PolyAlgo) and exact (HLRBRep_Algo).
 //

@@ -38,7 +38,7 @@ endif()
 if(TARGET test_cli)
   add_dependencies(test_cli silimp silimp_cad_module silimp_image_module)
   # Stand-ins for stale modules: built for the next ABI version, in a folder
-  # that tests/cli/module_test.cpp hands the program as SILIMP_MODULE_DIR.
+  # that tests/cli/test_module.cpp hands the program as SILIMP_MODULE_DIR.
   foreach(_m cad image)
     add_library(silimp_stale_${_m}_module MODULE cli/modules/stale_module.cpp)
     target_link_libraries(silimp_stale_${_m}_module PRIVATE silimp_nurbs)
