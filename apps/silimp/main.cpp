@@ -3,7 +3,10 @@
 // 1 failure, 2 bad input (docs/cli.md).
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <string>
 #include <map>
 #include <memory>
 #include <unistd.h>
@@ -23,6 +26,28 @@ struct Entry {
 std::multimap<int, Entry>& registry() {
   static std::multimap<int, Entry> r;
   return r;
+}
+
+// glibc's malloc backs its heap with transparent huge pages only when asked
+// at start-up (GLIBC_TUNABLES is read before main), and the kernel gives
+// them to a heap only if asked (THP mode "madvise"). A render touches a
+// hundred-odd megabytes in small blocks whose page faults are a large share
+// of its time (bench_render's Process row), so the program asks once, by
+// running itself again. A setting of the user's is left as it is.
+void askForHugePages(char** argv) {
+#if !defined(__SANITIZE_ADDRESS__)
+  const char* given = std::getenv("GLIBC_TUNABLES");
+  const std::string tunables = given ? given : "";
+  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+  std::string mode;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), mode);
+  if (mode.find("[madvise]") == std::string::npos) return;
+  const std::string next = (tunables.empty() ? "" : tunables + ":") + "glibc.malloc.hugetlb=1";
+  if (::setenv("GLIBC_TUNABLES", next.c_str(), 1) == 0) ::execv("/proc/self/exe", argv);
+  // execv returns only when it failed: carry on as we are.
+#else
+  (void)argv;  // AddressSanitizer's allocator replaces glibc's
+#endif
 }
 
 extern "C" void onSignal(int sig) {
@@ -45,6 +70,7 @@ void addThreadsOption(CLI::App& sub, CommonOptions& o) {
 
 int main(int argc, char** argv) {
   using namespace silimp;
+  cli::askForHugePages(argv);
   std::signal(SIGINT, cli::onSignal);
   std::signal(SIGTERM, cli::onSignal);
   std::signal(SIGHUP, cli::onSignal);

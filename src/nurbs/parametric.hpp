@@ -66,4 +66,14 @@ class ParametricSurface {
   Vec2 inward(double u, double v, double h) const;
 };
 
+// The ends lo and hi with the breaks strictly between them: the spans that
+// tessellation and silhouette grids split evenly.
+inline std::vector<double> spanEnds(const std::vector<double>& breaks, double lo, double hi) {
+  std::vector<double> out{lo};
+  for (double k : breaks)
+    if (k > out.back() && k < hi) out.push_back(k);
+  out.push_back(hi);
+  return out;
+}
+
 }  // namespace silimp

@@ -14,16 +14,6 @@ constexpr double kSafety = 1.25;
 // At most this many sample intervals per direction for the derivative survey.
 constexpr int kMaxSampleIntervals = 256;
 
-// Breakpoints of one direction inside [lo, hi]: the ends and the surface's
-// breaks between them (derivatives jump there, so bands must not straddle them).
-std::vector<double> breakpoints(const std::vector<double>& breaks, double lo, double hi) {
-  std::vector<double> b{lo};
-  for (double k : breaks)
-    if (k > b.back() && k < hi) b.push_back(k);
-  b.push_back(hi);
-  return b;
-}
-
 // Sample coordinates: each span between breakpoints split evenly; `knot`
 // marks the sample intervals after which a breakpoint lies.
 std::vector<double> sampleLine(const std::vector<double>& br, std::vector<char>& knot) {
@@ -152,8 +142,8 @@ FaceTessellation tessellateFace(const Face& face, const TessellationOptions& opt
     if (!(dom.u1 > dom.u0) || !(dom.v1 > dom.v0)) return out;
   }
   std::vector<char> knotU, knotV;
-  const std::vector<double> su = sampleLine(breakpoints(S.breaksU(), dom.u0, dom.u1), knotU);
-  const std::vector<double> sv = sampleLine(breakpoints(S.breaksV(), dom.v0, dom.v1), knotV);
+  const std::vector<double> su = sampleLine(spanEnds(S.breaksU(), dom.u0, dom.u1), knotU);
+  const std::vector<double> sv = sampleLine(spanEnds(S.breaksV(), dom.v0, dom.v1), knotV);
   const int au = static_cast<int>(su.size()) - 1, av = static_cast<int>(sv.size()) - 1;
 
   // Survey of the second derivatives on the sample grid.

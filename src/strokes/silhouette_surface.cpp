@@ -34,14 +34,6 @@ struct CurvePoint {
   SurfacePoint sp;
 };
 
-// The domain's ends with the surface's breaks between them.
-std::vector<double> spanEnds(const std::vector<double>& breaks, double a, double b) {
-  std::vector<double> out{a};
-  for (double k : breaks)
-    if (k > out.back() && k < b) out.push_back(k);
-  out.push_back(b);
-  return out;
-}
 
 int nearestIndex(const std::vector<double>& xs, double x) {
   int best = 0;
