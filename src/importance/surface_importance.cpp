@@ -13,28 +13,36 @@ namespace {
 
 constexpr double kHemisphereEps = 1e-12;
 
-// A direction c with p.c > 0 for every p, or false. The normalised sum works
-// for every cell small enough to matter; wide sets go through a perceptron
-// (which finds c whenever the margin is not tiny; when it gives up, the set
-// spans nearly a great circle and the perimeter is within rounding of 2 pi).
+// A direction c with p.c > 0 for every p, or false. The perceptron's
+// unnormalised update c += p_worst: when some unit u has p.u >= g > 0 for
+// every unit p, it stops after at most about (1 + n) / g^2 updates from the
+// normalised sum of n points (the classical bound, c.u growing by g per
+// update while |c|^2 grows by at most 1). Normalising c between updates, as
+// this once did, breaks that bound and can cycle. Giving up (after kMaxUpdates)
+// means g below about 0.01 to 0.03 (4 to 16 points), or no hemisphere at all:
+// no cap narrower than 90 degrees - g then holds the set, so its hull's
+// perimeter is within about 4 g of 2 pi, and the probability it gives (1)
+// within about 0.6 g of the truth.
+constexpr int kMaxUpdates = 20000;
+
 bool hemisphereCentre(std::span<const Vec3> p, Vec3& c) {
   c = Vec3::Zero();
   for (const Vec3& q : p) c += q;
   if (!(c.norm() > 1e-300)) c = p[0];
-  for (int iter = 0; iter < 256; ++iter) {
-    const Vec3 cn = c.normalized();
+  for (int iter = 0; iter < kMaxUpdates; ++iter) {
+    const double len = c.norm();
+    if (!(len > 1e-300)) return false;
     std::size_t worst = 0;
-    double low = cn.dot(p[0]);
+    double low = c.dot(p[0]);
     for (std::size_t k = 1; k < p.size(); ++k) {
-      const double d = cn.dot(p[k]);
+      const double d = c.dot(p[k]);
       if (d < low) low = d, worst = k;
     }
-    if (low > kHemisphereEps) {
-      c = cn;
+    if (low > kHemisphereEps * len) {
+      c /= len;
       return true;
     }
-    c = cn + p[worst];
-    if (!(c.norm() > 1e-300)) return false;
+    c += p[worst];
   }
   return false;
 }

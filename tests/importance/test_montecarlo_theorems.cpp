@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "analytic_surfaces.hpp"
 #include "core/rng.hpp"
@@ -136,6 +137,59 @@ std::vector<CellCase> cellCases() {
 
 INSTANTIATE_TEST_SUITE_P(Cells, CellTheorem2, ::testing::ValuesIn(cellCases()),
                          [](const auto& info) { return info.param.surface + std::to_string(info.param.id); });
+
+// Unit vector at polar angle t from +z, azimuth a (degrees).
+Vec3 polar(double t, double a) {
+  const double tr = t * M_PI / 180.0, ar = a * M_PI / 180.0;
+  return {std::sin(tr) * std::cos(ar), std::sin(tr) * std::sin(ar), std::cos(tr)};
+}
+
+// Four normals 70 degrees from +z at azimuths 0, 10, 50 and 250: in a
+// hemisphere (around +z), yet the sum's direction sees the one at 250 degrees
+// from behind, and a search that normalises between steps went round in a
+// cycle and answered "no hemisphere" (probability 1).
+TEST(SphericalHull, WideSetFoundInItsHemisphere) {
+  const std::array<Vec3, 4> n = {polar(70, 0), polar(70, 10), polar(70, 50), polar(70, 250)};
+  bool in = false;
+  const double p = exactCellProbability(n, &in);
+  EXPECT_TRUE(in);
+  const ViewDirections dirs = directionsFor(900);
+  const std::size_t count = countMixedSigns(dirs, n);
+  EXPECT_LT(std::abs(zScore(count, dirs.size(), p)), kMaxZ) << p;
+  EXPECT_NEAR(p, 0.786, 0.002);
+}
+
+// Random sets of 3 to 12 normals, each 60 to 85 degrees from a common centre
+// at random azimuths: always in a hemisphere, and the hull's perimeter over
+// 2 pi is the probability of mixed signs (Monte Carlo).
+class WideCells : public ::testing::TestWithParam<int> {};
+
+TEST_P(WideCells, HullPerimeterOver2PiMatchesMonteCarlo) {
+  Rng rng(77, GetParam());
+  const Vec3 centre = rng.direction();
+  std::vector<Vec3> n(3 + GetParam() % 10);
+  for (Vec3& q : n) q = atAngle(centre, rng.uniform(60.0, 85.0) * M_PI / 180.0, rng);
+  bool in = false;
+  const double p = exactCellProbability(n, &in);
+  EXPECT_TRUE(in);
+  const ViewDirections dirs = directionsFor(1000 + GetParam());
+  const std::size_t count = countMixedSigns(dirs, n);
+  EXPECT_LT(std::abs(zScore(count, dirs.size(), p)), kMaxZ) << n.size() << " normals, p " << p;
+}
+
+INSTANTIATE_TEST_SUITE_P(Random, WideCells, ::testing::Range(0, 30));
+
+// No open hemisphere holds normals that surround a line through the origin.
+TEST(SphericalHull, SurroundingSetsAreInNoHemisphere) {
+  const std::array<Vec3, 3> flat = {polar(90, 0), polar(90, 120), polar(90, 240)};
+  const std::array<Vec3, 4> tetra = {polar(0, 0), polar(109.47, 0), polar(109.47, 120), polar(109.47, 240)};
+  bool in = true;
+  EXPECT_EQ(exactCellProbability(flat, &in), 1.0);
+  EXPECT_FALSE(in);
+  in = true;
+  EXPECT_EQ(exactCellProbability(tetra, &in), 1.0);
+  EXPECT_FALSE(in);
+}
 
 TEST(SphericalHull, DegenerateHulls) {
   const Vec3 a = Vec3(1, 2, 3).normalized();
