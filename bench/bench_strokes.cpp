@@ -1,6 +1,9 @@
 // Stroke generation speed (paper §3, Algorithm 1 on a NURBS scene like Fig. 12's
 // forty-surface dinner): 10,000 importance isoclines and 10,000 shading
-// orthoclines, each 5% of the scene's diagonal, and the silhouettes of a view.
+// orthoclines, each 5% of the scene's diagonal, and the silhouettes of a view;
+// the cost of strokes running on across smooth seams (the same orthoclines
+// with every join a crease, so that they stop there) and of finding which
+// faces meet along which edges (welding, in the prepared scene).
 //
 //   bench_strokes [--scene=FILE|synthetic] [--keep-freed-memory] [benchmark flags]
 //
@@ -18,6 +21,7 @@
 #include "core/rng.hpp"
 #include "importance/scene_importance.hpp"
 #include "io/load.hpp"
+#include "nurbs/face_adjacency.hpp"
 #include "nurbs/construct.hpp"
 #include "render/camera.hpp"
 #include "strokes/generate.hpp"
@@ -172,11 +176,35 @@ void BM_BoundariesAndCreases(benchmark::State& state) {
   run(state, s, false);
 }
 
+// The baseline of BM_Orthoclines: the same seeds, every join a crease.
+void BM_OrthoclinesStopAtSeams(benchmark::State& state) {
+  Scene s = seededOnly(0, 10000);
+  s.style.creaseAngleDegrees = 1e-9;
+  run(state, s, false);
+}
+// Welding: the faces' edges and what is across each piece, per object, at
+// the prepared scene's line tolerance (part of Render/Prepare).
+void BM_Welding(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  const PreparedScene prepared(seededOnly(0, 0), f.importance);
+  std::size_t pieces = 0;
+  for (auto _ : state) {
+    pieces = 0;
+    for (const SceneObject& o : prepared.scene().objects)
+      for (const FaceEdge& e : faceEdges(o.faces, prepared.lineTolerance())) pieces += e.across.size();
+    benchmark::DoNotOptimize(pieces);
+  }
+  state.counters["pieces"] = double(pieces);
+}
+
 BENCHMARK(BM_IsoclinesAndOrthoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Isoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Orthoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Silhouettes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoundariesAndCreases)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OrthoclinesStopAtSeams)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Welding)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace silimp
