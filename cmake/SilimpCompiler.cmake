@@ -8,3 +8,13 @@ if(SILIMP_NATIVE)
     target_compile_options(silimp_options INTERFACE -march=native)
   endif()
 endif()
+
+# SILIMP_SANITIZE=address,undefined builds everything instrumented
+# (scripts/sanitize.sh, run by CI): undefined behaviour stops the program
+# instead of being reported and carried on.
+set(SILIMP_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
+if(SILIMP_SANITIZE)
+  target_compile_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE} -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=all)
+  target_link_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE})
+endif()

@@ -1,5 +1,5 @@
 // Strokes across smooth seams (strokes/seam_crossing): on the Newell teapot
-// (32 Bézier patches) and the sunglasses lens (15 trimmed faces), the length
+// (32 Bézier patches) and the sunglasses lens (9 trimmed faces), the length
 // of shading strokes per unit area in a band along the faces' smooth seams
 // matches the density just beyond it. Strokes that stopped at a seam left a
 // visibly lighter band there: every stroke seeded within half a stroke's
