@@ -76,19 +76,10 @@ TEST_P(Outlines, AgreeWithOpenCascadesHiddenLineRemoval) {
     const auto it = kShortfalls.find({GetParam(), k});
     const double recall = it == kShortfalls.end() ? 0.97 : it->second.recall;
     const double precision = it == kShortfalls.end() ? 0.97 : it->second.precision;
-    OutlineCheck c = checkOutlines(path, renderer, views[k], o);
-    if (c.agreement.recall < recall || c.agreement.precision < precision) {
-      // OCCT's two algorithms each go wrong on some views (the polygonal one
-      // drops the hidden end of a fold's outline on ai_wiggl; the exact one
-      // drops whole faces' lines on ai_b58 and ship_kcs): where the
-      // polygonal reference disagrees, the exact one is asked too and the
-      // closer of the two is the reference.
-      OutlineOptions exact = o;
-      exact.exact = true;
-      const OutlineCheck e = checkOutlines(path, renderer, views[k], exact);
-      if (std::min(e.agreement.recall, e.agreement.precision) > std::min(c.agreement.recall, c.agreement.precision))
-        c = e;
-    }
+    // The polygonal reference, and the exact one where silimp falls short of
+    // it (ai_wiggl: the polygonal one drops the hidden end of a fold's
+    // outline; the exact one drops whole faces' lines on ai_b58 and ship_kcs).
+    const OutlineCheck c = checkOutlinesEitherReference(path, renderer, views[k], o, std::min(recall, precision));
     ASSERT_GT(c.agreement.referenceLength, 100.0) << "view " << k;
     EXPECT_GE(c.agreement.recall, recall) << "view " << k << " " << views[k].transpose();
     EXPECT_GE(c.agreement.precision, precision)

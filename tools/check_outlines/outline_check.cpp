@@ -1,5 +1,6 @@
 #include "outline_check.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -101,6 +102,19 @@ OutlineCheck checkOutlines(const std::string& path, const SceneRenderer& rendere
   c.occtSmooth = projected(cam, lines.smooth);
   c.agreement = lineAgreement(c.occt, c.occtSmooth, c.silimp, options.tolerance);
   return c;
+}
+
+OutlineCheck checkOutlinesEitherReference(const std::string& path, const SceneRenderer& renderer,
+                                          const Vec3& direction, const OutlineOptions& options, double target) {
+  OutlineOptions polygonal = options;
+  polygonal.exact = false;
+  OutlineCheck c = checkOutlines(path, renderer, direction, polygonal);
+  const auto worst = [](const OutlineCheck& x) { return std::min(x.agreement.recall, x.agreement.precision); };
+  if (worst(c) >= target) return c;
+  OutlineOptions exact = options;
+  exact.exact = true;
+  OutlineCheck e = checkOutlines(path, renderer, direction, exact);
+  return worst(e) > worst(c) ? e : c;
 }
 
 void writeOutlineOverlay(const OutlineCheck& c, int size, const std::string& path) {

@@ -42,6 +42,15 @@ SceneRenderer outlineRenderer(Scene scene);
 OutlineCheck checkOutlines(const std::string& path, const SceneRenderer& renderer, const Vec3& direction,
                            const OutlineOptions& options);
 
+// OCCT's two algorithms each go wrong on some views (the polygonal one drops
+// the hidden end of a fold's outline and mis-draws boundaries of surfaces
+// with tripled knots; the exact one drops whole faces' lines and misplaces
+// outlines under wild weights). The polygonal reference first; where silimp
+// falls short of `target` against it, the exact one too, and the closer of
+// the two (by the lower of recall and precision).
+OutlineCheck checkOutlinesEitherReference(const std::string& path, const SceneRenderer& renderer,
+                                          const Vec3& direction, const OutlineOptions& options, double target);
+
 // An SVG of both drawings: OpenCASCADE's in red (smooth joins light blue),
 // silimp's in black on top.
 void writeOutlineOverlay(const OutlineCheck& check, int size, const std::string& path);
