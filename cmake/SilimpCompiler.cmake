@@ -14,7 +14,9 @@ endif()
 # instead of being reported and carried on.
 set(SILIMP_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (empty: none)")
 if(SILIMP_SANITIZE)
+  # -Wno-maybe-uninitialized: GCC 12 warns inside libstdc++'s <regex> once
+  # the sanitizers change what it inlines.
   target_compile_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE} -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=all)
+                                                  -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   target_link_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE})
 endif()

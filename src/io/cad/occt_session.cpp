@@ -1,6 +1,9 @@
 // OCCT is built with OCC_CONVERT_SIGNALS on Linux: signals become
-// exceptions only through OCC_CATCH_SIGNALS frames, which need this too.
+// exceptions only through OCC_CATCH_SIGNALS frames, which need this too
+// (OCCT's CMake package may already define it).
+#ifndef OCC_CONVERT_SIGNALS
 #define OCC_CONVERT_SIGNALS
+#endif
 #include "io/cad/occt_session.hpp"
 
 #include <signal.h>
