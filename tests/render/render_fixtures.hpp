@@ -94,4 +94,11 @@ TestScene sceneMeshes();          // an icosphere mesh in front of a box mesh
 TestScene sceneTransparent();     // a transparent sphere in front of an opaque one
 std::vector<std::pair<std::string, std::function<TestScene()>>> allScenes();
 
+// A view of an outline check known to fall short of the target: the floors
+// it must still reach, and why.
+struct Shortfall {
+  double recall, precision;
+  const char* why;
+};
+
 }  // namespace silimp::test

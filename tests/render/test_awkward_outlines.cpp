@@ -18,6 +18,7 @@
 #include "outline_check.hpp"
 #include "render/lines_json.hpp"
 #include "render/svg_writer.hpp"
+#include "render_fixtures.hpp"
 #include "support/test_support.hpp"
 
 namespace silimp::test {
@@ -31,10 +32,6 @@ void PrintTo(const Awkward& a, std::ostream* os) { *os << a.name; }
 
 // Views where silimp falls short of both of OCCT's references, with the floor
 // each must still reach and why.
-struct Shortfall {
-  double recall, precision;
-  const char* why;
-};
 const std::map<std::pair<std::string, int>, Shortfall> kShortfalls = {
     {{"sliver", 1}, {0.85, 0.97, "seen almost edge-on, 2 px wide: which long edge hides the other is within the depth tolerance"}},
     {{"wild_weights", 1}, {0.93, 0.95, "small folds of the silhouette where the weights crowd the parameterisation"}},

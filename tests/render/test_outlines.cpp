@@ -37,10 +37,6 @@ std::string caseName(const std::string& f) { return std::regex_replace(f, std::r
 // Views where the agreement is known to fall short of the target, each
 // with the floor it must still reach and why (docs/rendering.md, "Outlines
 // checked against OpenCASCADE").
-struct Shortfall {
-  double recall, precision;
-  const char* why;
-};
 const std::map<std::pair<std::string, int>, Shortfall> kShortfalls = {
     {{"cad/irit/ai_b58.step", 1}, {0.97, 0.95, "silhouette pieces of the pylons beside the nacelles' smooth joins"}},
     {{"cad/irit/ai_b58.igs", 1}, {0.97, 0.95, "silhouette pieces of the pylons beside the nacelles' smooth joins"}},
