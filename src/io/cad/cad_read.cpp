@@ -23,6 +23,7 @@
 #include "io/cad/cad_document.hpp"
 #include "io/cad/cad_reader.hpp"
 #include "io/cad/occt_session.hpp"
+#include "io/cad/step_instances.hpp"
 
 namespace silimp::occt {
 namespace {
@@ -168,6 +169,10 @@ CadDocument readDocument(const std::string& path) {
   initSession();
   CadDocument out;
   out.format = detectFormat(path);
+  if (out.format == FileFormat::Step)
+    if (const std::uint64_t id = repeatedStepInstance(path))
+      throw InputError(path + ": entity #" + std::to_string(id) +
+                       " is defined more than once (a STEP file's instance names must be unique)");
   std::lock_guard lock(exchangeMutex());
   std::string failure;
   for (const bool attributes : {true, false}) {
