@@ -104,7 +104,9 @@ TEST(SurfaceImportance, AgmDensityMatchesClosedFormsAndQuadrature) {
   for (double k : {0.3, 2.0, 7.0}) {
     EXPECT_NEAR(intrinsicDensity(k, 0.0), k / M_PI, 1e-16 * k);  // cylinder
     EXPECT_NEAR(intrinsicDensity(k, -k), k / 2.0, 1e-16 * k);    // sphere
-    for (double r : {1e-12, 1e-6, 1e-4}) EXPECT_NEAR(intrinsicDensity(-k, r * k), sigmaThin(k, r), 1e-15 * k) << r;
+    // Thin ellipses: E = K (1 - sum) cancels about ln(4/r) in 1 - sum, so a
+    // few ulp more than elsewhere (and rounding differs where FMA contracts).
+    for (double r : {1e-12, 1e-6, 1e-4}) EXPECT_NEAR(intrinsicDensity(-k, r * k), sigmaThin(k, r), 1e-14 * k) << r;
     for (double r : {0.01, 0.5, 0.999999}) {
       const double want = sigmaByQuadrature(k, r * k);
       EXPECT_NEAR(intrinsicDensity(k, r * k), want, 1e-15 * k) << r;
