@@ -219,13 +219,14 @@ const CommandRegistration reg(
       sub.add_option("--montecarlo", o->monteCarlo,
                      "K random view directions per level: z-scores of Theorem 1 per edge and of the exact "
                      "Theorem 2 per cell")
-          ->check(CLI::Range(0, 100000000));
+          ->check(numberIn(0, 100000000));
       sub.add_option("--levels", o->levels, "Cells per side: \"a,b\" doubles from a to b; three or more: exactly those")
           ->default_str("8,512");
       sub.add_option("--reference", o->reference,
                      "Analytic edge value: across (the normal's turn between the edge's two cells, default) or along "
                      "(along the edge itself; does not converge, for illustration)");
-      sub.add_option("--seed", o->seed, "Seed of the Monte Carlo directions");
+      sub.add_option("--seed", o->seed, "Seed of the Monte Carlo directions")
+          ->check(seedNumber());
       addThreadsOption(sub, o->common);
       sub.add_flag("--quiet", o->common.quiet, "Print nothing (with --plot)");
       sub.footer(

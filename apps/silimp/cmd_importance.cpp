@@ -265,23 +265,23 @@ const CommandRegistration reg(
       sub.add_option(
           "-o,--output", o->picture,
           "The colour-coded picture (paper Fig. 5: green, blue, red) from the scene's camera, .png/.pdf/.svg");
-      sub.add_option("--width", o->width, "Picture width in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
-      sub.add_option("--height", o->height, "Picture height in pixels (0: the scene's)")->check(CLI::Range(0, 16384));
+      sub.add_option("--width", o->width, "Picture width in pixels (0: the scene's)")->check(numberIn(0, 16384));
+      sub.add_option("--height", o->height, "Picture height in pixels (0: the scene's)")->check(numberIn(0, 16384));
       sub.add_option("--format", o->format, "Map files: exr, tiff (float, named channels) or png (16-bit, normalised)")
           ->check(CLI::IsMember({"exr", "tiff", "png"}));
       sub.add_option("--mesh-format", o->meshFormat, "Mesh values: ply (properties) or csv")
           ->check(CLI::IsMember({"ply", "csv"}));
       sub.add_option("--resolution", o->resolution, "Texels per side of every map (0: automatic from the face's size)")
-          ->check(CLI::Range(0, 16384));
+          ->check(numberIn(0, 16384));
       sub.add_option("--max-resolution", o->maxResolution, "Automatic resolution: at most this many texels per side")
-          ->check(CLI::Range(1, 16384));
+          ->check(numberIn(1, 16384));
       sub.add_option("--method", o->method, "Normalised importance from: paper (Eq. 3), exact (Theorem 2), intrinsic")
           ->check(CLI::IsMember({"paper", "exact", "intrinsic"}));
       sub.add_option("--rule", o->rule, "Mesh triangles: average (the paper's) or maximum of their edges")
           ->check(CLI::IsMember({"average", "maximum"}));
       sub.add_option("--percentile", o->percentile,
                      "Normaliser: the area-weighted quantile of the raw values that becomes 1 (1: the maximum)")
-          ->check(CLI::Range(1e-9, 1.0));
+          ->check(numberIn(1e-9, 1.0));
       addThreadsOption(sub, o->common);
       sub.add_flag("--quiet", o->common.quiet, "No progress line (--maps)");
       sub.footer(

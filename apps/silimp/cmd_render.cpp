@@ -153,6 +153,8 @@ class ProgressBar {
 
 int runRender(const RenderCliOptions& o) {
   pictureFormatOf(o.output);  // fail on a bad extension before any work
+  if (!o.linesJson.empty() && sameFile(o.output, o.linesJson))
+    throw InputError(o.linesJson + ": --lines-json names the picture's own file (-o); give it another name");
   ThreadLimit threads(o.common.threads);
   Scene scene = loadScene(o.input);
   applyOptions(o, scene);
@@ -211,15 +213,15 @@ const CommandRegistration reg(
       auto o = std::make_shared<RenderCliOptions>();
       sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")->required();
       sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension)")->required();
-      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(CLI::Range(16, 16384));
-      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(CLI::Range(16, 16384));
+      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(numberIn(16, 16384));
+      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(numberIn(16, 16384));
       sub.add_option("--camera", o->camera, "Projection: ortho or persp")->check(CLI::IsMember({"ortho", "persp"}));
       sub.add_option("--dir", o->dir, "View direction x,y,z (into the scene; orthographic)");
       sub.add_option("--eye", o->eye, "Eye position x,y,z");
       sub.add_option("--target", o->target, "Point looked at x,y,z");
       sub.add_option("--up", o->up, "Up direction x,y,z");
-      sub.add_option("--fov", o->fov, "Vertical field of view in degrees (perspective)")->check(CLI::Range(1.0, 170.0));
-      sub.add_option("--margin", o->margin, "Automatic framing: fraction of the frame left empty")->check(CLI::Range(0.0, 0.45));
+      sub.add_option("--fov", o->fov, "Vertical field of view in degrees (perspective)")->check(numberIn(1.0, 170.0));
+      sub.add_option("--margin", o->margin, "Automatic framing: fraction of the frame left empty")->check(numberIn(0.0, 0.45));
       sub.add_option("--light", o->light, "Direction towards the (first) light x,y,z");
       sub.add_option("--kinds", o->kinds,
                      "Stroke kinds to draw, comma-separated: silhouette, boundary, crease, isocline, orthocline, "
@@ -229,23 +231,24 @@ const CommandRegistration reg(
       sub.add_flag("--no-creases", o->noCreases, "No crease lines");
       sub.add_flag("--no-isoclines", o->noIsoclines, "No importance strokes");
       sub.add_flag("--no-orthoclines", o->noOrthoclines, "No shading strokes");
-      sub.add_option("--isoclines", o->isoclines, "Importance strokes (seed count)")->check(CLI::Range(0, 10000000));
-      sub.add_option("--orthoclines", o->orthoclines, "Shading strokes (seed count)")->check(CLI::Range(0, 10000000));
+      sub.add_option("--isoclines", o->isoclines, "Importance strokes (seed count)")->check(numberIn(0, 10000000));
+      sub.add_option("--orthoclines", o->orthoclines, "Shading strokes (seed count)")->check(numberIn(0, 10000000));
       sub.add_option("--curvature", o->curvature, "Strokes along lines of curvature (seed count)")
-          ->check(CLI::Range(0, 10000000));
-      sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")->check(CLI::Range(0, 10000000));
+          ->check(numberIn(0, 10000000));
+      sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")->check(numberIn(0, 10000000));
       sub.add_option("--length", o->length, "Stroke length: fraction of the scene's diagonal (or absolute, see below)")
-          ->check(CLI::PositiveNumber);
+          ->check(positiveNumber());
       sub.add_flag("--absolute-length", o->absoluteLength, "--length is in scene units");
       sub.add_option("--threshold", o->threshold, "Importance threshold in [0, 1] for importance strokes")
-          ->check(CLI::Range(0.0, 1.0));
-      sub.add_option("--line-width", o->lineWidth, "Base stroke width in pixels")->check(CLI::Range(0.0, 100.0));
-      sub.add_option("--silhouette-width", o->silhouetteWidth, "Silhouette width in pixels")->check(CLI::Range(0.0, 100.0));
-      sub.add_option("--seed", o->seed, "Random seed (same seed, same picture)");
+          ->check(numberIn(0.0, 1.0));
+      sub.add_option("--line-width", o->lineWidth, "Base stroke width in pixels")->check(numberIn(0.0, 100.0));
+      sub.add_option("--silhouette-width", o->silhouetteWidth, "Silhouette width in pixels")->check(numberIn(0.0, 100.0));
+      sub.add_option("--seed", o->seed, "Random seed (same seed, same picture)")
+          ->check(seedNumber());
       sub.add_option("--hidden", o->hidden, "Hidden lines: drop, or dashed (grey dashes)")
           ->check(CLI::IsMember({"drop", "dashed"}));
       sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
-      sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(CLI::Range(1, 4));
+      sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));
       addThreadsOption(sub, o->common);
       sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr");
       sub.footer(

@@ -4,8 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <functional>
+#include <limits>
+#include <sstream>
 #include <string>
+#include <type_traits>
 
 namespace silimp::cli {
 
@@ -24,5 +28,41 @@ struct CommonOptions {
   bool quiet = false;
 };
 void addThreadsOption(CLI::App& sub, CommonOptions& o);
+
+// A number in [lo, hi]: the check for every numeric option, so that "abc"
+// reads "not a number" (CLI11's Range says "not in range" for both).
+template <typename T>
+CLI::Validator numberIn(T lo, T hi) {
+  std::ostringstream range;
+  range << lo << " to " << hi;
+  const std::string bounds = range.str();
+  return CLI::Validator(
+      [lo, hi, bounds](std::string& text) -> std::string {
+        T value{};
+        if (!CLI::detail::lexical_cast(text, value)) {
+          double real = 0.0;
+          if (std::is_integral_v<T> && CLI::detail::lexical_cast(text, real))
+            return real == static_cast<double>(static_cast<long long>(real)) ? text + " is not in the range " + bounds
+                                                                            : "\"" + text + "\" is not a whole number";
+          return "\"" + text + "\" is not a number";
+        }
+        const bool negative = std::is_unsigned_v<T> && text.find('-') != std::string::npos;  // no wrapping
+        if (negative || !(value >= lo && value <= hi)) return text + " is not in the range " + bounds;
+        return {};
+      },
+      bounds);
+}
+// Any unsigned 64-bit number (a random seed).
+inline CLI::Validator seedNumber() {
+  CLI::Validator v = numberIn<std::uint64_t>(0, std::numeric_limits<std::uint64_t>::max());
+  v.description("0 to 2^64-1");
+  return v;
+}
+// A number greater than zero.
+inline CLI::Validator positiveNumber() {
+  CLI::Validator v = numberIn(std::numeric_limits<double>::min(), std::numeric_limits<double>::max());
+  v.description("> 0");
+  return v;
+}
 
 }  // namespace silimp::cli

@@ -63,7 +63,7 @@ CommandRegistration::CommandRegistration(int order, std::string name, std::strin
 
 void addThreadsOption(CLI::App& sub, CommonOptions& o) {
   sub.add_option("--threads", o.threads, "Worker threads (0: all cores); output does not depend on it")
-      ->check(CLI::Range(0, 4096));
+      ->check(numberIn(0, 4096));
 }
 
 }  // namespace silimp::cli
@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"silimp: line-art drawings of NURBS surfaces and meshes guided by probabilistic\n"
                "silhouette importance (Elber & Cohen). Exit status: 0 success, 1 failure, 2 bad input."};
+  app.name("silimp");
   app.set_version_flag("--version", std::string("silimp ") + SILIMP_VERSION);
   app.require_subcommand(1);
   // Bad command lines get the same one-line treatment as bad files.
@@ -86,6 +87,24 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(e.name, e.description);
     auto run = e.setup(*sub);
     sub->callback([&action, run] { action = run; });
+  }
+  // `silimp help [COMMAND]`, and a first word that names no command.
+  if (argc >= 2 && argv[1][0] != '-') {
+    std::string names;
+    CLI::App* named = nullptr;
+    const std::string word = argv[1] == std::string("help") && argc >= 3 ? argv[2] : argv[1];
+    for (CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      if (sub->get_name() == word) named = sub;
+    }
+    if (argv[1] == std::string("help") && argc <= 3 && (argc == 2 || named)) {
+      std::cout << (named ? named->help("silimp") : app.help());
+      return kExitOk;
+    }
+    if (!named) {
+      std::cerr << "silimp: unknown command \"" << word << "\" (commands: " << names << ", help)\n";
+      return kExitBadInput;
+    }
   }
   try {
     app.parse(argc, argv);

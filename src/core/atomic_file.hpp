@@ -14,6 +14,10 @@ void writeAtomically(const std::string& path, const std::function<void(const std
 // Same, for text or binary content already in memory.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+// Whether two output paths name one file: the same path once made absolute
+// and resolved (".." and symbolic links), or two names of one existing file.
+bool sameFile(const std::string& a, const std::string& b);
+
 // Removes temporary files still registered (called from signal handlers:
 // async-signal-safe, uses unlink only).
 void removePendingTemporaries();

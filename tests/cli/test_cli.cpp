@@ -34,6 +34,46 @@ TEST(Cli, VersionAndHelp) {
   }
 }
 
+// `silimp help [COMMAND]` prints what --help prints; a word that names no
+// command is named back with the list of commands.
+TEST(Cli, HelpCommandAndUnknownCommands) {
+  EXPECT_EQ(runSilimp({"help"}).out, runSilimp({"--help"}).out);
+  const RunResult h = runSilimp({"help", "render"});
+  EXPECT_EQ(h.status, 0);
+  EXPECT_EQ(h.out, runSilimp({"render", "--help"}).out);
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"bogus"}, {"help", "bogus"}, {"bogus", "x.obj"}}) {
+    const RunResult r = runSilimp(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("unknown command \"bogus\""), std::string::npos) << r.err;
+    for (const char* cmd : {"info", "probe", "render", "importance", "compare", "help"})
+      EXPECT_NE(r.err.find(cmd), std::string::npos) << r.err;
+  }
+}
+
+// Every numeric option of every command, given a word, says so in one line.
+TEST(Cli, EveryNumericOptionRefusesAWord) {
+  int checked = 0;
+  for (const char* cmd : {"info", "probe", "render", "importance", "compare"}) {
+    const std::string help = runSilimp({cmd, "--help"}).out;
+    std::istringstream in(help);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream words(line);
+      std::string option, type;
+      if (!(words >> option >> type) || option.rfind("--", 0) != 0) continue;
+      const std::string kind = type.substr(0, type.find(':'));
+      if (kind != "INT" && kind != "UINT" && kind != "FLOAT") continue;
+      const RunResult r = runSilimp({cmd, option, "abc"});
+      EXPECT_EQ(r.status, 2) << cmd << " " << option;
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find(option + ": \"abc\" is not a number"), std::string::npos) << r.err;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 20);
+}
+
 // S(u, v) = (u, v, u v): the bilinear patch through (0,0,0), (1,0,0), (0,1,0), (1,1,1).
 const char* kPatch = R"({"faces": [{"degree": [1, 1], "knots": [[0, 0, 1, 1], [0, 0, 1, 1]],
   "poles": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]}, {"type": "sphere", "radius": 2}]})";
