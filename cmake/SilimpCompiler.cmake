@@ -17,6 +17,13 @@ if(SILIMP_SANITIZE)
   # -Wno-maybe-uninitialized: GCC 12 warns inside libstdc++'s <regex> once
   # the sanitizers change what it inlines.
   target_compile_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE} -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+                                                  -fno-sanitize-recover=all
+                                                  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(silimp_options INTERFACE -fsanitize=${SILIMP_SANITIZE})
+endif()
+
+# SILIMP_FUZZ: every library carries libFuzzer's coverage instrumentation;
+# the harnesses link libFuzzer itself (tests/fuzz).
+if(SILIMP_FUZZ)
+  target_compile_options(silimp_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()

@@ -1,7 +1,9 @@
 // GCC 12 with AVX-512 reports false -Wmaybe-uninitialized inside Eigen's
 // vectorised reductions and GEMM kernels, which the LU solve instantiates;
 // the pragma has to precede Eigen's headers. This file holds nothing else.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include "nurbs/interpolate.hpp"
 
