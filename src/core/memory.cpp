@@ -98,7 +98,7 @@ class Pool {
       it->second.pop_back();
       return p;
     }
-    if (top_ + len > end_) {
+    if (static_cast<std::size_t>(end_ - top_) < len) {  // (no arithmetic on the null top_ of no arena)
       if (arenaBytes_ + kArenaBytes > kMaxArenaBytes) return nullptr;
       // The old arena's tail (smaller than len) stays unused: never touched, so never backed.
       top_ = static_cast<char*>(mappings.take(kArenaBytes));

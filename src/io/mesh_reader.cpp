@@ -80,6 +80,24 @@ void checkFinite(const std::string& path, const aiScene* scene) {
   }
 }
 
+// Faces with no corners or corners past the mesh's vertices: Assimp's PLY
+// loader passes them on from misaligned data, and its post-processing steps
+// crash on them.
+void checkFaceIndices(const std::string& path, const aiScene* scene) {
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices)
+        throw InputError(path + ": face " + std::to_string(f) + " has no corners");
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw InputError(path + ": face " + std::to_string(f) + " names vertex " + std::to_string(face.mIndices[k]) +
+                           " of " + std::to_string(mesh->mNumVertices));
+    }
+  }
+}
+
 // Appends the mesh's vertices and returns the index of its first.
 int appendPositions(const aiMesh* mesh, RawPolygons& out) {
   const int base = static_cast<int>(out.positions.size());
@@ -158,6 +176,7 @@ RawPolygons importPolygons(const std::string& path, bool triangulated, std::vect
   if (src.strips) {
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) appendStrips(path, scene->mMeshes[m], raw);
   } else {
+    checkFaceIndices(path, scene);  // (strips are checked as they are unrolled)
     scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
                                          aiProcess_SortByPType | aiProcess_PreTransformVertices);
     if (!scene) throw InputError(path + ": no triangles or polygons (" + importer.GetErrorString() + ")");

@@ -227,6 +227,9 @@ SurfaceFile parseSurfaceFile(const std::string& text, const std::string& path) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const json::exception& e) {  // a number too large for a double, say
+    const std::string what = e.what();   // "[json.exception.out_of_range.406] number overflow ..."
+    throw InputError(path + ": invalid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
   }
   try {
     SurfaceFile f;

@@ -366,6 +366,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "truncated"},
         BadCase{"ply_strip_index", "strip_index.ply",
                 [] { return replaced(plyStrips(Shape{}, false), " 0 3 1 2 2", " 0 3 1 2 40"); }, "out of range"},
+        // Misaligned data leaves faces of no corners (Assimp's post-processing crashed on them).
+        BadCase{"ply_face_without_corners", "corners.ply",
+                [] {
+                  return std::string("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                                     "end_header\n0 0 0\n1 0 0\n00\n1 0 0\n0 1 0\n0 0\n3 0 1 3\n3 1 2 3\n3 0 2 3\n");
+                },
+                "no corners"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
                 "PLY"},
         BadCase{"ply_garbage", "garbage.ply", [] { return "ply\n" + garbage(); }, ""},
