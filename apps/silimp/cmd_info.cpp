@@ -22,6 +22,7 @@ using nlohmann::json;
 struct InfoOptions {
   std::string file;
   bool json = false;
+  bool strict = false;
 };
 
 json faceJson(const Face& f) {
@@ -56,6 +57,8 @@ json boxJson(const Box3& b) {
 
 int runInfo(const InfoOptions& o) {
   const Scene scene = loadScene(o.file);
+  const std::vector<std::string> losses = readingLosses(scene);
+  reportReadingLosses(scene, o.strict);
   json faces = json::array(), meshes = json::array(), skipped = json::array(), warnings = json::array();
   int rational = 0, trimmed = 0, triangles = 0;
   for (const SceneObject& obj : scene.objects) {
@@ -78,7 +81,7 @@ int runInfo(const InfoOptions& o) {
     json j{{"file", o.file}, {"kind", fileFormatName(detectFileFormat(o.file))}, {"unit", scene.unit},
            {"objects", scene.objects.size()}, {"faces", faces.size()}, {"surfaces", faces},
            {"meshes", meshes}, {"bbox", boxJson(box)}, {"skipped_faces", skipped.size()}, {"skipped", skipped},
-           {"warnings", warnings}};
+           {"warnings", warnings}, {"read_in_part", losses}};
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
@@ -118,7 +121,9 @@ const CommandRegistration reg(10, "info", "What a geometry or scene file holds",
       ->required();
   sub.add_flag("--json", o->json,
                "Print JSON (\"faces\": the number of faces drawn, \"skipped_faces\": of those not drawn, "
-               "\"skipped\": why, \"warnings\": the other notes of reading)");
+               "\"skipped\": why, \"warnings\": the other notes of reading, \"read_in_part\": what reading lost, "
+               "a line per file)");
+  addStrictOption(sub, o->strict);
   return [o] { return runInfo(*o); };
 });
 

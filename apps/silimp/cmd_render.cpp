@@ -36,6 +36,7 @@ struct RenderCliOptions {
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
   std::optional<double> length, threshold, lineWidth, silhouetteWidth;
   bool absoluteLength = false;
+  bool strict = false;
   std::optional<std::uint64_t> seed;
   std::string hidden;
   int scale = 2;
@@ -157,6 +158,8 @@ int runRender(const RenderCliOptions& o) {
     throw InputError(o.linesJson + ": --lines-json names the picture's own file (-o); give it another name");
   ThreadLimit threads(o.common.threads);
   Scene scene = loadScene(o.input);
+  reportReadingLosses(scene, o.strict);
+  const bool partial = !readingLosses(scene).empty();
   applyOptions(o, scene);
   if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
     throw InputError("picture size must be between 1x1 and 16384x16384 pixels");
@@ -195,6 +198,7 @@ int runRender(const RenderCliOptions& o) {
     for (const StrokePiece& p : r.pieces) visible += p.visible;
     std::string missing =
         skipped == 0 ? "" : ", " + std::to_string(skipped) + (skipped == 1 ? " face skipped" : " faces skipped");
+    if (partial) missing += ", input read only in part";
     if (r.strokesCut > 0)
       missing += ", " + std::to_string(r.strokesCut) + " strokes cut at non-finite points (an internal error)";
     std::fprintf(stderr,
@@ -250,7 +254,8 @@ const CommandRegistration reg(
       sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
       sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));
       addThreadsOption(sub, o->common);
-      sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr");
+      addStrictOption(sub, o->strict);
+      sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr (warnings still)");
       sub.footer(
           "Exit status: 0 success, 1 failure, 2 bad input (unreadable or invalid file, bad option value).\n"
           "The picture (and --lines-json) is written to a hidden temporary file beside it and renamed when\n"

@@ -10,6 +10,9 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
+
+#include "scene/scene.hpp"
 
 namespace silimp::cli {
 
@@ -28,6 +31,15 @@ struct CommonOptions {
   bool quiet = false;
 };
 void addThreadsOption(CLI::App& sub, CommonOptions& o);
+
+// What reading the scene's files lost, one line per object that lost any:
+// "FILE: read only in part: 406 of 651 entities could not be parsed; 3 faces
+// skipped". Every command that reads a scene says them the same way:
+// reportReadingLosses prints them as warnings on stderr, or with --strict
+// throws the first as an InputError (exit status 2).
+std::vector<std::string> readingLosses(const Scene& scene);
+void reportReadingLosses(const Scene& scene, bool strict);
+void addStrictOption(CLI::App& sub, bool& strict);
 
 // A number in [lo, hi]: the check for every numeric option, so that "abc"
 // reads "not a number" (CLI11's Range says "not in range" for both).

@@ -35,6 +35,12 @@ inline bool isSkippedFaceWarning(std::string_view w) {
   return w.substr(0, 5) == "face " && w.find(": skipped (") != std::string_view::npos;
 }
 
+// The warning that says a file was read only in part: entities of the file
+// that gave no geometry, counted by the reader ("read only in part: 26 of 45
+// faces in the file could not be read").
+inline constexpr std::string_view kPartialReadPrefix = "read only in part: ";
+inline bool isPartialReadWarning(std::string_view w) { return w.substr(0, kPartialReadPrefix.size()) == kPartialReadPrefix; }
+
 // Reads a STEP or IGES file (recognised by content) through the CAD module,
 // which is opened on first use. Throws InputError naming the file and the
 // problem when the file cannot be read or holds no faces.

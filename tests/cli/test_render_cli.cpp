@@ -288,3 +288,50 @@ TEST(RenderCli, FailureKeepsTheExistingOutput) {
 
 }  // namespace
 }  // namespace silimp::test
+
+namespace silimp::test {
+namespace {
+
+// A file read only in part (hammer.iges cut at 90%: the file says 651
+// entities and 45 faces) says so in one warning line, in info --json and in
+// the render summary; --strict makes it exit status 2 with nothing written.
+TEST(RenderCli, PartialReadWarnsAndStrictRefuses) {
+  SILIMP_NEED_SHARED_DATA();
+  TempDir t;
+  const std::string whole = slurp(sharedData("cad/iges/hammer.iges"));
+  const std::string cut = t.write("cut.iges", whole.substr(0, whole.size() * 9 / 10));
+  const RunResult full = runSilimp({"info", sharedData("cad/iges/hammer.iges"), "--json"});
+  ASSERT_EQ(full.status, 0) << full.err;
+  EXPECT_TRUE(full.err.empty()) << full.err;
+  EXPECT_TRUE(json::parse(full.out)["read_in_part"].empty());
+
+  const RunResult info = runSilimp({"info", cut, "--json"});
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(lines(info.err), 1) << info.err;
+  EXPECT_EQ(info.err.rfind("silimp: warning: " + cut + ": read only in part: the file ends early", 0), 0u) << info.err;
+  const json j = json::parse(info.out);
+  ASSERT_EQ(j["read_in_part"].size(), 1u);
+  EXPECT_NE(j["read_in_part"][0].get<std::string>().find(" of 45 faces could not be read"), std::string::npos) << j;
+  EXPECT_LT(j["faces"].get<int>(), 45);
+
+  const std::string svg = t.file("cut.svg");
+  const RunResult render = runSilimp({"render", cut, "-o", svg, "--width", "64", "--height", "64"});
+  ASSERT_EQ(render.status, 0) << render.err;
+  EXPECT_NE(render.err.find("silimp: warning: " + cut + ": read only in part"), std::string::npos) << render.err;
+  EXPECT_NE(render.err.find("input read only in part"), std::string::npos) << render.err;
+  EXPECT_TRUE(fs::exists(svg));
+
+  const std::string strictSvg = t.file("strict.svg");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"info", cut, "--strict"}, {"render", cut, "-o", strictSvg, "--strict", "--quiet"}}) {
+    const RunResult r = runSilimp(args);
+    EXPECT_EQ(r.status, 2) << args[0];
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("silimp: " + cut + ": read only in part: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("(--strict)"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(strictSvg));
+}
+
+}  // namespace
+}  // namespace silimp::test

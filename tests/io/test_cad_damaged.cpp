@@ -1,8 +1,10 @@
 // Damaged copies of the shared CAD files (truncated, bits flipped, random
 // bytes) either load or raise InputError naming the file: never a crash,
-// another exception type or non-finite geometry.
+// another exception type or non-finite geometry. A copy that loads with
+// fewer faces than the file, or cut short, says it was read only in part.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,8 +27,15 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
-// Reads `bytes` as a file named like the original; checks the outcome.
-void expectLoadsOrInputError(const fs::path& dir, const std::string& name, const std::string& bytes) {
+bool hasLossWarning(const CadModel& m) {
+  return std::any_of(m.warnings.begin(), m.warnings.end(),
+                     [](const std::string& w) { return isPartialReadWarning(w) || isSkippedFaceWarning(w); });
+}
+
+// Reads `bytes` as a file named like the original (which has `faces` faces;
+// `cut`: the copy is its beginning); checks the outcome.
+void expectLoadsOrInputError(const fs::path& dir, const std::string& name, const std::string& bytes,
+                             std::size_t faces, bool cut) {
   const std::string path = (dir / name).string();
   {
     std::ofstream out(path, std::ios::binary);
@@ -35,6 +44,13 @@ void expectLoadsOrInputError(const fs::path& dir, const std::string& name, const
   try {
     const CadModel m = occt::readCad(path);
     ASSERT_FALSE(m.faces.empty()) << name;
+    if (m.faces.size() < faces || cut) {
+      EXPECT_TRUE(hasLossWarning(m)) << name << ": " << m.faces.size() << " of " << faces << " faces, no warning";
+    }
+    if (cut) {
+      const auto w = std::find_if(m.warnings.begin(), m.warnings.end(), isPartialReadWarning);
+      EXPECT_TRUE(w != m.warnings.end() && w->find("ends early") != std::string::npos) << name;
+    }
     for (const Face& f : m.faces) {
       const Domain d = f.surface->domain();
       const SurfacePoint p = f.surface->evaluate(d.center().x(), d.center().y());
@@ -58,18 +74,21 @@ TEST_P(CadDamaged, LoadsOrRaisesInputError) {
   const fs::path dir = fs::temp_directory_path() / ("silimp_cad_damaged_" + src.stem().string());
   fs::create_directories(dir);
   const std::string ext = src.extension().string();
+  const CadModel whole = occt::readCad(src.string());
+  EXPECT_FALSE(hasLossWarning(whole)) << "the whole file";
+  const std::size_t faces = whole.faces.size();
   for (double frac : {0.01, 0.5, 0.97})
     expectLoadsOrInputError(dir, "cut" + std::to_string(int(frac * 100)) + ext,
-                            data.substr(0, static_cast<std::size_t>(frac * data.size())));
+                            data.substr(0, static_cast<std::size_t>(frac * data.size())), faces, true);
   Rng rng(77, std::hash<std::string>{}(GetParam()));
   for (int k = 0; k < 2; ++k) {
     std::string flipped = data;
     for (int i = 0; i < 40; ++i) flipped[rng.below(flipped.size())] ^= static_cast<char>(1 << rng.below(8));
-    expectLoadsOrInputError(dir, "flip" + std::to_string(k) + ext, flipped);
+    expectLoadsOrInputError(dir, "flip" + std::to_string(k) + ext, flipped, faces, false);
   }
   std::string noise(data.size() / 20, '\0');
   for (char& c : noise) c = static_cast<char>(rng.below(256));
-  expectLoadsOrInputError(dir, "noise" + ext, noise);
+  expectLoadsOrInputError(dir, "noise" + ext, noise, faces, true);
   fs::remove_all(dir);
 }
 

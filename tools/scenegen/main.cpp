@@ -97,9 +97,10 @@ void wineGlass(const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: scenegen OUTPUT_DIR\n";
-    return 2;
+  // An option is never a folder to write scenes into (scenegen --help).
+  if (argc != 2 || argv[1][0] == '-') {
+    std::cerr << "usage: scenegen OUTPUT_DIR (writes OUTPUT_DIR/dinner, mask and wineglass)\n";
+    return argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") ? 0 : 2;
   }
   try {
     const fs::path out(argv[1]);

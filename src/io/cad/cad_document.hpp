@@ -27,6 +27,15 @@ struct CadDocument {
   LengthUnit unit;
   FaceStyles styles;
   std::vector<std::string> warnings;  // passed on to CadModel::warnings
+  // What the file declares, to tell a partial read (convertDocument warns):
+  // the entities its text holds (STEP instances, IGES directory entries),
+  // those OCCT parsed and those its checks failed, and the faces among them
+  // (-1: not counted).
+  int declaredEntities = 0;
+  int entities = 0;
+  int faultyEntities = 0;
+  int declaredFaces = -1;
+  bool cutShort = false;  // the file lacks its end (truncated)
 };
 
 // Recognises the format by content (then by extension), reads and

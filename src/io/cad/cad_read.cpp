@@ -1,9 +1,14 @@
 #include <BRep_Builder.hxx>
 #include <IGESCAFControl_Reader.hxx>
 #include <IGESData_IGESModel.hxx>
+#include <Interface_Check.hxx>
+#include <Interface_CheckIterator.hxx>
+#include <Interface_InterfaceModel.hxx>
 #include <Interface_Static.hxx>
 #include <STEPCAFControl_Reader.hxx>
+#include <IGESData_IGESEntity.hxx>
 #include <StepData_StepModel.hxx>
+#include <StepShape_Face.hxx>
 #include <TDF_LabelSequence.hxx>
 #include <TDocStd_Document.hxx>
 #include <TopExp_Explorer.hxx>
@@ -16,6 +21,7 @@
 #include <XCAFDoc_ShapeTool.hxx>
 #include <XSControl_WorkSession.hxx>
 
+#include <algorithm>
 #include <optional>
 
 #include "core/error.hpp"
@@ -23,7 +29,7 @@
 #include "io/cad/cad_document.hpp"
 #include "io/cad/cad_reader.hpp"
 #include "io/cad/occt_session.hpp"
-#include "io/cad/step_instances.hpp"
+#include "io/cad/declared_counts.hpp"
 
 namespace silimp::occt {
 namespace {
@@ -56,6 +62,36 @@ const char* statusText(IFSelect_ReturnStatus s) {
   }
 }
 
+// What the file says it holds, for the check that it all came through:
+// its faces (STEP faces; IGES bounded and trimmed surfaces and faces, or
+// its surfaces where it has none of those) and the entities that failed
+// OCCT's checks. Counted before the reader is gone.
+bool isIgesFace(int type) { return type == 143 || type == 144 || type == 510; }
+bool isIgesSurface(int type) {
+  return type == 108 || type == 114 || type == 118 || type == 120 || type == 122 || type == 128 || type == 140 ||
+         (type >= 190 && type <= 198);
+}
+
+void countDeclared(XSControl_Reader& r, CadDocument& out) {
+  const Handle(Interface_InterfaceModel) model = r.WS()->Model();
+  if (model.IsNull()) return;
+  out.entities = model->NbEntities();
+  int faces = 0, surfaces = 0;
+  for (int i = 1; i <= out.entities; ++i) {
+    const Handle(Standard_Transient) e = model->Value(i);
+    if (out.format == FileFormat::Step) {
+      faces += e->IsKind(STANDARD_TYPE(StepShape_Face));
+    } else if (const Handle(IGESData_IGESEntity) g = Handle(IGESData_IGESEntity)::DownCast(e); !g.IsNull()) {
+      faces += isIgesFace(g->TypeNumber());
+      // Independent ones only: not the support of a trimmed surface.
+      surfaces += isIgesSurface(g->TypeNumber()) && g->SubordinateStatus() == 0;
+    }
+  }
+  out.declaredFaces = faces > 0 ? faces : surfaces;
+  Interface_CheckIterator checks = r.WS()->ModelCheckList();
+  for (checks.Start(); checks.More(); checks.Next()) out.faultyEntities += checks.Value()->HasFailed();
+}
+
 void readStep(const std::string& path, Document& d, CadDocument& out, bool attributes) {
   STEPCAFControl_Reader r;
   configureReader(r, attributes);
@@ -66,6 +102,7 @@ void readStep(const std::string& path, Document& d, CadDocument& out, bool attri
   // The document's unit is the unit the transfer produces: the file's own.
   XCAFDoc_DocumentTool::SetLengthUnit(d.doc, out.unit.millimetres, UnitsMethods_LengthUnit_Millimeter);
   if (!r.Transfer(d.doc)) throw InputError("no shapes could be transferred from the STEP file");
+  countDeclared(r.ChangeReader(), out);
 }
 
 void readIges(const std::string& path, Document& d, CadDocument& out, bool attributes) {
@@ -78,6 +115,7 @@ void readIges(const std::string& path, Document& d, CadDocument& out, bool attri
   out.unit = igesFileUnit(model);
   XCAFDoc_DocumentTool::SetLengthUnit(d.doc, out.unit.millimetres, UnitsMethods_LengthUnit_Millimeter);
   if (!r.Transfer(d.doc)) throw InputError("no shapes could be transferred from the IGES file");
+  countDeclared(r, out);
 }
 
 // Which other trim curve each trim curve meets across its edge: the faces
@@ -169,10 +207,19 @@ CadDocument readDocument(const std::string& path) {
   initSession();
   CadDocument out;
   out.format = detectFormat(path);
-  if (out.format == FileFormat::Step)
-    if (const std::uint64_t id = repeatedStepInstance(path))
-      throw InputError(path + ": entity #" + std::to_string(id) +
+  std::uint64_t declared = 0;
+  bool ended = false;
+  if (out.format == FileFormat::Step) {
+    const StepInstances instances = scanStepInstances(path);
+    if (instances.repeated)
+      throw InputError(path + ": entity #" + std::to_string(instances.repeated) +
                        " is defined more than once (a STEP file's instance names must be unique)");
+    declared = instances.count;
+    ended = instances.ended;
+  } else {
+    declared = igesDeclaredEntities(path);
+    ended = declared > 0;
+  }
   std::lock_guard lock(exchangeMutex());
   std::string failure;
   for (const bool attributes : {true, false}) {
@@ -195,6 +242,8 @@ CadDocument readDocument(const std::string& path) {
     }
   }
   Interface_Static::SetIVal("read.stepcaf.subshapes.name", 1);
+  out.declaredEntities = static_cast<int>(std::min<std::uint64_t>(declared, 1u << 30));
+  out.cutShort = !ended;
   return out;
 }
 
@@ -210,6 +259,22 @@ CadModel convertDocument(const std::string& path, const CadDocument& doc, const 
     for (TopExp_Explorer ex(doc.shape, TopAbs_FACE); ex.More(); ex.Next()) all.push_back(TopoDS::Face(ex.Current()));
   });
   model.sourceFaceCount = static_cast<int>(all.size());
+  {
+    std::vector<std::string> lost;
+    const auto count = [](int n, int of, const char* what) {
+      return std::to_string(n) + " of " + std::to_string(of) + " " + what;
+    };
+    if (doc.cutShort) lost.push_back(doc.format == FileFormat::Step ? "the file ends early (no END-ISO-10303-21;)"
+                                                                     : "the file ends early (no terminate section)");
+    if (doc.declaredEntities > doc.entities)
+      lost.push_back(count(doc.declaredEntities - doc.entities, doc.declaredEntities, "entities could not be parsed"));
+    if (doc.declaredFaces > model.sourceFaceCount)
+      lost.push_back(count(doc.declaredFaces - model.sourceFaceCount, doc.declaredFaces, "faces could not be read"));
+    if (doc.faultyEntities > 0) lost.push_back(count(doc.faultyEntities, doc.entities, "entities failed OCCT's checks"));
+    std::string w(kPartialReadPrefix);
+    for (std::size_t i = 0; i < lost.size(); ++i) w += (i ? "; " : "") + lost[i];
+    if (!lost.empty()) model.warnings.push_back(w);
+  }
   if (all.empty()) throw InputError(path + ": no faces");
 
   // A face met again (same face, same location) is one surface drawn once.

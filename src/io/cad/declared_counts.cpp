@@ -1,8 +1,9 @@
-#include "io/cad/step_instances.hpp"
+#include "io/cad/declared_counts.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <string_view>
 #include <vector>
 
 #include "core/error.hpp"
@@ -76,10 +77,10 @@ class InstanceScanner {
     }
   }
 
-  std::uint64_t smallestRepeated() {
+  StepInstances result() {
     std::sort(ids_.begin(), ids_.end());
     const auto it = std::adjacent_find(ids_.begin(), ids_.end());
-    return it == ids_.end() ? 0 : *it;
+    return {ids_.size(), it == ids_.end() ? 0 : *it};
   }
 
  private:
@@ -100,17 +101,51 @@ class InstanceScanner {
 
 }  // namespace
 
-std::uint64_t repeatedStepInstance(const std::string& path) {
+StepInstances scanStepInstances(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   InstanceScanner scanner;
   std::vector<char> buffer(1 << 16);
+  std::string tail;  // the last bytes read, for the end keyword
   while (in) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     const std::streamsize n = in.gcount();
     for (std::streamsize i = 0; i < n; ++i) scanner.feed(buffer[static_cast<std::size_t>(i)]);
+    tail = (tail + std::string(buffer.data(), static_cast<std::size_t>(n)));
+    if (tail.size() > 256) tail.erase(0, tail.size() - 256);
   }
-  return scanner.smallestRepeated();
+  StepInstances result = scanner.result();
+  const std::size_t last = tail.find_last_not_of(" \t\r\n\x1a");
+  const std::string_view end = "END-ISO-10303-21;";
+  result.ended = last != std::string::npos && last + 1 >= end.size() &&
+                 std::string_view(tail).substr(last + 1 - end.size(), end.size()) == end;
+  return result;
+}
+
+std::uint64_t igesDeclaredEntities(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  // The terminate line is the last: "S      1G      4D   1302P  11517 ... T0000001".
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(0, size - 1024);
+  in.seekg(from);
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  std::size_t end = tail.find_last_not_of("\r\n \x1a");
+  if (end == std::string::npos) return 0;
+  const std::size_t newline = tail.rfind('\n', end);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  const std::string line = tail.substr(start, end + 1 - start);
+  if (line.size() < 73 || line[72] != 'T' || line[16] != 'D') return 0;
+  std::uint64_t lines = 0;
+  for (std::size_t k = 17; k < 24; ++k) {
+    const char c = line[k];
+    if (c == ' ') continue;
+    if (!std::isdigit(static_cast<unsigned char>(c))) return 0;
+    lines = lines * 10 + static_cast<std::uint64_t>(c - '0');
+  }
+  return lines / 2;
 }
 
 }  // namespace silimp::occt
