@@ -1,11 +1,14 @@
 #include "core/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +38,50 @@ void unregisterPending(int slot) {
   if (slot >= 0) gUsed[slot].store(false);
 }
 
+// "." + stem + ".tmp-" + PID + "-" + N + extension: recognisable as ours,
+// naming the process that writes it, unique within that process.
+// (Built by appending: GCC 12 warns falsely, -Wrestrict, on "." + string.)
+std::string temporaryPrefix(const std::filesystem::path& p) {
+  std::string name(".");
+  name += p.stem().string();
+  name += ".tmp-";
+  return name;
+}
+
+std::string temporaryName(const std::filesystem::path& p, long pid, std::uint64_t n) {
+  std::string name = temporaryPrefix(p);
+  name += std::to_string(pid);
+  name += '-';
+  name += std::to_string(n);
+  name += p.extension().string();
+  return name;
+}
+
+// Temporaries for `p` left by processes that no longer run (killed with
+// SIGKILL, which cannot be caught): removed before writing p again. A
+// temporary of a running process (another writer of p) is left alone.
+void removeStaleTemporaries(const std::filesystem::path& p) {
+  namespace fs = std::filesystem;
+  const std::string prefix = temporaryPrefix(p), ext = p.extension().string();
+  std::error_code ec;
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+      continue;
+    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());  // PID-N
+    const std::size_t dash = middle.find('-');
+    if (dash == 0 || dash == std::string::npos || dash + 1 == middle.size() ||
+        middle.find_first_not_of("0123456789-") != std::string::npos || middle.find('-', dash + 1) != std::string::npos)
+      continue;
+    const long pid = std::strtol(middle.substr(0, dash).c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
+  }
+}
+
+std::atomic<std::uint64_t> gTemporaries{0};
+
 }  // namespace
 
 void removePendingTemporaries() {
@@ -45,12 +92,8 @@ void removePendingTemporaries() {
 void writeAtomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   // Hidden sibling that keeps the extension (writers choose formats by it).
   const std::filesystem::path p(path);
-  std::string name(".");
-  name += p.stem().string();
-  name += ".tmp-";
-  name += std::to_string(::getpid());
-  name += p.extension().string();
-  const std::string tmp = (p.parent_path() / name).string();
+  removeStaleTemporaries(p);
+  const std::string tmp = (p.parent_path() / temporaryName(p, ::getpid(), gTemporaries++)).string();
   const int slot = registerPending(tmp);
   try {
     write(tmp);

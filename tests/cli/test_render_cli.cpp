@@ -333,5 +333,72 @@ TEST(RenderCli, PartialReadWarnsAndStrictRefuses) {
   EXPECT_FALSE(fs::exists(strictSvg));
 }
 
+
+// SIGKILL cannot be caught: it leaves the hidden temporary (named with the
+// process's id) but never a partial picture under the target name; the next
+// run writing that name removes the leftover. A live writer's temporary is
+// not touched.
+TEST(RenderCli, KilledRunsTemporaryIsRemovedByTheNextRun) {
+  TempDir t;
+  const std::string pdf = t.file("dinner.pdf"), err = t.file("err.txt");
+  std::ofstream(pdf) << "older picture";
+  const std::string live = ".dinner.tmp-" + std::to_string(::getpid()) + "-0.pdf";
+  std::ofstream(t.file(live)) << "a live writer's";
+  Spawned s = spawnSilimp({"render", scenePath("dinner/dinner.json"), "-o", pdf, "--isoclines", "30000",
+                           "--orthoclines", "30000", "--width", "512", "--height", "512", "--quiet"},
+                          err);
+  ASSERT_GT(s.pid, 0);
+  const std::string mine = ".dinner.tmp-" + std::to_string(s.pid) + "-";
+  bool sawTemporary = false;
+  while (!sawTemporary && stillRunning(s)) {
+    for (const std::string& name : othersIn(t.path())) sawTemporary = sawTemporary || name.rfind(mine, 0) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(s.finishedEarly) << "the render ended before it could be killed: " << slurp(err);
+  signalAndWait(s, SIGKILL);
+  EXPECT_EQ(s.status, 128 + SIGKILL);
+  EXPECT_EQ(slurp(pdf), "older picture");
+  std::vector<std::string> left = othersIn(t.path(), {"dinner.pdf", "err.txt", live});
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].rfind(mine, 0), 0u) << left[0];
+
+  const RunResult again =
+      runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", pdf, "--width", "64", "--height", "64", "--quiet"});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(pdf).rfind("%PDF", 0), 0u);
+  EXPECT_EQ(othersIn(t.path(), {"dinner.pdf", "err.txt", live}), std::vector<std::string>{});
+  EXPECT_EQ(slurp(t.file(live)), "a live writer's");
+}
+
+// Two renders to one picture at once: it ends as the whole of one of them.
+TEST(RenderCli, ConcurrentRendersLeaveOneCompleteFile) {
+  TempDir t;
+  const auto args = [&](const std::string& out, int seed) {
+    return std::vector<std::string>{"render", scenePath("dinner/dinner.json"), "-o", out, "--width", "300",
+                                    "--height", "240", "--isoclines", "3000", "--seed", std::to_string(seed),
+                                    "--threads", "1", "--quiet"};
+  };
+  std::vector<std::string> alone;
+  for (int seed : {1, 2}) {
+    const std::string out = t.file("alone" + std::to_string(seed) + ".svg");
+    ASSERT_EQ(runSilimp(args(out, seed)).status, 0);
+    alone.push_back(slurp(out));
+  }
+  ASSERT_NE(alone[0], alone[1]);
+  const std::string shared = t.file("shared.svg");
+  for (int round = 0; round < 3; ++round) {
+    Spawned a = spawnSilimp(args(shared, 1), t.file("a.txt")), b = spawnSilimp(args(shared, 2), t.file("b.txt"));
+    ASSERT_GT(a.pid, 0);
+    ASSERT_GT(b.pid, 0);
+    while (stillRunning(a)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    while (stillRunning(b)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(a.status, 0) << slurp(t.file("a.txt"));
+    EXPECT_EQ(b.status, 0) << slurp(t.file("b.txt"));
+    const std::string got = slurp(shared);
+    EXPECT_TRUE(got == alone[0] || got == alone[1]) << "round " << round << ": a mix of " << got.size() << " bytes";
+    EXPECT_EQ(othersIn(t.path(), {"alone1.svg", "alone2.svg", "shared.svg", "a.txt", "b.txt"}),
+              std::vector<std::string>{});
+  }
+}
 }  // namespace
 }  // namespace silimp::test
