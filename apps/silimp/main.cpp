@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "memory_limit.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -80,6 +81,16 @@ int main(int argc, char** argv) {
   app.name("silimp");
   app.set_version_flag("--version", std::string("silimp ") + SILIMP_VERSION);
   app.require_subcommand(1);
+  // Given before or after the command (fallthrough).
+  std::string maxMemory;
+  app.add_option("--max-memory", maxMemory,
+                 "Address space the program may use, e.g. 8G or 512M (default: 3/4 of physical memory, " +
+                     cli::describeMemory(cli::defaultMemoryLimit()) +
+                     "); a request that needs more ends with an error, exit status 2")
+      ->check(CLI::Validator(
+          [](std::string& t) { return cli::parseMemorySize(t) ? std::string() : "\"" + t + "\" is not a size (8G, 512M, ...)"; },
+          "SIZE"));
+  app.fallthrough();
   // Bad command lines get the same one-line treatment as bad files.
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("silimp: ") + e.what() + " (see --help)\n"; });
   std::function<int()> action;
@@ -112,14 +123,21 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  const std::uint64_t limit = maxMemory.empty() ? cli::defaultMemoryLimit() : cli::parseMemorySize(maxMemory);
+  const bool limited = cli::applyMemoryLimit(limit);
   try {
     return action ? action() : kExitOk;
   } catch (const InputError& e) {
     std::cerr << "silimp: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    std::cerr << "silimp: out of memory\n";
-    return kExitFailure;
+    if (!limited) {
+      std::cerr << "silimp: out of memory\n";
+      return kExitFailure;
+    }
+    std::cerr << "silimp: out of memory: this needs more than --max-memory allows (" << cli::describeMemory(limit)
+              << "); ask for a smaller picture or fewer strokes, or raise --max-memory\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "silimp: " << e.what() << "\n";
     return kExitFailure;

@@ -38,6 +38,26 @@ struct ImportSource {
 
 // Checks what the file declares against its size where Assimp does not
 // (PLY counts, binary STL triangle count), and prepares strips.
+// An OFF header ("OFF" or a variant such as COFF, then the vertex, face and
+// edge counts) against the file's size: each vertex line holds at least
+// three numbers ("0 0 0\n", 6 bytes), each face line at least a count and
+// an index ("1 0\n"). Assimp allocates what the header claims before it
+// reads, so a damaged count would cost gigabytes before any error.
+void checkOffLength(const std::string& path, const std::string& head, std::uint64_t size) {
+  std::istringstream in(head);
+  std::string word;
+  while (in >> word && word[0] == '#') std::getline(in, word);  // comment lines
+  if (word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return;
+  std::uint64_t vertices = 0, faces = 0;
+  while (in >> std::ws && in.peek() == '#') std::getline(in, word);
+  if (!(in >> vertices >> faces)) return;  // Assimp names what is wrong
+  const double need = 6.0 * static_cast<double>(vertices) + 4.0 * static_cast<double>(faces);
+  if (need > static_cast<double>(size))
+    throw InputError(path + ": truncated or damaged OFF: the header declares " + std::to_string(vertices) +
+                     " vertices and " + std::to_string(faces) + " faces, more than the file's " +
+                     std::to_string(size) + " bytes can hold");
+}
+
 ImportSource checkDeclaredSizes(const std::string& path, const std::string& head, std::uint64_t size) {
   ImportSource src;
   if (isPlyHead(head)) {
@@ -51,6 +71,8 @@ ImportSource checkDeclaredSizes(const std::string& path, const std::string& head
     const std::uint32_t n = binaryStlTriangleCount(head);
     throw InputError(path + ": truncated or damaged binary STL: " + std::to_string(n) + " triangles need " +
                      std::to_string(84 + 50ull * n) + " bytes, the file has " + std::to_string(size));
+  } else {
+    checkOffLength(path, head, size);
   }
   return src;
 }

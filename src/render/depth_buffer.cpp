@@ -1,6 +1,7 @@
 #include "render/depth_buffer.hpp"
 
 #include <algorithm>
+#include <string>
 #include <bit>
 #include <cmath>
 #include <type_traits>
@@ -122,7 +123,10 @@ DepthBuffer::DepthBuffer(const SceneTessellation& scene, const Camera& camera, i
     : camera_(camera), scale_(scale) {
   if (scale < 1 || scale > 16) throw InputError("depth buffer: scale must be in [1, 16]");
   const long w = static_cast<long>(camera.width()) * scale, h = static_cast<long>(camera.height()) * scale;
-  if (w * h > (1L << 28)) throw InputError("depth buffer: picture too large for the depth buffer");
+  if (w * h > (1L << 28))  // 1 GiB of depths
+    throw InputError("depth buffer: " + std::to_string(w) + "x" + std::to_string(h) +
+                     " samples is over 2^28; ask for a smaller picture or a lower --buffer-scale (now " +
+                     std::to_string(scale) + ")");
   width_ = static_cast<int>(w);
   height_ = static_cast<int>(h);
   rasterize(scene);

@@ -400,5 +400,30 @@ TEST(RenderCli, ConcurrentRendersLeaveOneCompleteFile) {
               std::vector<std::string>{});
   }
 }
+
+// Requests too large for --max-memory end with one line and status 2, and
+// write nothing: 2x10^7 seeds, a 16384^2 picture with a 32768^2 depth buffer.
+TEST(RenderCli, RequestsOverTheMemoryBoundEndWithAnError) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "sanitizer builds set no address-space bound (their shadow memory needs terabytes)";
+#endif
+  TempDir t;
+  const std::string svg = t.file("a.svg");
+  const RunResult seeds = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--isoclines",
+                                     "10000000", "--orthoclines", "10000000", "--width", "256", "--height", "256",
+                                     "--max-memory", "1G", "--quiet"});
+  EXPECT_EQ(seeds.status, 2) << seeds.err;
+  EXPECT_EQ(lines(seeds.err), 1) << seeds.err;
+  EXPECT_NE(seeds.err.find("out of memory: this needs more than --max-memory allows (1.0 GiB)"), std::string::npos)
+      << seeds.err;
+  const RunResult big = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--width", "16384",
+                                   "--height", "16384", "--quiet"});
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_NE(big.err.find("lower --buffer-scale"), std::string::npos) << big.err;
+  EXPECT_EQ(othersIn(t.path()), std::vector<std::string>{});
+  const RunResult word = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--max-memory", "lots"});
+  EXPECT_EQ(word.status, 2);
+  EXPECT_NE(word.err.find("\"lots\" is not a size"), std::string::npos) << word.err;
+}
 }  // namespace
 }  // namespace silimp::test

@@ -374,6 +374,10 @@ INSTANTIATE_TEST_SUITE_P(
                                      "end_header\n0 0 0\n1 0 0\n00\n1 0 0\n0 1 0\n0 0\n3 0 1 3\n3 1 2 3\n3 0 2 3\n");
                 },
                 "no corners"},
+        // Assimp would allocate the claimed vertices (gigabytes) before reading any.
+        BadCase{"off_huge_count", "huge.off",
+                [] { return std::string("OFF\n# a comment\n1000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"); },
+                "more than the file's"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
                 "PLY"},
         BadCase{"ply_garbage", "garbage.ply", [] { return "ply\n" + garbage(); }, ""},
