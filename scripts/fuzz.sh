@@ -61,12 +61,11 @@ for name in "${names[@]}"; do
   seeds "$name" build-fuzz/seeds/"$name"
   maxlen=16384
   [ "$name" = cad ] && maxlen=65536
-  # OpenCASCADE's readers leak on damaged files (IGESFile_Read, IFSelect
-  # registries): leaks are looked for everywhere else.
-  leaks=1
-  [ "$name" = cad ] && leaks=0
+  # Leaks are looked for everywhere but inside Assimp and OpenCASCADE
+  # (tests/fuzz/lsan.supp says what they leak).
   set +e
-  ASAN_OPTIONS="detect_leaks=$leaks:strict_string_checks=1" build-fuzz/fuzz/fuzz_"$name" -max_total_time="$seconds" -max_len="$maxlen" -timeout=20 -rss_limit_mb=3072 \
+  ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1" LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp" \
+    build-fuzz/fuzz/fuzz_"$name" -max_total_time="$seconds" -max_len="$maxlen" -timeout=20 -rss_limit_mb=3072 \
     -print_final_stats=1 -artifact_prefix="$found/" "$work" build-fuzz/seeds/"$name" >"$log" 2>&1
   status=$?
   set -e
