@@ -4,6 +4,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -60,6 +61,14 @@ void checkOffLength(const std::string& path, const std::string& head, std::uint6
 
 ImportSource checkDeclaredSizes(const std::string& path, const std::string& head, std::uint64_t size) {
   ImportSource src;
+  // Assimp reads a file as PLY by its name or a leading "ply" in any case,
+  // and loops for ever on a header it cannot end: such files must pass our
+  // header check first.
+  const bool plyLike = lowerExtension(path) == ".ply" ||
+                       (head.size() >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
+                        std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
+                        std::tolower(static_cast<unsigned char>(head[2])) == 'y');
+  if (plyLike && !isPlyHead(head)) throw InputError(path + ": not a PLY file (its first line is not \"ply\")");
   if (isPlyHead(head)) {
     const PlyHeader ply = parsePlyHeader(path, head);
     const std::string data = ply.ascii ? readFilePrefix(path, size) : std::string();

@@ -378,6 +378,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"off_huge_count", "huge.off",
                 [] { return std::string("OFF\n# a comment\n1000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"); },
                 "more than the file's"},
+        // Assimp took it for PLY and never ended reading its header.
+        BadCase{"ply_bad_magic", "magic.ply",
+                [] { return std::string("ply\xe1\nformat ascii 1.0\nelement vertex 1\nproperty float x\nder\n0\n"); },
+                "not a PLY file"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
                 "PLY"},
         BadCase{"ply_garbage", "garbage.ply", [] { return "ply\n" + garbage(); }, ""},
