@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -49,9 +50,19 @@ void checkOffLength(const std::string& path, const std::string& head, std::uint6
   std::string word;
   while (in >> word && word[0] == '#') std::getline(in, word);  // comment lines
   if (word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return;
-  std::uint64_t vertices = 0, faces = 0;
   while (in >> std::ws && in.peek() == '#') std::getline(in, word);
-  if (!(in >> vertices >> faces)) return;  // Assimp names what is wrong
+  std::string counts[2];
+  if (!(in >> counts[0] >> counts[1])) return;  // Assimp names what is wrong
+  std::uint64_t values[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const std::string& c = counts[k];
+    const auto r = std::from_chars(c.data(), c.data() + c.size(), values[k]);
+    if (r.ec == std::errc::result_out_of_range)  // Assimp would wrap it and allocate what it made
+      throw InputError(path + ": damaged OFF: the header's count " + c.substr(0, 24) + (c.size() > 24 ? "..." : "") +
+                       " is too large");
+    if (r.ec != std::errc() || r.ptr != c.data() + c.size()) return;
+  }
+  const std::uint64_t vertices = values[0], faces = values[1];
   const double need = 6.0 * static_cast<double>(vertices) + 4.0 * static_cast<double>(faces);
   if (need > static_cast<double>(size))
     throw InputError(path + ": truncated or damaged OFF: the header declares " + std::to_string(vertices) +

@@ -382,6 +382,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ply_bad_magic", "magic.ply",
                 [] { return std::string("ply\xe1\nformat ascii 1.0\nelement vertex 1\nproperty float x\nder\n0\n"); },
                 "not a PLY file"},
+        BadCase{"off_count_overflow", "overflow.off",
+                [] { return std::string("OFF 44\n77777777777777777777777777 0\n0 0 0\n"); }, "too large"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
                 "PLY"},
         BadCase{"ply_garbage", "garbage.ply", [] { return "ply\n" + garbage(); }, ""},
