@@ -89,12 +89,19 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
     std::istringstream words(line);
     std::string w;
     words >> w;
-    if (w == "end_header") break;
+    // Assimp reads on for ever after an end_header or format line it does
+    // not take (trailing bytes, another version): both are checked whole.
+    if (w == "end_header") {
+      if (line.find_first_not_of(" \t", 10) != std::string::npos)
+        throw InputError(path + ": PLY end_header line has more on it");
+      break;
+    }
     if (w == "format") {
-      std::string f;
-      words >> f;
+      std::string f, version, rest;
+      words >> f >> version;
       if (f != "ascii" && f != "binary_little_endian" && f != "binary_big_endian")
         throw InputError(path + ": unknown PLY format '" + f + "'");
+      if (version != "1.0" || (words >> rest)) throw InputError(path + ": PLY format line is not '" + f + " 1.0'");
       h.ascii = f == "ascii";
       formatSeen = true;
     } else if (w == "element") {
@@ -111,6 +118,8 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
     // "ply", comments and obj_info lines carry nothing checked here.
   }
   if (!formatSeen) throw InputError(path + ": PLY header has no format line");
+  if (std::none_of(h.elements.begin(), h.elements.end(), [](const PlyElement& e) { return e.name == "vertex"; }))
+    throw InputError(path + ": PLY header declares no vertex element");
   h.bytes = at;
   return h;
 }
