@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-1200}"
 shift || true
-all=(scene_json surface_json irit teapot mesh cad render)
+all=(scene_json surface_json irit teapot face_lines mesh cad render)
 names=("${@:-${all[@]}}")
 [ "$#" -gt 0 ] || names=("${all[@]}")
 

@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <span>
@@ -18,6 +17,7 @@
 #include "importance/importance_map.hpp"
 #include "importance/scene_importance.hpp"
 #include "importance/surface_importance.hpp"
+#include "io/face_lines.hpp"
 #include "io/importance_files.hpp"
 #include "io/load.hpp"
 #include "render/importance_view.hpp"
@@ -51,20 +51,11 @@ int runCells(const ImportanceCliOptions& o) {
   if (obj.faces.empty()) throw InputError(o.file + ": has no surfaces (cells need a parameter domain)");
   std::map<int, const Face*> byIndex;
   for (const Face& f : obj.faces) byIndex[f.sourceIndex] = &f;
-  std::ifstream in(o.cells);
-  if (!in) throw InputError(o.cells + ": cannot open file");
-  std::string line, out;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream ls(line);
-    long long face;
-    double u0, u1, v0, v1;
-    std::string rest;
-    if (!(ls >> face >> u0 >> u1 >> v0 >> v1) || (ls >> rest))
-      throw InputError(where(o.cells, lineNo) + "expected \"face u0 u1 v0 v1\"");
+  std::string out;
+  for (const FaceLine& entry : readFaceLines(o.cells, 4, "face u0 u1 v0 v1")) {
+    const long long face = entry.face;
+    const double u0 = entry.values[0], u1 = entry.values[1], v0 = entry.values[2], v1 = entry.values[3];
+    const int lineNo = entry.line;
     const auto it = byIndex.find(static_cast<int>(face));
     if (face < 0 || face > 1 << 30 || it == byIndex.end())
       throw InputError(where(o.cells, lineNo) + "no face " + std::to_string(face) + " in " + o.file);

@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include "commands.hpp"
+#include "io/face_lines.hpp"
 #include "core/error.hpp"
 #include "io/load.hpp"
 
@@ -45,24 +45,11 @@ int runProbe(const ProbeOptions& o) {
   std::multimap<int, const Face*> byIndex;
   for (const Face& f : obj.faces) byIndex.emplace(f.sourceIndex, &f);
 
-  std::ifstream in(o.points);
-  if (!in) throw InputError(o.points + ": cannot open file");
-  std::string line, out;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream ls(line);
-    long long face;
-    double u, v;
-    if (!(ls >> face)) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
-      throw InputError(o.points + ":" + std::to_string(lineNo) + ": expected \"face u v\"");
-    }
-    std::string rest;
-    if (!(ls >> u >> v) || (ls >> rest))
-      throw InputError(o.points + ":" + std::to_string(lineNo) + ": expected \"face u v\"");
+  std::string out;
+  for (const FaceLine& entry : readFaceLines(o.points, 2, "face u v")) {
+    const long long face = entry.face;
+    const double u = entry.values[0], v = entry.values[1];
+    const int lineNo = entry.line;
     const auto [first, last] = byIndex.equal_range(static_cast<int>(face));
     if (face < 0 || face > 1 << 30 || first == last)
       throw InputError(o.points + ":" + std::to_string(lineNo) + ": no face " + std::to_string(face) + " in " + o.file);
