@@ -55,12 +55,13 @@ void checkOffLength(const std::string& path, const std::string& head, std::uint6
   if (!(in >> counts[0] >> counts[1])) return;  // Assimp names what is wrong
   std::uint64_t values[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
+    // Assimp reads a count's leading digits (and wraps past 64 bits), so do we.
     const std::string& c = counts[k];
     const auto r = std::from_chars(c.data(), c.data() + c.size(), values[k]);
-    if (r.ec == std::errc::result_out_of_range)  // Assimp would wrap it and allocate what it made
+    if (r.ec == std::errc::result_out_of_range)
       throw InputError(path + ": damaged OFF: the header's count " + c.substr(0, 24) + (c.size() > 24 ? "..." : "") +
                        " is too large");
-    if (r.ec != std::errc() || r.ptr != c.data() + c.size()) return;
+    if (r.ec != std::errc()) return;  // no digits: Assimp names what is wrong
   }
   const std::uint64_t vertices = values[0], faces = values[1];
   const double need = 6.0 * static_cast<double>(vertices) + 4.0 * static_cast<double>(faces);
