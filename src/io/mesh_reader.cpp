@@ -211,7 +211,13 @@ RawPolygons importPolygons(const std::string& path, bool triangulated, std::vect
   const aiScene* scene =
       src.strips ? importer.ReadFileFromMemory(src.stripsAsFaces.data(), src.stripsAsFaces.size(), 0, "ply")
                  : importer.ReadFile(path, aiProcess_ValidateDataStructure);
-  if (!scene) throw InputError(path + ": " + importer.GetErrorString());
+  if (!scene) {
+    const std::string why = importer.GetErrorString();
+    // Assimp catches its own allocation failure and reports it as text.
+    if (why.find("bad_alloc") != std::string::npos)
+      throw InputError(path + ": out of memory while reading it (a damaged count or vertex index?)");
+    throw InputError(path + ": " + why);
+  }
   if (const std::string* m = log.firstDataLoss()) throw InputError(path + ": " + *m);
   checkFinite(path, scene);
 
