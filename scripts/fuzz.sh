@@ -69,7 +69,8 @@ for name in "${names[@]}"; do
     -print_final_stats=1 -artifact_prefix="$found/" "$work" build-fuzz/seeds/"$name" >"$log" 2>&1
   status=$?
   set -e
-  stats=$(grep -E "^stat::(number_of_executed_units|average_exec_per_sec|new_units_added)" "$log" | tr '\n' ' ')
-  cov=$(grep -oE "cov: [0-9]+" "$log" | tail -1)
+  # (A run that stops in its seeds prints no coverage.)
+  stats=$(grep -E "^stat::(number_of_executed_units|average_exec_per_sec|new_units_added)" "$log" | tr '\n' ' ' || true)
+  cov=$(grep -oE "cov: [0-9]+" "$log" | tail -1 || true)
   echo "fuzz $name: ${seconds}s, exit $status, $cov edges, $stats, findings: $(ls "$found" | wc -l)"
 done
