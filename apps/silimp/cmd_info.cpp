@@ -57,8 +57,7 @@ json boxJson(const Box3& b) {
 
 int runInfo(const InfoOptions& o) {
   const Scene scene = loadScene(o.file);
-  const std::vector<std::string> losses = readingLosses(scene);
-  reportReadingLosses(scene, o.strict);
+  const std::vector<std::string> losses = reportReadingLosses(scene, o.strict);
   json faces = json::array(), meshes = json::array(), skipped = json::array(), warnings = json::array();
   int rational = 0, trimmed = 0, triangles = 0;
   for (const SceneObject& obj : scene.objects) {

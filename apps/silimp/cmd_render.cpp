@@ -158,8 +158,7 @@ int runRender(const RenderCliOptions& o) {
     throw InputError(o.linesJson + ": --lines-json names the picture's own file (-o); give it another name");
   ThreadLimit threads(o.common.threads);
   Scene scene = loadScene(o.input);
-  reportReadingLosses(scene, o.strict);
-  const bool partial = !readingLosses(scene).empty();
+  const bool partial = !reportReadingLosses(scene, o.strict).empty();
   applyOptions(o, scene);
   if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
     throw InputError("picture size must be between 1x1 and 16384x16384 pixels");

@@ -35,10 +35,9 @@ void addThreadsOption(CLI::App& sub, CommonOptions& o);
 // What reading the scene's files lost, one line per object that lost any:
 // "FILE: read only in part: 406 of 651 entities could not be parsed; 3 faces
 // skipped". Every command that reads a scene says them the same way:
-// reportReadingLosses prints them as warnings on stderr, or with --strict
-// throws the first as an InputError (exit status 2).
-std::vector<std::string> readingLosses(const Scene& scene);
-void reportReadingLosses(const Scene& scene, bool strict);
+// reportReadingLosses prints them as warnings on stderr and returns them,
+// or with --strict throws the first as an InputError (exit status 2).
+std::vector<std::string> reportReadingLosses(const Scene& scene, bool strict);
 void addStrictOption(CLI::App& sub, bool& strict);
 
 // A number in [lo, hi]: the check for every numeric option, so that "abc"

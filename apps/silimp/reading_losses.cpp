@@ -7,6 +7,8 @@
 
 namespace silimp::cli {
 
+namespace {
+
 std::vector<std::string> readingLosses(const Scene& scene) {
   std::vector<std::string> lines;
   for (const SceneObject& obj : scene.objects) {
@@ -26,10 +28,13 @@ std::vector<std::string> readingLosses(const Scene& scene) {
   return lines;
 }
 
-void reportReadingLosses(const Scene& scene, bool strict) {
-  const std::vector<std::string> lines = readingLosses(scene);
+}  // namespace
+
+std::vector<std::string> reportReadingLosses(const Scene& scene, bool strict) {
+  std::vector<std::string> lines = readingLosses(scene);
   if (strict && !lines.empty()) throw InputError(lines.front() + " (--strict)");
   for (const std::string& l : lines) std::cerr << "silimp: warning: " << l << "\n";
+  return lines;
 }
 
 void addStrictOption(CLI::App& sub, bool& strict) {

@@ -111,7 +111,9 @@ StepInstances scanStepInstances(const std::string& path) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     const std::streamsize n = in.gcount();
     for (std::streamsize i = 0; i < n; ++i) scanner.feed(buffer[static_cast<std::size_t>(i)]);
-    tail = (tail + std::string(buffer.data(), static_cast<std::size_t>(n)));
+    // Only the last bytes can hold the end keyword: keep at most 256.
+    const std::size_t keep = std::min<std::size_t>(static_cast<std::size_t>(n), 256);
+    tail.append(buffer.data() + (n - static_cast<std::streamsize>(keep)), keep);
     if (tail.size() > 256) tail.erase(0, tail.size() - 256);
   }
   StepInstances result = scanner.result();
