@@ -1,6 +1,7 @@
 #include "render/drawing.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace silimp {
 
@@ -68,5 +69,29 @@ template std::vector<Eigen::Matrix<double, 2, 1>> simplifyPolyline<2>(const std:
                                                                       double);
 template std::vector<Eigen::Matrix<double, 3, 1>> simplifyPolyline<3>(const std::vector<Eigen::Matrix<double, 3, 1>>&,
                                                                       double);
+
+std::vector<Vec2> mitredNormals(const std::vector<Vec2>& c) {
+  const int n = static_cast<int>(c.size());
+  std::vector<Vec2> out(n, Vec2::Zero());
+  if (n < 2) return out;
+  auto dir = [&](int a, int b) {
+    const Vec2 d = c[b] - c[a];
+    const double len = d.norm();
+    return len > 1e-12 ? Vec2(d / len) : Vec2(Vec2::Zero());
+  };
+  for (int i = 0; i < n; ++i) {
+    const Vec2 dp = i > 0 ? dir(i - 1, i) : dir(0, 1);
+    const Vec2 dn = i + 1 < n ? dir(i, i + 1) : dir(n - 2, n - 1);
+    Vec2 t = dp + dn;
+    if (t.norm() < 1e-9) t = dp.norm() > 0 ? dp : dn;
+    if (t.norm() < 1e-12) continue;  // a run of coincident points: no direction
+    t.normalize();
+    const Vec2 nrm(-t.y(), t.x());
+    const Vec2 segN(-dp.y(), dp.x());
+    const double cosHalf = std::abs(nrm.dot(segN));
+    out[i] = nrm / std::max(0.5, cosHalf > 0 ? cosHalf : 1.0);
+  }
+  return out;
+}
 
 }  // namespace silimp

@@ -45,4 +45,10 @@ template <int D>
 std::vector<Eigen::Matrix<double, D, 1>> simplifyPolyline(const std::vector<Eigen::Matrix<double, D, 1>>& points,
                                                           double tolerance);
 
+// Per vertex of a polyline, the left unit normal scaled by the mitre factor
+// (capped at 2), so that offsetting every vertex by d times it gives lines
+// at distance d from each segment: the one offset used by filled outlines
+// and by pen passes.
+std::vector<Vec2> mitredNormals(const std::vector<Vec2>& points);
+
 }  // namespace silimp

@@ -19,28 +19,14 @@ bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == Str
 // offset both ways along the mitred normals, joined at the ends.
 std::vector<Vec2> outline(const std::vector<Vec3>& c) {
   const int n = static_cast<int>(c.size());
-  std::vector<Vec2> left(n), right(n);
-  auto dir = [&](int a, int b) {
-    const Vec2 d = c[b].head<2>() - c[a].head<2>();
-    const double len = d.norm();
-    return len > 1e-12 ? Vec2(d / len) : Vec2(Vec2::Zero());
-  };
+  std::vector<Vec2> centre(n);
+  for (int i = 0; i < n; ++i) centre[i] = c[i].head<2>();
+  const std::vector<Vec2> normals = mitredNormals(centre);
+  std::vector<Vec2> out(2 * n);
   for (int i = 0; i < n; ++i) {
-    const Vec2 dp = i > 0 ? dir(i - 1, i) : dir(0, 1);
-    const Vec2 dn = i + 1 < n ? dir(i, i + 1) : dir(n - 2, n - 1);
-    Vec2 t = dp + dn;
-    if (t.norm() < 1e-9) t = dp.norm() > 0 ? dp : dn;
-    t.normalize();
-    const Vec2 nrm(-t.y(), t.x());
-    const Vec2 segN(-dp.y(), dp.x());
-    const double cosHalf = std::abs(nrm.dot(segN));
-    const double miter = 1.0 / std::max(0.5, cosHalf > 0 ? cosHalf : 1.0);
-    const double r = c[i].z() * miter;
-    left[i] = c[i].head<2>() + r * nrm;
-    right[i] = c[i].head<2>() - r * nrm;
+    out[i] = centre[i] + c[i].z() * normals[i];
+    out[2 * n - 1 - i] = centre[i] - c[i].z() * normals[i];
   }
-  std::vector<Vec2> out(left);
-  out.insert(out.end(), right.rbegin(), right.rend());
   return out;
 }
 
