@@ -1,5 +1,5 @@
 # One library per folder; dependencies flow one way (docs/architecture.md):
-# core <- nurbs <- mesh <- scene <- io, importance <- prepared <- strokes <- render.
+# core <- nurbs <- mesh <- scene <- io, importance <- prepared <- strokes <- render <- plotter.
 # Each folder globs its own sources so that adding a file needs no edit here.
 function(silimp_library name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -24,6 +24,7 @@ silimp_library(silimp_importance importance silimp_scene)
 silimp_library(silimp_prepared prepared silimp_importance)
 silimp_library(silimp_strokes strokes silimp_prepared)
 silimp_library(silimp_render render silimp_strokes PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+silimp_library(silimp_plotter plotter silimp_render)
 
 # OpenCASCADE readers and writers: compiled once into a static library for
 # tests and tools, and into a module that `silimp` opens only when it reads
