@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "plot_output.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
@@ -40,6 +41,7 @@ struct RenderCliOptions {
   std::optional<std::uint64_t> seed;
   std::string hidden;
   int scale = 2;
+  PlotCliOptions plot;
   CommonOptions common;
 };
 
@@ -153,7 +155,10 @@ class ProgressBar {
 };
 
 int runRender(const RenderCliOptions& o) {
-  pictureFormatOf(o.output);  // fail on a bad extension before any work
+  // Fail on a bad extension or plot option before any work.
+  const bool plot = isPlotOutput(o.plot, o.output);
+  if (plot) checkPlotOptions(o.plot, o.output);
+  else pictureFormatOf(o.output);
   if (!o.linesJson.empty() && sameFile(o.output, o.linesJson))
     throw InputError(o.linesJson + ": --lines-json names the picture's own file (-o); give it another name");
   ThreadLimit threads(o.common.threads);
@@ -176,8 +181,13 @@ int runRender(const RenderCliOptions& o) {
   r.ms.importance += renderer.preparation().importance;
   r.ms.strokes += renderer.preparation().strokes;
   bar("writing", 1.0);
+  std::size_t paths = r.drawing.pathCount();
+  auto write = [&] {
+    if (plot) paths = writePlotOutput(o.plot, o.output, r, renderer.prepared().scene().style);
+    else writeDrawing(r.drawing, o.output);
+  };
   if (o.linesJson.empty()) {
-    writeDrawing(r.drawing, o.output);
+    write();
   } else {
     // Both files or neither: the lines JSON goes to its temporary first (a
     // bad path fails before the picture is written) and is renamed only
@@ -188,7 +198,7 @@ int runRender(const RenderCliOptions& o) {
       out << linesJson(r.camera, renderer.prepared(), r.strokes, r.pieces);
       out.close();
       if (!out) throw InputError(o.linesJson + ": write failed");
-      writeDrawing(r.drawing, o.output);
+      write();
     });
   }
   bar.finish();
@@ -204,7 +214,7 @@ int runRender(const RenderCliOptions& o) {
                  "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths%s; %.0f ms "
                  "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",
                  o.output.c_str(), r.camera.width(), r.camera.height(), r.strokes.size(), visible,
-                 r.drawing.pathCount(), missing.c_str(),
+                 paths, missing.c_str(),
                  r.ms.tessellate + r.ms.depth + r.ms.importance + r.ms.strokes + r.ms.visibility + r.ms.style,
                  r.ms.tessellate, r.ms.depth, r.ms.importance, r.ms.strokes, r.ms.visibility, r.ms.style);
   }
@@ -215,7 +225,8 @@ const CommandRegistration reg(
     30, "render", "Line drawing of a scene or geometry file as SVG, PDF or PNG (paper Fig. 12)", [](CLI::App& sub) {
       auto o = std::make_shared<RenderCliOptions>();
       sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")->required();
-      sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension)")->required();
+      sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension); with --plot .svg or .hpgl")
+          ->required();
       sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(numberIn(16, 16384));
       sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(numberIn(16, 16384));
       sub.add_option("--camera", o->camera, "Projection: ortho or persp")->check(CLI::IsMember({"ortho", "persp"}));
@@ -252,6 +263,7 @@ const CommandRegistration reg(
           ->check(CLI::IsMember({"drop", "dashed"}));
       sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
       sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));
+      addPlotOptions(sub, o->plot);
       addThreadsOption(sub, o->common);
       addStrictOption(sub, o->strict);
       sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr (warnings still)");

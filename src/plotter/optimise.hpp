@@ -1,0 +1,33 @@
+// Path optimisation of a pen plot, built in: simplify, remove ink drawn
+// twice, merge paths whose ends meet, and order each pen's paths to shorten
+// pen-up travel (vpype's linesimplify, deduplicate, linemerge and linesort,
+// with what the renderer knows). Deterministic.
+#pragma once
+
+#include "plotter/path_order.hpp"
+#include "plotter/pen_plot.hpp"
+
+namespace silimp {
+
+struct PlotOptimisation {
+  double simplifyMm = 0.02;   // Douglas-Peucker tolerance
+  double duplicateMm = 0.1;   // ink within this of ink drawn before is drawn twice
+  double mergeMm = -1.0;      // ends this close join; < 0: each pen's own width (the gap hides in its ink)
+  double minLengthMm = -1.0;  // shorter paths left after merging are dropped; < 0: half the pen's width
+  OrderOptions order;
+};
+
+struct OptimisationReport {
+  double removedMm = 0;  // duplicate ink cut out
+  int duplicateCuts = 0, merges = 0;
+  int specks = 0;        // paths dropped as shorter than the minimum length
+  double speckMm = 0;    // their length
+};
+
+// In that order: simplification, duplicates (across pens, the wider pen
+// kept), then per pen merging, specks (paths still shorter than the minimum
+// length: a pen touching down draws a dot its own width anyway) and ordering
+// from the page's top left corner.
+OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options);
+
+}  // namespace silimp
