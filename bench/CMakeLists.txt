@@ -2,7 +2,7 @@
 # executable per bench/*.cpp, named after the file, in build/bin/.
 # A program links what <name>_libs lists, or every silimp layer (and OCCT
 # through silimp_cad) when it lists nothing.
-set(_bench_default_libs silimp_render silimp_io silimp_cad)
+set(_bench_default_libs silimp_plotter silimp_io silimp_cad)
 set(bench_nurbs_libs silimp_nurbs silimp_occt)
 
 file(GLOB _bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -72,3 +72,11 @@ render fig11b-teapot teapot/teapot.json --width 800 --height 600
 render fig12a-dinner dinner/dinner.json
 render fig12b-mask-silhouettes mask/mask-silhouettes.json
 render fig12c-mask mask/mask.json
+
+# Plot-ready output (docs/plotting.md): the dinner scene on A4 as a pen
+# plotter draws it, every line one pen wide, rasterised by rsvg-convert.
+plot=$(mktemp --suffix=.svg)
+"$silimp" render dinner/dinner.json --plot --page a4 -o "$plot" --seed 1 --quiet
+rsvg-convert -b white -w 1000 "$plot" -o "$out/plot-dinner-a4.png"
+rm -f "$plot"
+echo "$out/plot-dinner-a4.png"
