@@ -8,7 +8,8 @@
 //   bench_plot [--scene=FILE] [benchmark flags]
 //
 //   Plot/Passes/...     strokes to pen passes on the page
-//   Plot/Optimise/...   simplify, duplicates, merge and order (1, 2 threads)
+//   Plot/Optimise/...   simplify, duplicates, merge and order (1, 2 threads;
+//                       strict: --cut-length 0, every duplicate stretch cut)
 //   Plot/Step/...       each step alone on the 100,000-stroke plot
 // Counters: paths and pen-up travel before and after, their ratios, and the
 // duplicate ink a second removal still finds (mm).
@@ -91,7 +92,9 @@ void BM_Optimise(benchmark::State& state) {
     state.PauseTiming();
     out = f.plot;
     state.ResumeTiming();
-    optimisePlot(out, PlotOptimisation{});
+    PlotOptimisation opt;
+    if (state.range(2)) opt.minCutMm = 0.0;  // strict: every duplicate stretch cut
+    optimisePlot(out, opt);
     benchmark::DoNotOptimize(out.layers.data());
   }
   const Totals a = totals(f.plot), b = totals(out);
@@ -137,11 +140,13 @@ void BM_Step(benchmark::State& state) {
 BENCHMARK(BM_Passes)->Name("Plot/Passes")->ArgName("dense")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Optimise)
     ->Name("Plot/Optimise")
-    ->ArgNames({"dense", "threads"})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->ArgNames({"dense", "threads", "strict"})
+    ->Args({0, 1, 0})
+    ->Args({0, 2, 0})
+    ->Args({0, 2, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({1, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Step)

@@ -63,6 +63,11 @@ void addPlotOptions(CLI::App& sub, PlotCliOptions& o) {
       ->check(numberIn(0.0, 10.0))
       ->capture_default_str()
       ->group(g);
+  sub.add_option("--cut-length", o.cutLengthMm,
+                 "Ink drawn twice in a path's middle is cut out only when longer than this, mm (0: always; "
+                 "default: what the pen draws in one lift time)")
+      ->check(numberIn(0.0, 1000.0))
+      ->group(g);
   sub.add_option("--merge-tolerance", o.mergeMm,
                  "Paths whose ends are this close are joined, mm (0: none; default: the pen's width)")
       ->check(numberIn(0.0, 10.0))
@@ -121,6 +126,9 @@ std::size_t writePlotOutput(const PlotCliOptions& o, const std::string& output, 
     opt.duplicateMm = o.duplicateMm;
     opt.mergeMm = o.mergeMm.value_or(-1.0);
     opt.minLengthMm = o.minLengthMm.value_or(-1.0);
+    // Cutting ink drawn twice out of a path's middle pays when drawing it
+    // takes longer than the pen lift the cut adds.
+    opt.minCutMm = o.cutLengthMm.value_or(o.liftSeconds * o.downSpeed);
     report = optimisePlot(plot, opt);
   }
   const PlotStats after = plotStats(plot, speeds);

@@ -22,6 +22,7 @@ struct PlotCliOptions {
   double simplifyMm = 0.02, duplicateMm = 0.1;
   std::optional<double> mergeMm;      // unset: each pen's width
   std::optional<double> minLengthMm;  // unset: half each pen's width
+  std::optional<double> cutLengthMm;  // unset: lift time x drawing speed
   bool noOptimise = false;
   bool stats = false;
   std::string statsJson;

@@ -70,8 +70,9 @@ bool capsuleInterval(const Vec2& p, const Vec2& dir, double len, const Segment& 
 // the rest as ink for what comes after.
 class Remover {
  public:
-  Remover(const Vec2& lo, const Vec2& hi, double tolerance, double totalLength, std::size_t points)
+  Remover(const Vec2& lo, const Vec2& hi, double tolerance, double minCut, double totalLength, std::size_t points)
       : tol_(tolerance),
+        minCut_(std::max(tolerance, minCut)),
         // A hair wider than the tolerance, so rounding never leaves a
         // stretch within the tolerance uncut.
         radius_(tolerance * (1.0 + 1e-9)),
@@ -139,9 +140,11 @@ class Remover {
     for (std::size_t k = 0; k < steps_.size(); ++k) {
       if (k == blockEnd_) startBlock(k);
       // The path's own ink counts once it is 3 tolerances back, measured
-      // from the step's end: up to a step generous, never stingy. (It lies
-      // before any run of cover still open, so it is the piece's for sure.)
-      while (inPiece_ && nextInsert_ < k && steps_[nextInsert_].s1 <= steps_[k].s1 - back_) {
+      // from the step's end: up to a step generous, never stingy. Never into
+      // a run of cover still open (a cut may yet start there), so it is the
+      // piece's for sure.
+      while (inPiece_ && nextInsert_ < k && steps_[nextInsert_].s1 <= steps_[k].s1 - back_ &&
+             !(inRun_ && steps_[nextInsert_].s1 > runStart_)) {
         keepStep(nextInsert_++, pieceStart_, kInf);
         keptEarly_ = true;
       }
@@ -152,8 +155,17 @@ class Remover {
         if (!advance(k)) break;
       }
     }
-    if (inPiece_) finishPiece(arc_.back(), true);
+    if (inPiece_ && inRun_ && runEnd_ >= arc_.back() - eps_ && runEnd_ - runStart_ > tol_) {
+      ++cutsHere_;  // a duplicate at the path's end, too short to cut in the middle: trimmed
+      finishPiece(std::max(runStart_, keptTo()), false);
+    } else if (inPiece_) {
+      finishPiece(arc_.back(), true);
+    }
   }
+
+  // Arc length up to which the current piece is kept ink already (its own
+  // ink joins 3 tolerances behind the walk): a cut cannot start before it.
+  double keptTo() const { return nextInsert_ > 0 ? std::max(pieceStart_, steps_[nextInsert_ - 1].s1) : pieceStart_; }
 
   // Splits every segment of nonzero length into steps of at most step_
   // (segments of no length are no ink: they cover nothing).
@@ -270,9 +282,12 @@ class Remover {
         runEnd_ = hi;
       }
       done_ = runEnd_;
-      if (inPiece_ && runEnd_ - runStart_ > tol_) {  // a duplicate: cut from the run's start
+      // A duplicate: cut from the run's start. In the middle of a piece only
+      // when it is at least minCut_ long, as a cut there costs a pen lift.
+      const bool atStart = runStart_ <= pieceStart_ + eps_;
+      if (inPiece_ && runEnd_ - runStart_ > (atStart ? tol_ : minCut_)) {
         ++cutsHere_;
-        finishPiece(runStart_, false);
+        finishPiece(std::max(runStart_, keptTo()), false);
         inPiece_ = false;
         return true;
       }
@@ -350,7 +365,7 @@ class Remover {
   // Block length, in cells: the block's lookup then spans at most 3 x 3.
   static constexpr double kBlockCells = 1.0;
 
-  const double tol_, radius_, step_, back_, eps_, block_;
+  const double tol_, minCut_, radius_, step_, back_, eps_, block_;
   std::vector<Segment> kept_;       // the kept ink, in the order it was kept
   PlaneGrid<std::uint32_t> grid_;  // of kept_
   DuplicateRemoval result_;
@@ -380,7 +395,7 @@ class Remover {
 
 }  // namespace
 
-DuplicateRemoval removeDuplicates(std::vector<PenLayer>& layers, double tolerance) {
+DuplicateRemoval removeDuplicates(std::vector<PenLayer>& layers, double tolerance, double minCut) {
   if (!(tolerance > 0.0)) return {};
   Vec2 lo = Vec2::Constant(kInf), hi = -lo;
   double total = 0.0;
@@ -402,7 +417,7 @@ DuplicateRemoval removeDuplicates(std::vector<PenLayer>& layers, double toleranc
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return layers[a].pen.widthMm > layers[b].pen.widthMm; });
 
-  Remover remover(lo, hi, tolerance, total, points);
+  Remover remover(lo, hi, tolerance, minCut, total, points);
   for (std::size_t l : order) {
     std::vector<PlotPath> kept;
     kept.reserve(layers[l].paths.size());

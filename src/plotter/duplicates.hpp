@@ -19,7 +19,9 @@ struct DuplicateRemoval {
 // twice, though they share a pen's width of ink). Layers go by decreasing pen
 // width (then in their order), paths in order: ink covers a later stretch of
 // its own layer, or of a layer whose pen is no wider. Pieces shorter than
-// `tolerance` left over are dropped. Deterministic.
-DuplicateRemoval removeDuplicates(std::vector<PenLayer>& layers, double tolerance);
+// `tolerance` left over are dropped. A stretch in the middle of a path is
+// cut only when longer than `minCut` too (a cut there costs a pen lift; one
+// at either end does not). Deterministic.
+DuplicateRemoval removeDuplicates(std::vector<PenLayer>& layers, double tolerance, double minCut = 0.0);
 
 }  // namespace silimp

@@ -29,7 +29,7 @@ OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options) 
   };
   auto removeTwice = [&] {
     if (!(options.duplicateMm > 0.0)) return;
-    const DuplicateRemoval d = removeDuplicates(plot.layers, options.duplicateMm);
+    const DuplicateRemoval d = removeDuplicates(plot.layers, options.duplicateMm, options.minCutMm);
     report.removedMm += d.removedMm;
     report.duplicateCuts += d.cuts;
   };

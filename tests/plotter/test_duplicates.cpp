@@ -416,6 +416,33 @@ TEST(Duplicates, CutLoopIsOpen) {
   EXPECT_LE(longestDuplicate(layers, tol), tol);
 }
 
+// With a minimum cut, a stretch drawn twice in a path's middle stays unless
+// longer than it (a cut there is a pen lift); at the path's ends it goes.
+TEST(Duplicates, MinimumCutSparesShortStretchesInTheMiddle) {
+  const double tol = 0.1;
+  const PlotPath a{{0, 0}, {3, 0}};
+  // Steep legs (62°: crossings), then 3 mm along a.
+  const PlotPath middle{{-0.5, 1}, {0, 0.05}, {3, 0.05}, {3.5, 1}};
+  const PlotPath end{{-0.5, 1}, {0, 0.05}, {3, 0.05}};
+  for (double minCut : {2.0, 4.0}) {
+    std::vector<PenLayer> layers{layer(0.3, {a, middle})};
+    const DuplicateRemoval r = removeDuplicates(layers, tol, minCut);
+    if (minCut < 3.0) {
+      EXPECT_EQ(r.cuts, 1);
+      EXPECT_EQ(layers[0].paths.size(), 3u);
+      EXPECT_NEAR(r.removedMm, 3.0, 1e-6);
+    } else {
+      EXPECT_EQ(r.cuts, 0);
+      EXPECT_EQ(layers[0].paths, (std::vector<PlotPath>{a, middle}));
+    }
+    std::vector<PenLayer> ends{layer(0.3, {a, end})};
+    const DuplicateRemoval e = removeDuplicates(ends, tol, minCut);
+    EXPECT_EQ(e.cuts, 1) << minCut;
+    ASSERT_EQ(ends[0].paths.size(), 2u);
+    EXPECT_NEAR(e.removedMm, 3.0, 1e-6) << minCut;  // trimmed from where it meets a
+  }
+}
+
 // What is left beside a cut shorter than the tolerance is dropped too.
 TEST(Duplicates, ShortLeftoverDropped) {
   const double tol = 0.1;

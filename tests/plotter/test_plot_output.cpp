@@ -205,9 +205,7 @@ TEST_F(PlotOutput, OptimisationKeepsTheInkAndShortensTravel) {
   EXPECT_EQ(stats["before"]["total"]["paths"], rawPaths);
   EXPECT_NEAR(stats["before"]["total"]["up_mm"].get<double>(), rawUp, 1e-3 * rawUp);
   EXPECT_LT(up * 5, rawUp) << "pen-up travel at least 5x shorter";
-  // The target is 2x fewer lifts; bench_plot reports the ratio
-  // (1.94 on this scene when written). This bound catches a regression.
-  EXPECT_LT(paths * 1.8, rawPaths) << "fewer pen lifts";
+  EXPECT_LT(paths * 2, rawPaths) << "at least 2x fewer pen lifts";
   EXPECT_LE(down, rawDown + 1e-6) << "no ink added";
 }
 
