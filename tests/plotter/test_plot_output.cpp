@@ -36,7 +36,9 @@ struct PlotRun {
 class PlotOutput : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(scratchDir("plot_output"));
+    // Its own folder: CTest runs each test of the suite as a process of its own, in parallel.
+    tmp_ = new TempDir;
+    dir_ = new std::filesystem::path(tmp_->path());
     const std::string scene = sourcePath("scenes/dinner/dinner.json"), d = dir_->string();
     const std::vector<std::string> common{"render", scene, "--plot", "--page", "a4", "--quiet"};
     auto render = [&](std::vector<std::string> extra) {
@@ -53,9 +55,16 @@ class PlotOutput : public ::testing::Test {
     run_ = new PlotRun{readFile(d + "/d.svg"),   readFile(d + "/d.hpgl"),     readFile(d + "/raw.svg"),
                    readFile(d + "/lines.json"), readFile(d + "/stats.json"), readFile(d + "/d2.svg")};
   }
+  static void TearDownTestSuite() {
+    delete run_;
+    delete dir_;
+    delete tmp_;
+  }
+  static TempDir* tmp_;
   static std::filesystem::path* dir_;
   static PlotRun* run_;
 };
+TempDir* PlotOutput::tmp_ = nullptr;
 std::filesystem::path* PlotOutput::dir_ = nullptr;
 PlotRun* PlotOutput::run_ = nullptr;
 
