@@ -2,9 +2,9 @@
 // io/cad_sniff.hpp) and what the CAD readers and writers are told. Plumbing.
 #pragma once
 
-#include <cctype>
-#include <filesystem>
 #include <string>
+
+#include "core/path_names.hpp"  // lowerExtension, for the readers that pick by extension
 
 // Header-only: the CAD library (io/cad) uses it without linking silimp_io.
 namespace silimp {
@@ -24,13 +24,6 @@ inline const char* fileFormatName(FileFormat f) {
     case FileFormat::Unknown: break;
   }
   return "unknown";
-}
-
-// The path's extension with its dot, in lower case ("" when there is none).
-inline std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
 }
 
 }  // namespace silimp

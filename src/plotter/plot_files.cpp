@@ -1,12 +1,12 @@
 #include "plotter/plot_files.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/path_names.hpp"
 
 namespace silimp {
 namespace {
@@ -31,22 +31,13 @@ std::string hex(const Rgb& c) {
   return buf;
 }
 
-std::string extension(const std::string& path) {
-  const std::size_t dot = path.find_last_of('.');
-  const std::size_t slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string e = path.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 }  // namespace
 
 PlotFormat plotFormatOf(const std::string& path) {
-  const std::string e = extension(path);
-  if (e == "svg") return PlotFormat::Svg;
-  if (e == "hpgl" || e == "plt" || e == "hpg") return PlotFormat::Hpgl;
-  throw InputError(path + ": a plot is written as .svg or .hpgl (.plt), not \"." + e + "\"");
+  const std::string e = lowerExtension(path);
+  if (e == ".svg") return PlotFormat::Svg;
+  if (e == ".hpgl" || e == ".plt" || e == ".hpg") return PlotFormat::Hpgl;
+  throw InputError(path + ": a plot is written as .svg or .hpgl (.plt), not \"" + e + "\"");
 }
 
 std::string plotSvg(const PenPlot& plot) {

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/path_names.hpp"
 #include "render/svg_writer.hpp"
 
 namespace silimp {
@@ -44,8 +45,7 @@ void draw(cairo_t* cr, const Drawing& d) {
 }  // namespace
 
 PictureFormat pictureFormatOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = lowerExtension(path);
   if (ext == ".svg") return PictureFormat::Svg;
   if (ext == ".pdf") return PictureFormat::Pdf;
   if (ext == ".png") return PictureFormat::Png;
