@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "io/json_text.hpp"
 #include "io/text_file.hpp"
 #include "io/load.hpp"
 #include "io/surface_json.hpp"
@@ -253,15 +254,7 @@ bool looksLikeSceneJson(const std::string& head) {
 }
 
 Scene parseScene(const std::string& text, const std::string& path) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
-  } catch (const json::exception& e) {  // a number too large for a double, say
-    const std::string what = e.what();   // "[json.exception.out_of_range.406] number overflow ..."
-    throw InputError(path + ": invalid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
-  }
+  const json j = parseJsonText(text, path);
   try {
     if (!j.is_object()) fail("scene", "the top level must be an object");
     checkKeys(j, "scene", {"unit", "objects", "camera", "lights", "style", "output"});

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "io/json_text.hpp"
 #include "io/text_file.hpp"
 #include "io/trim_orientation.hpp"
 #include "io/units.hpp"
@@ -222,15 +223,7 @@ Face parseFace(const json& j, const std::string& where) {
 }
 
 SurfaceFile parseSurfaceFile(const std::string& text, const std::string& path) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": invalid JSON at byte " + std::to_string(e.byte));
-  } catch (const json::exception& e) {  // a number too large for a double, say
-    const std::string what = e.what();   // "[json.exception.out_of_range.406] number overflow ..."
-    throw InputError(path + ": invalid JSON: " + what.substr(what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2));
-  }
+  const json j = parseJsonText(text, path);
   try {
     SurfaceFile f;
     if (j.is_object() && j.contains("unit")) {

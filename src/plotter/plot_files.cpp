@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/path_names.hpp"
+#include "render/svg_writer.hpp"
 
 namespace silimp {
 namespace {
@@ -22,13 +23,6 @@ void number(std::string& out, double v) {
   s.erase(s.find_last_not_of('0') + 1);
   if (s.back() == '.') s.pop_back();
   out += s;
-}
-
-std::string hex(const Rgb& c) {
-  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
-  return buf;
 }
 
 }  // namespace
@@ -56,7 +50,7 @@ std::string plotSvg(const PenPlot& plot) {
     const std::string n = std::to_string(pen.number);
     out += "<g id=\"pen" + n + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + n + " pen ";
     number(out, pen.widthMm);
-    out += " mm\" fill=\"none\" stroke=\"" + hex(pen.color) + "\" stroke-width=\"";
+    out += " mm\" fill=\"none\" stroke=\"" + svgColour(pen.color) + "\" stroke-width=\"";
     number(out, pen.widthMm);
     out += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
     for (const PlotPath& p : layer.paths) {

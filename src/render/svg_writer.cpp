@@ -43,14 +43,14 @@ void appendNumber(std::string& out, double x, int decimals = 2) {
   }
 }
 
-std::string hex(const Rgb& c) {
+}  // namespace
+
+std::string svgColour(const Rgb& c) {
   auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
   return buf;
 }
-
-}  // namespace
 
 std::string svgDocument(const Drawing& d) {
   std::string out;
@@ -60,13 +60,13 @@ std::string svgDocument(const Drawing& d) {
          "\" height=\"" + std::to_string(d.height) + "\" viewBox=\"0 0 " + std::to_string(d.width) + " " +
          std::to_string(d.height) + "\">\n";
   out += "<rect width=\"" + std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" fill=\"" +
-         hex(d.background) + "\"/>\n";
+         svgColour(d.background) + "\"/>\n";
   for (const DrawGroup& g : d.groups) {
     out += "<g id=\"" + g.id + "\"";
     if (g.filled) {
-      out += " fill=\"" + hex(g.color) + "\" stroke=\"none\"";
+      out += " fill=\"" + svgColour(g.color) + "\" stroke=\"none\"";
     } else {
-      out += " fill=\"none\" stroke=\"" + hex(g.color) + "\" stroke-width=\"";
+      out += " fill=\"none\" stroke=\"" + svgColour(g.color) + "\" stroke-width=\"";
       appendNumber(out, g.width, 3);
       out += "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
       if (!g.dash.empty()) {

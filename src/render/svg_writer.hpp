@@ -9,6 +9,9 @@
 
 namespace silimp {
 
+// An SVG colour, #rrggbb, each channel clamped to [0, 1] and rounded.
+std::string svgColour(const Rgb& c);
+
 // The whole document. Deterministic: equal drawings give equal bytes.
 std::string svgDocument(const Drawing& drawing);
 
