@@ -1,13 +1,11 @@
 #include "nurbs/face_adjacency.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <map>
-#include <unordered_map>
 
 #include "nurbs/construct.hpp"
+#include "nurbs/segment_grid.hpp"
 
 namespace silimp {
 namespace {
@@ -33,48 +31,18 @@ double polylineLength(const std::vector<Vec3>& p) {
   return len;
 }
 
-// Closest point of segment [a, b] to q: parameter and squared distance.
-std::pair<double, double> closestOnSegment(const Vec3& a, const Vec3& b, const Vec3& q) {
+// Whether piece ab merely goes on from piece cd (the next side of a finely
+// sampled loop, the curve after this one): cd's midpoint q lies beyond ab's
+// end, and that end touches cd. A piece across cd runs beside it, so q lies
+// over it; without this, the short sides of a loop of a million points were
+// all "across" each other and the loop drew no boundary.
+bool continues(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& q, double tol) {
   const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return {t, (a + t * ab - q).squaredNorm()};
+  const double u = (q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300);
+  if (u >= 0.0 && u <= 1.0) return false;
+  const Vec3& end = u < 0.0 ? a : b;
+  return std::min((end - c).squaredNorm(), (end - d).squaredNorm()) <= tol * tol;
 }
-
-// Pieces of the edges without declared neighbours in a uniform 3-D grid.
-class SegmentGrid {
- public:
-  SegmentGrid(const std::vector<SampledEdge>& edges, double cell, double pad) : cell_(cell) {
-    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
-      if (edges[e].declared || edges[e].kink) continue;
-      const auto& p = edges[e].edge.p;
-      for (int s = 0; s + 1 < static_cast<int>(p.size()); ++s) {
-        const Vec3 lo = p[s].cwiseMin(p[s + 1]).array() - pad, hi = p[s].cwiseMax(p[s + 1]).array() + pad;
-        const auto a = cellOf(lo), b = cellOf(hi);
-        for (auto x = a[0]; x <= b[0]; ++x)
-          for (auto y = a[1]; y <= b[1]; ++y)
-            for (auto z = a[2]; z <= b[2]; ++z) cells_[key(x, y, z)].emplace_back(e, s);
-      }
-    }
-  }
-  const std::vector<std::pair<int, int>>* at(const Vec3& q) const {
-    const auto c = cellOf(q);
-    const auto it = cells_.find(key(c[0], c[1], c[2]));
-    return it == cells_.end() ? nullptr : &it->second;
-  }
-
- private:
-  std::array<std::int64_t, 3> cellOf(const Vec3& p) const {
-    return {std::int64_t(std::floor(p.x() / cell_)), std::int64_t(std::floor(p.y() / cell_)),
-            std::int64_t(std::floor(p.z() / cell_))};
-  }
-  static std::int64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
-    const std::uint64_t m = (1u << 21) - 1;
-    return std::int64_t(((std::uint64_t(x) & m) << 42) | ((std::uint64_t(y) & m) << 21) | (std::uint64_t(z) & m));
-  }
-  double cell_;
-  std::unordered_map<std::int64_t, std::vector<std::pair<int, int>>> cells_;
-};
 
 // A face's kink lines, sampled, cut to its trim: one edge per inside run.
 void addKinks(const Face& f, int fi, double chordTol, double size, std::vector<SampledEdge>& edges) {
@@ -167,7 +135,21 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
   for (const Face& f : faces)
     if (f.trim) trimTol = std::max(trimTol, f.trim->tolerance());
   const double tol = 2.0 * chordTol + 1e-6 * size + trimTol;
-  const SegmentGrid grid(edges, std::max(16.0 * tol, size / 256.0), tol);
+  // Pieces of the edges without declared neighbours.
+  auto searched = [&](const SampledEdge& e) { return !e.declared && !e.kink; };
+  double length = 0.0;
+  std::size_t pieces = 0;
+  for (const SampledEdge& e : edges)
+    if (searched(e)) {
+      length += polylineLength(e.edge.p);
+      pieces += e.edge.p.size() - 1;
+    }
+  SegmentGrid grid(SegmentGrid::cellFor(size, tol, length / double(std::max<std::size_t>(pieces, 1))), tol);
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+    if (!searched(edges[e])) continue;
+    const auto& p = edges[e].edge.p;
+    for (int s = 0; s + 1 < static_cast<int>(p.size()); ++s) grid.add(e, s, p[s], p[s + 1]);
+  }
 
   for (int ei = 0; ei < static_cast<int>(edges.size()); ++ei) {
     SampledEdge& se = edges[ei];
@@ -194,10 +176,18 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
         for (int s = 0; s + 1 < static_cast<int>(edges[other].edge.p.size()); ++s) consider(other, s);
       } else if (const auto* cands = grid.at(q)) {
         const Vec3 t = (e.p[i + 1] - e.p[i]).normalized();
-        for (auto [other, s] : *cands) {
-          if (other == ei) continue;
-          const Vec3 ts = (edges[other].edge.p[s + 1] - edges[other].edge.p[s]).normalized();
+        // A cell lists pieces by edge in order: this edge's own are one
+        // run, skipped at once (a trim of a million points fills its cells).
+        const auto own = std::equal_range(cands->begin(), cands->end(), std::pair<int, int>(ei, 0),
+                                          [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (auto it = cands->begin(); it != cands->end(); ++it) {
+          if (it == own.first) it = own.second;
+          if (it == cands->end()) break;
+          const auto [other, s] = *it;
+          const Vec3 &a = edges[other].edge.p[s], &b = edges[other].edge.p[s + 1];
+          const Vec3 ts = (b - a).normalized();
           if (std::abs(ts.dot(t)) < 0.9) continue;  // crosses, does not run along
+          if (continues(a, b, e.p[i], e.p[i + 1], q, tol)) continue;
           consider(other, s);
         }
       }

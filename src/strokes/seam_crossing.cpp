@@ -4,28 +4,38 @@
 #include <cmath>
 
 namespace silimp {
-namespace {
 
-// Closest point of segment [a, b] to q: parameter and squared distance.
-std::pair<double, double> closest(const Vec3& a, const Vec3& b, const Vec3& q) {
-  const Vec3 ab = b - a;
-  const double t = std::clamp((q - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-  return {t, (a + t * ab - q).squaredNorm()};
-}
-
-}  // namespace
-
-SeamIndex::SeamIndex(const PreparedScene& scene) : scene_(scene), edgesOfPart_(scene.partCount()) {
+SeamIndex::SeamIndex(const PreparedScene& scene) : scene_(scene), piecesOfPart_(scene.partCount()) {
   double trimTol = 0.0;
-  for (const SurfacePart& p : scene.surfaces()) {
+  for (const SurfacePart& p : scene.surfaces())
     if (p.face->trim) trimTol = std::max(trimTol, p.face->trim->tolerance());
-    const auto edges = scene.edges(p.object);
-    for (int e = 0; e < static_cast<int>(edges.size()); ++e)
-      if (edges[e].face == p.faceIndex && edges[e].kind != FaceEdgeKind::Kink) edgesOfPart_[p.id.index].push_back(e);
-  }
   // A boundary point found by the tracer lies within the edges' sampling
   // (chord) tolerance of their polylines, and the trims' of the curves.
   tolerance_ = 4.0 * scene.lineTolerance() + trimTol;
+  for (const SurfacePart& p : scene.surfaces()) {
+    const auto edges = scene.edges(p.object);
+    Box3 box;
+    double length = 0.0;
+    std::size_t pieces = 0;
+    for (const FaceEdge& edge : edges)
+      if (edge.face == p.faceIndex)
+        for (std::size_t i = 0; i < edge.p.size(); ++i) {
+          box.add(edge.p[i]);
+          if (i == 0) continue;
+          length += (edge.p[i] - edge.p[i - 1]).norm();
+          ++pieces;
+        }
+    // A trim of millions of points costs a lookup per query, not a walk.
+    SegmentGrid& grid = piecesOfPart_[p.id.index];
+    grid = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), tolerance_, length / double(std::max<std::size_t>(pieces, 1))),
+                       tolerance_);
+    for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+      const FaceEdge& edge = edges[e];
+      if (edge.face != p.faceIndex || edge.kind == FaceEdgeKind::Kink) continue;
+      for (std::size_t i = 0; i + 1 < edge.p.size(); ++i)
+        if (edge.across[i]) grid.add(e, static_cast<int>(i), edge.p[i], edge.p[i + 1]);
+    }
+  }
 }
 
 std::optional<SeamEntry> SeamIndex::across(const SurfacePart& from, const Vec2& uv, double creaseAngleDegrees) const {
@@ -33,23 +43,21 @@ std::optional<SeamEntry> SeamIndex::across(const SurfacePart& from, const Vec2& 
   const Vec3 p = from.face->surface->point(uv.x(), uv.y());
   double best = tolerance_ * tolerance_;
   const FaceEdge* other = nullptr;
-  for (const int e : edgesOfPart_[from.id.index]) {
-    const FaceEdge& edge = edges[e];
-    for (std::size_t i = 0; i + 1 < edge.p.size(); ++i) {
-      if (!edge.across[i]) continue;
-      const double d2 = closest(edge.p[i], edge.p[i + 1], p).second;
+  if (const auto* pieces = piecesOfPart_[from.id.index].at(p))
+    for (const auto& [e, i] : *pieces) {
+      const FaceEdge& edge = edges[e];
+      const double d2 = closestOnSegment(edge.p[i], edge.p[i + 1], p).second;
       if (d2 <= best) {
         best = d2;
         other = &edges[edge.across[i]->edge];
       }
     }
-  }
   if (!other || other->kind == FaceEdgeKind::Kink) return std::nullopt;
   // The nearest point of the neighbour's edge.
   double bestOther = HUGE_VAL;
   Vec2 uvOther = Vec2::Zero();
   for (std::size_t i = 0; i + 1 < other->p.size(); ++i) {
-    const auto [t, d2] = closest(other->p[i], other->p[i + 1], p);
+    const auto [t, d2] = closestOnSegment(other->p[i], other->p[i + 1], p);
     if (d2 < bestOther) {
       bestOther = d2;
       uvOther = (1.0 - t) * other->uv[i] + t * other->uv[i + 1];

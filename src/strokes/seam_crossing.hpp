@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "nurbs/segment_grid.hpp"
 #include "prepared/prepared_scene.hpp"
 
 namespace silimp {
@@ -30,7 +31,9 @@ class SeamIndex {
 
  private:
   const PreparedScene& scene_;
-  std::vector<std::vector<int>> edgesOfPart_;  // per part: indices into its object's edges
+  // Per part: the pieces of its edges that have a face across, as (index
+  // into its object's edges, piece), within reach of tolerance_.
+  std::vector<SegmentGrid> piecesOfPart_;
   double tolerance_ = 0.0;
 };
 

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -425,5 +427,44 @@ TEST(RenderCli, RequestsOverTheMemoryBoundEndWithAnError) {
   EXPECT_EQ(word.status, 2);
   EXPECT_NE(word.err.find("\"lots\" is not a size"), std::string::npos) << word.err;
 }
+// A face trimmed by a polygon of 10^7 points (a 220 MB surface file): under a
+// 2 GiB bound it ends with the one out-of-memory line and writes nothing, or,
+// should it ever fit, draws the trim's outline. Either way no crash and no
+// OOM killer.
+TEST(RenderCli, ATrimOfTenMillionPointsStaysWithinTheMemoryBound) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "sanitizer builds set no address-space bound (their shadow memory needs terabytes)";
+#endif
+  TempDir t;
+  const std::string input = t.file("trim.surfaces.json"), svg = t.file("trim.svg");
+  {
+    std::FILE* f = std::fopen(input.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("{\"format\": \"silimp-surfaces\", \"version\": 1, \"faces\": [{\"degree\": [1, 1], "
+               "\"knots\": [[0, 0, 1, 1], [0, 0, 1, 1]], \"poles\": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]], "
+               "\"trim\": [{\"polygon\": [",
+               f);
+    const int n = 10000000;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n, r = 0.4 + 0.05 * std::sin(50 * a);
+      std::fprintf(f, "%s[%.7f, %.7f]", i ? ", " : "", 0.5 + r * std::cos(a), 0.5 + r * std::sin(a));
+    }
+    std::fputs("]}]}]}\n", f);
+    ASSERT_EQ(std::fclose(f), 0);
+  }
+  const RunResult r = runSilimp({"render", input, "-o", svg, "--max-memory", "2G", "--quiet"});
+  if (r.status == 0) {
+    EXPECT_NE(slurp(svg).find("<g id=\"boundary\""), std::string::npos);
+  } else {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("out of memory: this needs more than --max-memory allows (2.0 GiB)"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(svg));
+  }
+  fs::remove(input);
+  EXPECT_EQ(othersIn(t.path()), std::vector<std::string>{});
+}
+
 }  // namespace
 }  // namespace silimp::test

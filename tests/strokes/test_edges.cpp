@@ -125,5 +125,29 @@ TEST(SurfaceEdges, DeclaredNeighboursMakeCreasesByAngle) {
   }
 }
 
+// A face trimmed by a polygon of many short sides (a trim read from a file as
+// points): its whole outline is boundary. Before, sides shorter than about
+// twice the tolerance were taken for neighbours of the sides they go on from,
+// and 10,000 sides drew no boundary at all.
+TEST(SurfaceEdges, FinelySampledTrimIsAllBoundary) {
+  for (int n : {50, 10000}) {
+    Face f = test::makeFace(bilinear(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0)));
+    std::vector<NurbsCurve2> sides;
+    for (int i = 0; i < n; ++i) {
+      auto at = [&](int k) { return Vec2(0.5 + 0.4 * std::cos(2 * M_PI * k / n), 0.5 + 0.4 * std::sin(2 * M_PI * k / n)); };
+      sides.push_back(lineSegment2(at(i), at(i + 1)));
+    }
+    f.trim = test::makeTrim(f, {sides});
+    EdgeOptions coarse = options();
+    coarse.chordTol = 1e-3;  // a render's, for a picture about 1000 pixels across
+    double length = 0.0;
+    for (const auto& l : surfaceEdgeLines(std::vector<Face>{f}, coarse)) {
+      EXPECT_EQ(l.kind, StrokeKind::Boundary);
+      for (std::size_t i = 1; i < l.points.size(); ++i) length += (l.points[i].p - l.points[i - 1].p).norm();
+    }
+    EXPECT_NEAR(length, 2 * n * 0.4 * std::sin(M_PI / n), 1e-9) << n << " sides";
+  }
+}
+
 }  // namespace
 }  // namespace silimp
