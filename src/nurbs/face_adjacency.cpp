@@ -144,12 +144,13 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
       length += polylineLength(e.edge.p);
       pieces += e.edge.p.size() - 1;
     }
-  SegmentGrid grid(SegmentGrid::cellFor(size, tol, length / double(std::max<std::size_t>(pieces, 1))), tol);
+  SegmentGrid grid(SegmentGrid::cellFor(size, tol, length / double(std::max<std::size_t>(pieces, 1)), pieces), tol);
   for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
     if (!searched(edges[e])) continue;
     const auto& p = edges[e].edge.p;
     for (int s = 0; s + 1 < static_cast<int>(p.size()); ++s) grid.add(e, s, p[s], p[s + 1]);
   }
+  grid.index();
 
   for (int ei = 0; ei < static_cast<int>(edges.size()); ++ei) {
     SampledEdge& se = edges[ei];
@@ -174,15 +175,15 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
         const int other = byKey.at({se.nbFace, se.nbIndex});
         best = 1e300;  // declared: the nearest point, however far
         for (int s = 0; s + 1 < static_cast<int>(edges[other].edge.p.size()); ++s) consider(other, s);
-      } else if (const auto* cands = grid.at(q)) {
+      } else if (const auto cands = grid.at(q); !cands.empty()) {
         const Vec3 t = (e.p[i + 1] - e.p[i]).normalized();
         // A cell lists pieces by edge in order: this edge's own are one
         // run, skipped at once (a trim of a million points fills its cells).
-        const auto own = std::equal_range(cands->begin(), cands->end(), std::pair<int, int>(ei, 0),
+        const auto own = std::equal_range(cands.begin(), cands.end(), SegmentGrid::Piece(ei, 0),
                                           [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (auto it = cands->begin(); it != cands->end(); ++it) {
+        for (auto it = cands.begin(); it != cands.end(); ++it) {
           if (it == own.first) it = own.second;
-          if (it == cands->end()) break;
+          if (it == cands.end()) break;
           const auto [other, s] = *it;
           const Vec3 &a = edges[other].edge.p[s], &b = edges[other].edge.p[s + 1];
           const Vec3 ts = (b - a).normalized();

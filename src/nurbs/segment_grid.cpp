@@ -4,14 +4,6 @@
 #include <cmath>
 
 namespace silimp {
-namespace {
-
-std::int64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
-  const std::uint64_t m = (1u << 21) - 1;
-  return std::int64_t(((std::uint64_t(x) & m) << 42) | ((std::uint64_t(y) & m) << 21) | (std::uint64_t(z) & m));
-}
-
-}  // namespace
 
 std::pair<double, double> closestOnSegment(const Vec3& a, const Vec3& b, const Vec3& q) {
   const Vec3 ab = b - a;
@@ -22,38 +14,57 @@ std::pair<double, double> closestOnSegment(const Vec3& a, const Vec3& b, const V
 
 SegmentGrid::SegmentGrid(double cell, double pad) : cell_(cell), pad_(pad) {}
 
+std::int64_t SegmentGrid::cellKey(const Vec3& p, int dx, int dy, int dz) const {
+  const std::uint64_t m = (1u << 21) - 1;
+  const auto c = [&](double x, int d) { return std::uint64_t(std::int64_t(std::floor(x / cell_)) + d) & m; };
+  return std::int64_t((c(p.x(), dx) << 42) | (c(p.y(), dy) << 21) | c(p.z(), dz));
+}
+
 void SegmentGrid::add(int line, int segment, const Vec3& a, const Vec3& b) {
   // Filed a stretch of at most a cell at a time: a long piece costs cells in
   // proportion to its length, not to its box's volume.
   const int n = std::max(1, static_cast<int>(std::min(std::ceil((b - a).norm() / cell_), 1e6)));
-  const std::pair<int, int> piece(line, segment);
+  const Piece piece(line, segment);
+  const std::size_t first = filed_.size();
   for (int k = 0; k < n; ++k) {
     const Vec3 p0 = a + (b - a) * (double(k) / n);
     const Vec3 p1 = k + 1 == n ? b : Vec3(a + (b - a) * (double(k + 1) / n));
     const Vec3 lo = p0.cwiseMin(p1).array() - pad_, hi = p0.cwiseMax(p1).array() + pad_;
-    const auto c0 = cellOf(lo), c1 = cellOf(hi);
-    for (auto x = c0[0]; x <= c1[0]; ++x)
-      for (auto y = c0[1]; y <= c1[1]; ++y)
-        for (auto z = c0[2]; z <= c1[2]; ++z) {
-          auto& list = cells_[key(x, y, z)];
-          if (list.empty() || list.back() != piece) list.push_back(piece);  // once per cell
-        }
+    const auto cells = [&](double from, double to) {
+      return static_cast<int>(std::floor(to / cell_) - std::floor(from / cell_));
+    };
+    const int nx = cells(lo.x(), hi.x()), ny = cells(lo.y(), hi.y()), nz = cells(lo.z(), hi.z());
+    for (int x = 0; x <= nx; ++x)
+      for (int y = 0; y <= ny; ++y)
+        for (int z = 0; z <= nz; ++z) filed_.emplace_back(cellKey(lo, x, y, z), piece);
   }
+  // Once per cell: a piece's stretches share cells.
+  std::sort(filed_.begin() + std::ptrdiff_t(first), filed_.end());
+  filed_.erase(std::unique(filed_.begin() + std::ptrdiff_t(first), filed_.end()), filed_.end());
 }
 
-double SegmentGrid::cellFor(double extent, double reach, double meanPiece) {
+void SegmentGrid::index() {
+  // Stable by cell: within a cell, pieces stay in the order they were added.
+  std::stable_sort(filed_.begin(), filed_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  keys_.resize(filed_.size());
+  pieces_.resize(filed_.size());
+  for (std::size_t i = 0; i < filed_.size(); ++i) {
+    keys_[i] = filed_[i].first;
+    pieces_[i] = filed_[i].second;
+  }
+  filed_ = {};
+}
+
+std::span<const SegmentGrid::Piece> SegmentGrid::at(const Vec3& q) const {
+  const std::int64_t key = cellKey(q);
+  const auto [lo, hi] = std::equal_range(keys_.begin(), keys_.end(), key);
+  return {pieces_.data() + (lo - keys_.begin()), static_cast<std::size_t>(hi - lo)};
+}
+
+double SegmentGrid::cellFor(double extent, double reach, double meanPiece, std::size_t pieces) {
+  // Few pieces: one cell holds them all, and a query walks them.
+  if (pieces <= 128) return std::max({4.0 * extent, 4.0 * reach, 1e-300});
   return std::max({2.0 * reach, std::min(extent / 256.0, 16.0 * meanPiece), extent * 1e-6, 1e-300});
-}
-
-const std::vector<std::pair<int, int>>* SegmentGrid::at(const Vec3& q) const {
-  const auto c = cellOf(q);
-  const auto it = cells_.find(key(c[0], c[1], c[2]));
-  return it == cells_.end() ? nullptr : &it->second;
-}
-
-std::array<std::int64_t, 3> SegmentGrid::cellOf(const Vec3& p) const {
-  return {std::int64_t(std::floor(p.x() / cell_)), std::int64_t(std::floor(p.y() / cell_)),
-          std::int64_t(std::floor(p.z() / cell_))};
 }
 
 }  // namespace silimp

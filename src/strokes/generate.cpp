@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <optional>
 
@@ -61,10 +62,21 @@ std::vector<Stroke> finished(std::vector<Stroke> built, std::span<const Light> l
   return out;
 }
 
+// A view's own strokes and the fixed ones in (kind, part) order, its own
+// first among equals; the fixed ones copied or moved as the iterators say.
+template <class FixedIt>
+std::vector<Stroke> merged(std::vector<Stroke> own, FixedIt first, FixedIt last) {
+  std::vector<Stroke> out;
+  out.reserve(own.size() + static_cast<std::size_t>(std::distance(first, last)));
+  std::merge(std::make_move_iterator(own.begin()), std::make_move_iterator(own.end()), first, last,
+             std::back_inserter(out), byKindAndPart);
+  return out;
+}
+
 class Generator {
  public:
-  explicit Generator(const PreparedScene& scene)
-      : scene_(scene), style_(scene.scene().style), seams_(std::make_unique<SeamIndex>(scene)) {
+  explicit Generator(const PreparedScene& scene, std::shared_ptr<const SeamIndex> seams = nullptr)
+      : scene_(scene), style_(scene.scene().style), seams_(std::move(seams)) {
     diag_ = scene.diagonal();
     if (scene.scene().objects.empty()) return;
     if (!(diag_ > 0.0) || !std::isfinite(diag_))
@@ -75,6 +87,9 @@ class Generator {
                         style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
+    // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
+    if (!seams_ && (style_.isoclines > 0 || style_.orthoclines > 0 || style_.curvatureLines > 0))
+      seams_ = std::make_shared<SeamIndex>(scene);
   }
 
   FixedStrokes fixed() const {
@@ -86,9 +101,11 @@ class Generator {
                                      kIsoclineSeeds);
     for (const Family& f : fixedFamilies()) traceFamily(f, nullptr, built);
     out.strokes = finished(std::move(built), scene_.scene().lights);
+    out.seams = seams_;
     return out;
   }
 
+  // A view's own strokes (silhouettes, importance isoclines), finished.
   std::vector<Stroke> view(const FixedStrokes& fixed, const ViewSpec& view) const {
     std::vector<Stroke> built;
     if (!scene_.scene().objects.empty()) {
@@ -101,12 +118,7 @@ class Generator {
         traceFamily(f, &view, built);
       }
     }
-    const std::vector<Stroke> own = finished(std::move(built), scene_.scene().lights);
-    std::vector<Stroke> out;
-    out.reserve(own.size() + fixed.strokes.size());
-    std::merge(own.begin(), own.end(), fixed.strokes.begin(), fixed.strokes.end(), std::back_inserter(out),
-               byKindAndPart);
-    return out;
+    return finished(std::move(built), scene_.scene().lights);
   }
 
  private:
@@ -358,7 +370,7 @@ class Generator {
     const Seed& seed = f.seeds[i];
     std::vector<Stroke> line;
     const FieldKind kind = i % 2 ? f.odd : f.even;
-    const bool crosses = kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
+    const bool crosses = seams_ && kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
     std::vector<Stroke> before, after;
     if (crosses && t.points.size() >= 2) {
       const DirectionField field{kind, directionFor(f, seed, view), diag_};
@@ -476,7 +488,7 @@ class Generator {
 
   const PreparedScene& scene_;
   const Style& style_;
-  std::unique_ptr<const SeamIndex> seams_;
+  std::shared_ptr<const SeamIndex> seams_;
   double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
 };
 
@@ -485,12 +497,14 @@ class Generator {
 FixedStrokes fixedStrokes(const PreparedScene& scene) { return Generator(scene).fixed(); }
 
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const FixedStrokes& fixed, const ViewSpec& view) {
-  return Generator(scene).view(fixed, view);
+  return merged(Generator(scene, fixed.seams).view(fixed, view), fixed.strokes.begin(), fixed.strokes.end());
 }
 
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view) {
   const Generator g(scene);
-  return g.view(g.fixed(), view);
+  FixedStrokes fixed = g.fixed();
+  return merged(g.view(fixed, view), std::make_move_iterator(fixed.strokes.begin()),
+                std::make_move_iterator(fixed.strokes.end()));
 }
 
 }  // namespace silimp

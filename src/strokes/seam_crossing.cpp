@@ -27,7 +27,7 @@ SeamIndex::SeamIndex(const PreparedScene& scene) : scene_(scene), piecesOfPart_(
         }
     // A trim of millions of points costs a lookup per query, not a walk.
     SegmentGrid& grid = piecesOfPart_[p.id.index];
-    grid = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), tolerance_, length / double(std::max<std::size_t>(pieces, 1))),
+    grid = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), tolerance_, length / double(std::max<std::size_t>(pieces, 1)), pieces),
                        tolerance_);
     for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
       const FaceEdge& edge = edges[e];
@@ -35,6 +35,7 @@ SeamIndex::SeamIndex(const PreparedScene& scene) : scene_(scene), piecesOfPart_(
       for (std::size_t i = 0; i + 1 < edge.p.size(); ++i)
         if (edge.across[i]) grid.add(e, static_cast<int>(i), edge.p[i], edge.p[i + 1]);
     }
+    grid.index();
   }
 }
 
@@ -43,15 +44,14 @@ std::optional<SeamEntry> SeamIndex::across(const SurfacePart& from, const Vec2& 
   const Vec3 p = from.face->surface->point(uv.x(), uv.y());
   double best = tolerance_ * tolerance_;
   const FaceEdge* other = nullptr;
-  if (const auto* pieces = piecesOfPart_[from.id.index].at(p))
-    for (const auto& [e, i] : *pieces) {
-      const FaceEdge& edge = edges[e];
-      const double d2 = closestOnSegment(edge.p[i], edge.p[i + 1], p).second;
-      if (d2 <= best) {
-        best = d2;
-        other = &edges[edge.across[i]->edge];
-      }
+  for (const auto& [e, i] : piecesOfPart_[from.id.index].at(p)) {
+    const FaceEdge& edge = edges[e];
+    const double d2 = closestOnSegment(edge.p[i], edge.p[i + 1], p).second;
+    if (d2 <= best) {
+      best = d2;
+      other = &edges[edge.across[i]->edge];
     }
+  }
   if (!other || other->kind == FaceEdgeKind::Kink) return std::nullopt;
   // The nearest point of the neighbour's edge.
   double bestOther = HUGE_VAL;
