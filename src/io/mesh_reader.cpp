@@ -49,10 +49,15 @@ void checkOffLength(const std::string& path, const std::string& head, std::uint6
   std::istringstream in(head);
   std::string word;
   while (in >> word && word[0] == '#') std::getline(in, word);  // comment lines
-  if (word.size() < 3 || word.compare(word.size() - 3, 3, "OFF") != 0) return;
+  // Assimp reads the counts right after "OFF", even with no space between
+  // ("OFF747774 0777..." declared 747774 vertices and 7.8e14 faces), and
+  // reads a file named .off without the keyword from its first word.
+  const std::size_t keyword = word.find("OFF");
+  if (keyword == std::string::npos && lowerExtension(path) != ".off") return;
+  std::string counts[2] = {keyword == std::string::npos ? word : word.substr(keyword + 3), ""};
   while (in >> std::ws && in.peek() == '#') std::getline(in, word);
-  std::string counts[2];
-  if (!(in >> counts[0] >> counts[1])) return;  // Assimp names what is wrong
+  if (counts[0].empty() && !(in >> counts[0])) return;  // Assimp names what is wrong
+  if (!(in >> counts[1])) return;
   std::uint64_t values[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     // Assimp reads a count's leading digits (and wraps past 64 bits), so do we.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 
@@ -55,6 +57,71 @@ void checkAsciiLength(const std::string& path, const PlyHeader& h, const std::st
   if (lines < declared)
     throw InputError(path + ": truncated PLY: the header declares " + std::to_string(declared) +
                      " element lines, the file holds " + std::to_string(lines));
+}
+
+// A number as Assimp's ASCII PLY reader takes it: an optional sign, then its
+// leading digits (saturating; a token without digits is 0).
+std::int64_t leadingNumber(std::string_view token) {
+  std::size_t i = 0;
+  const bool negative = !token.empty() && token[0] == '-';
+  if (!token.empty() && (token[0] == '-' || token[0] == '+')) ++i;
+  std::int64_t v = 0;
+  for (; i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])); ++i)
+    v = v > (INT64_MAX - 9) / 10 ? INT64_MAX : v * 10 + (token[i] - '0');
+  return negative ? -v : v;
+}
+
+// Every face's list holds as many items as its count says, and its vertex
+// indices name declared vertices. Assimp allocates a list by its count before
+// reading it (a count of 7.7 10^22 asked for 20 GB), and indices are better
+// refused here than after Assimp has built the mesh.
+void checkAsciiFaceIndices(const std::string& path, const PlyHeader& h, const std::string& data) {
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : h.elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::size_t at = h.bytes, lineEnd = at;
+  // Moves to the next non-blank line (an element line) and finds its end.
+  auto nextLine = [&]() -> bool {
+    while (at < data.size()) {
+      lineEnd = data.find('\n', at);
+      if (lineEnd == std::string::npos) lineEnd = data.size();
+      if (data.find_first_not_of(" \t\r", at) < lineEnd) return true;
+      at = lineEnd + 1;  // blank: not an element line
+    }
+    return false;
+  };
+  // The next whitespace-separated token of the line; empty at its end.
+  auto token = [&]() -> std::string_view {
+    while (at < lineEnd && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    const std::size_t from = at;
+    while (at < lineEnd && !std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    return std::string_view(data).substr(from, at - from);
+  };
+  for (const PlyElement& e : h.elements) {
+    const bool faces = e.name == "face";
+    for (std::uint64_t n = 0; n < e.count && nextLine(); ++n, at = lineEnd + 1) {
+      if (!faces) continue;
+      for (const PlyProperty& p : e.properties) {
+        if (!p.list) {
+          token();
+          continue;
+        }
+        // Assimp allocates a list by its count before it reads the items.
+        const std::int64_t count = leadingNumber(token());
+        const bool indices = p.name == "vertex_indices" || p.name == "vertex_index";
+        for (std::int64_t k = 0; k < count; ++k) {
+          const std::string_view item = token();
+          if (item.empty())
+            throw InputError(path + ": damaged PLY: face " + std::to_string(n) + " says its list '" + p.name +
+                             "' has " + std::to_string(count) + " items, its line holds " + std::to_string(k));
+          const std::int64_t v = leadingNumber(item);
+          if (indices && (v < 0 || static_cast<std::uint64_t>(v) >= vertices))
+            throw InputError(path + ": damaged PLY: face " + std::to_string(n) + " has vertex index " +
+                             std::to_string(v) + " out of range [0, " + std::to_string(vertices) + ")");
+        }
+      }
+    }
+  }
 }
 
 // The fixed-size part of every instance.
@@ -125,9 +192,10 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
 }
 
 void checkPlyLength(const std::string& path, const PlyHeader& h, const std::string& data, std::uint64_t size) {
-  if (h.ascii)
+  if (h.ascii) {
     checkAsciiLength(path, h, data);
-  else
+    checkAsciiFaceIndices(path, h, data);
+  } else
     checkBinaryLength(path, h, size);
 }
 

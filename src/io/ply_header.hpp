@@ -34,7 +34,8 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head);
 // The data must hold at least what the header declares: one line per element
 // instance (ASCII: `data` is the whole file), or the fixed-size part of every
 // instance (binary: `size` bytes; a list counts only its length field, so
-// this is a lower bound). Throws InputError "<file>: truncated PLY: ...".
+// this is a lower bound). ASCII faces must name declared vertices. Throws
+// InputError "<file>: truncated PLY: ..." or "<file>: damaged PLY: ...".
 void checkPlyLength(const std::string& path, const PlyHeader& h, const std::string& data, std::uint64_t size);
 
 }  // namespace silimp

@@ -386,6 +386,11 @@ INSTANTIATE_TEST_SUITE_P(
                 [] { return std::string("OFF 44\n77777777777777777777777777 0\n0 0 0\n"); }, "too large"},
         BadCase{"off_count_digits_then_junk", "junk.off",
                 [] { return std::string("OFF 44\n77777777777777777777]777 0\n0 0 0\n"); }, "too large"},
+        // The vertex count glued to the keyword (found by fuzzing: Assimp asked for 34 GB).
+        BadCase{"off_count_after_keyword", "glued.off",
+                [] { return std::string("OFF747774 0777777777777777 z\nproperty list uchar\n"); }, "more than the file's"},
+        BadCase{"off_counts_without_keyword", "nokeyword.off",
+                [] { return std::string("000006304762940730436505 0436505 0 1 0 0\nv 001 0\n"); }, "more than the file's"},
         BadCase{"off_count_fits_then_junk", "junk2.off",
                 [] { return std::string("OFF 4\n900000000x 0\n0 0 0\n"); }, "more than the file's"},
         BadCase{"ply_format_version", "version.ply",
@@ -394,6 +399,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ply_end_header_trailing", "end.ply",
                 [] { return replaced(plyStrips(Shape{}, false), "end_header\n", "end_header\v0  3\n"); },
                 "end_header line"},
+        // A list count of 7.7e22 on an ASCII face line: Assimp allocated the
+        // list (20 GB) before reading it (found by fuzzing).
+        BadCase{"ply_list_count_beyond_line", "listcount.ply",
+                [] {
+                  return std::string("ply\nformat ascii 1.0\nelement vertex 4\nelement face 2\n"
+                                     "property list uchar int vertex_indices\nend_header\n1 0 0\n0 1 0\n0 0 1\n"
+                                     "3 x 44\n77777777777700200049560 0 0 0\n3 0 1 2\n");
+                },
+                "its line holds 3"},
         BadCase{"ply_no_vertex_element", "novertex.ply",
                 [] { return std::string("ply\nformat ascii 1.0\nelement face 0\nend_header\n"); }, "no vertex element"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
