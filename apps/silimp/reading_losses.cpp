@@ -39,7 +39,8 @@ std::vector<std::string> reportReadingLosses(const Scene& scene, bool strict) {
 
 void addStrictOption(CLI::App& sub, bool& strict) {
   sub.add_flag("--strict", strict,
-               "A file read only in part (entities that could not be parsed, faces skipped) is an error "
+               "A file read only in part (entities that could not be parsed, faces skipped, mesh faces "
+               "dropped) is an error "
                "(exit status 2) instead of a warning");
 }
 

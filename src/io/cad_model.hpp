@@ -8,6 +8,7 @@
 
 #include "io/cad_sniff.hpp"  // looksLikeStep, looksLikeIges, cadFormat
 #include "io/file_format.hpp"
+#include "io/read_warnings.hpp"  // isSkippedFaceWarning, isPartialReadWarning
 #include "nurbs/face.hpp"
 
 namespace silimp {
@@ -26,20 +27,6 @@ struct CadModel {
   double metersPerUnit = 0.001;
   int sourceFaceCount = 0;            // faces in the file, converted or not
 };
-
-// A warning about a face of the file that is not drawn at all ("face N
-// ('name'): skipped (why)"), as opposed to a repair or a repeated face
-// (drawn once). Warnings reach scenes as text: this is how commands count
-// the faces that are missing from a drawing.
-inline bool isSkippedFaceWarning(std::string_view w) {
-  return w.substr(0, 5) == "face " && w.find(": skipped (") != std::string_view::npos;
-}
-
-// The warning that says a file was read only in part: entities of the file
-// that gave no geometry, counted by the reader ("read only in part: 26 of 45
-// faces in the file could not be read").
-inline constexpr std::string_view kPartialReadPrefix = "read only in part: ";
-inline bool isPartialReadWarning(std::string_view w) { return w.substr(0, kPartialReadPrefix.size()) == kPartialReadPrefix; }
 
 // Reads a STEP or IGES file (recognised by content) through the CAD module,
 // which is opened on first use. Throws InputError naming the file and the

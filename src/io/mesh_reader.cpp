@@ -158,7 +158,7 @@ void appendFaces(const aiMesh* mesh, RawPolygons& out) {
   const int base = appendPositions(mesh, out);
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
     const aiFace& face = mesh->mFaces[f];
-    if (face.mNumIndices < 3) continue;  // points and lines carry no surface
+    if (face.mNumIndices < 3) continue;  // points and lines carry no surface (counted before)
     out.faceSizes.push_back(static_cast<int>(face.mNumIndices));
     for (unsigned k = 0; k < face.mNumIndices; ++k) out.faceIndices.push_back(base + static_cast<int>(face.mIndices[k]));
   }
@@ -231,6 +231,11 @@ RawPolygons importPolygons(const std::string& path, bool triangulated, std::vect
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) appendStrips(path, scene->mMeshes[m], raw);
   } else {
     checkFaceIndices(path, scene);  // (strips are checked as they are unrolled)
+    // Points and lines carry no surface: post-processing removes them, and
+    // the partial-read warning counts them.
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+      for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f)
+        raw.pointsAndLines += scene->mMeshes[m]->mFaces[f].mNumIndices < 3;
     scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
                                          aiProcess_SortByPType | aiProcess_PreTransformVertices);
     if (!scene) throw InputError(path + ": no triangles or polygons (" + importer.GetErrorString() + ")");

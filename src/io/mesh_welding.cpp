@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "io/read_warnings.hpp"
+
 namespace silimp {
 namespace {
 
@@ -70,9 +72,18 @@ void dropUnusedVertices(RawPolygons& raw) {
 }  // namespace
 
 void weldAndCompact(RawPolygons& raw, bool weld, std::vector<std::string>* warnings) {
-  if (const std::size_t dropped = remapFaces(raw, weldMap(raw.positions, weld))) {
-    if (warnings) warnings->push_back("dropped " + std::to_string(dropped) + " face(s) that repeat a vertex (degenerate)");
-    raw.polygonSizesValid = false;  // the record of source polygons no longer matches
+  const std::size_t read = raw.faceSizes.size() + raw.pointsAndLines;
+  const std::size_t dropped = remapFaces(raw, weldMap(raw.positions, weld));
+  if (dropped > 0) raw.polygonSizesValid = false;  // the record of source polygons no longer matches
+  if (warnings && dropped + raw.pointsAndLines > 0) {
+    // What the file holds and is not drawn: said as a partial read.
+    std::string why;
+    if (dropped > 0) why = std::to_string(dropped) + (dropped == 1 ? " repeats a vertex" : " repeat a vertex");
+    if (raw.pointsAndLines > 0)
+      why += (why.empty() ? "" : ", ") + std::to_string(raw.pointsAndLines) +
+             (raw.pointsAndLines == 1 ? " is a point or line" : " are points or lines");
+    warnings->push_back(std::string(kPartialReadPrefix) + "dropped " + std::to_string(dropped + raw.pointsAndLines) +
+                        " of " + std::to_string(read) + " faces (" + why + ")");
   }
   dropUnusedVertices(raw);
 }

@@ -11,8 +11,9 @@
 namespace silimp {
 
 // Welds exactly coincident positions when `weld`, then drops faces that
-// repeat a vertex (with one line in *warnings; the record of source polygons
-// is then invalid) and vertices no face uses, keeping the others in order.
+// repeat a vertex (the record of source polygons is then invalid) and
+// vertices no face uses, keeping the others in order. Faces dropped, and the
+// points and lines left out before, are one partial-read line in *warnings.
 void weldAndCompact(RawPolygons& raw, bool weld, std::vector<std::string>* warnings);
 
 }  // namespace silimp

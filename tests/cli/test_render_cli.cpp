@@ -335,6 +335,27 @@ TEST(RenderCli, PartialReadWarnsAndStrictRefuses) {
   EXPECT_FALSE(fs::exists(strictSvg));
 }
 
+// A mesh with a face that repeats a vertex reads in part the same way.
+TEST(RenderCli, MeshReadInPartWarnsAndStrictRefuses) {
+  TempDir t;
+  const std::string obj = t.write("deg.obj",
+                                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 0 0\n"
+                                  "f 1 2 3\nf 1 2 4\nf 2 5 4\nf 1 3 4\nf 2 3 4\n");
+  const std::string line = obj + ": read only in part: dropped 1 of 5 faces (1 repeats a vertex)";
+  const RunResult info = runSilimp({"info", obj, "--json"});
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_EQ(info.err, "silimp: warning: " + line + "\n");
+  EXPECT_EQ(json::parse(info.out)["read_in_part"], json::array({line}));
+  const std::string svg = t.file("deg.svg");
+  const RunResult render = runSilimp({"render", obj, "-o", svg, "--width", "64", "--height", "64"});
+  ASSERT_EQ(render.status, 0) << render.err;
+  EXPECT_NE(render.err.find("input read only in part"), std::string::npos) << render.err;
+  const std::string strictSvg = t.file("strict.svg");
+  const RunResult strict = runSilimp({"render", obj, "-o", strictSvg, "--strict", "--quiet"});
+  EXPECT_EQ(strict.status, 2);
+  EXPECT_EQ(strict.err, "silimp: " + line + " (--strict)\n");
+  EXPECT_FALSE(fs::exists(strictSvg));
+}
 
 // SIGKILL cannot be caught: it leaves the hidden temporary (named with the
 // process's id) but never a partial picture under the target name; the next

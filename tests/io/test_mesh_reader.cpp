@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "io/mesh_reader.hpp"
 #include "io/mesh_sniff.hpp"
+#include "io/read_warnings.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "support/test_support.hpp"
 
@@ -440,6 +441,29 @@ TEST(MeshReader, CollapsedFacesAreDroppedWithAWarning) {
   EXPECT_EQ(m.triangleCount(), 3);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("dropped 1"), std::string::npos) << warnings[0];
+  EXPECT_EQ(warnings[0], "read only in part: dropped 1 of 4 faces (1 repeats a vertex)");
+  EXPECT_TRUE(isPartialReadWarning(warnings[0]));
+}
+
+// Points and lines hold no surface and are not drawn: counted as a partial
+// read, in OBJ (p, l and two-corner f) and PLY (a face of two corners).
+TEST(MeshReader, PointsAndLinesAreCountedAsLeftOut) {
+  const std::string tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+  std::vector<std::string> warnings;
+  const TriMesh m = readMesh(write("lines.obj", tet + "f 1 4\nl 2 3\np 1\n"), &warnings);
+  EXPECT_EQ(m.triangleCount(), 4);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "read only in part: dropped 3 of 7 faces (3 are points or lines)");
+  warnings.clear();
+  readMesh(write("line.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 5\nproperty list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n2 0 1\n"),
+           &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0], "read only in part: dropped 1 of 5 faces (1 is a point or line)");
+  warnings.clear();
+  readMesh(write("tet.obj", tet), &warnings);
+  EXPECT_TRUE(warnings.empty());
 }
 
 // ---------------------------------------------------------------------------
