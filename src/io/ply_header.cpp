@@ -177,6 +177,9 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
       words >> e.name >> count;
       if (!words || count < 0) throw InputError(path + ": bad PLY element line '" + line + "'");
       e.count = static_cast<std::uint64_t>(count);
+      // Assimp corrupts its heap on a header with two vertex or face elements
+      // (found by fuzzing); no file means anything by it.
+      if (h.hasElement(e.name)) throw InputError(path + ": damaged PLY: element '" + e.name + "' declared twice");
       h.elements.push_back(e);
     } else if (w == "property") {
       if (h.elements.empty()) throw InputError(path + ": PLY property before any element");

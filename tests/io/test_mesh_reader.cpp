@@ -409,6 +409,14 @@ INSTANTIATE_TEST_SUITE_P(
                                      "3 x 44\n77777777777700200049560 0 0 0\n3 0 1 2\n");
                 },
                 "its line holds 3"},
+        BadCase{"ply_element_twice", "twice.ply",
+                [] {
+                  return std::string("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nelement vertex 3\n"
+                                     "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+                                     "property list uchar int vertex_indices\nend_header\n0\n0 0 0\n1 0 0\n0 1 0\n"
+                                     "3 0 1 2\n");
+                },
+                "declared twice"},
         BadCase{"ply_no_vertex_element", "novertex.ply",
                 [] { return std::string("ply\nformat ascii 1.0\nelement face 0\nend_header\n"); }, "no vertex element"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
