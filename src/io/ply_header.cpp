@@ -198,8 +198,9 @@ void checkPlyLength(const std::string& path, const PlyHeader& h, const std::stri
   if (h.ascii) {
     checkAsciiLength(path, h, data);
     checkAsciiFaceIndices(path, h, data);
-  } else
+  } else {
     checkBinaryLength(path, h, size);
+  }
 }
 
 }  // namespace silimp

@@ -26,9 +26,9 @@ SeamIndex::SeamIndex(const PreparedScene& scene) : scene_(scene), piecesOfPart_(
           ++pieces;
         }
     // A trim of millions of points costs a lookup per query, not a walk.
+    const double mean = length / double(std::max<std::size_t>(pieces, 1));
     SegmentGrid& grid = piecesOfPart_[p.id.index];
-    grid = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), tolerance_, length / double(std::max<std::size_t>(pieces, 1)), pieces),
-                       tolerance_);
+    grid = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), tolerance_, mean, pieces), tolerance_);
     for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
       const FaceEdge& edge = edges[e];
       if (edge.face != p.faceIndex || edge.kind == FaceEdgeKind::Kink) continue;
