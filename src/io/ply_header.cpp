@@ -196,6 +196,10 @@ PlyHeader parsePlyHeader(const std::string& path, const std::string& head) {
 
 void checkPlyLength(const std::string& path, const PlyHeader& h, const std::string& data, std::uint64_t size) {
   if (h.ascii) {
+    // ASCII PLY is text: Assimp's reader takes a NUL for the end of its
+    // buffer and then allocated 19 GB (found by fuzzing).
+    if (const std::size_t nul = data.find('\0'); nul != std::string::npos)
+      throw InputError(path + ": damaged PLY: a NUL byte at offset " + std::to_string(nul) + " of an ASCII file");
     checkAsciiLength(path, h, data);
     checkAsciiFaceIndices(path, h, data);
   } else {

@@ -417,6 +417,8 @@ INSTANTIATE_TEST_SUITE_P(
                                      "3 0 1 2\n");
                 },
                 "declared twice"},
+        BadCase{"ply_ascii_nul", "nul.ply",
+                [] { return replaced(plyAscii(Shape{}), "\n2 0 0", std::string("\n2 0\0 0", 7)); }, "NUL byte"},
         BadCase{"ply_no_vertex_element", "novertex.ply",
                 [] { return std::string("ply\nformat ascii 1.0\nelement face 0\nend_header\n"); }, "no vertex element"},
         BadCase{"ply_bad_header", "header.ply", [] { return std::string("ply\nformat ascii 1.0\nelement vertex\n"); },
