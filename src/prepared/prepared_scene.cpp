@@ -1,5 +1,6 @@
 #include "prepared/prepared_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -108,6 +109,46 @@ void PreparedScene::build() {
   parallelFor(scene_.objects.size(), 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t o = b; o < e; ++o)
       if (!scene_.objects[o].faces.empty()) edges_[o] = faceEdges(scene_.objects[o].faces, lineTolerance_);
+  });
+  fileSeams();
+}
+
+void PreparedScene::fileSeams() {
+  double trimTol = 0.0;
+  for (const SurfacePart& p : surfaces_)
+    if (p.face->trim) trimTol = std::max(trimTol, p.face->trim->tolerance());
+  seamReach_ = 4.0 * lineTolerance_ + trimTol;
+  // Each face's edges, per object (faceEdges lists them in no promised order).
+  std::vector<std::vector<std::vector<int>>> edgesOfFace(scene_.objects.size());
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+    edgesOfFace[o].resize(scene_.objects[o].faces.size());
+    for (int e = 0; e < static_cast<int>(edges_[o].size()); ++e) edgesOfFace[o][edges_[o][e].face].push_back(e);
+  }
+  parallelFor(surfaces_.size(), 1, [&](std::size_t b, std::size_t end) {
+    for (std::size_t i = b; i < end; ++i) {
+      SurfacePart& p = surfaces_[i];
+      const std::vector<FaceEdge>& edges = edges_[p.object];
+      const std::vector<int>& own = edgesOfFace[p.object][p.faceIndex];
+      Box3 box;
+      double length = 0.0;
+      std::size_t pieces = 0;
+      for (int e : own)
+        for (std::size_t k = 0; k < edges[e].p.size(); ++k) {
+          box.add(edges[e].p[k]);
+          if (k == 0) continue;
+          length += (edges[e].p[k] - edges[e].p[k - 1]).norm();
+          ++pieces;
+        }
+      // A trim of millions of points costs a lookup per query, not a walk.
+      const double mean = length / double(std::max<std::size_t>(pieces, 1));
+      p.seams = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), seamReach_, mean, pieces), seamReach_);
+      for (int e : own) {
+        if (edges[e].kind == FaceEdgeKind::Kink) continue;
+        for (std::size_t k = 0; k + 1 < edges[e].p.size(); ++k)
+          if (edges[e].across[k]) p.seams.add(e, static_cast<int>(k), edges[e].p[k], edges[e].p[k + 1]);
+      }
+      p.seams.index();
+    }
   });
 }
 

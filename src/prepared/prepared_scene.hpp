@@ -14,6 +14,7 @@
 #include "mesh/mesh_data.hpp"
 #include "mesh/mesh_reach.hpp"
 #include "nurbs/face_adjacency.hpp"
+#include "nurbs/segment_grid.hpp"
 #include "nurbs/tessellate.hpp"
 #include "prepared/part.hpp"
 #include "scene/scene.hpp"
@@ -35,6 +36,10 @@ struct SurfacePart {
   // Coarse triangles on the surface (a 256th of the scene's diagonal): for
   // framing a camera and sizing each view's fine tessellation.
   std::shared_ptr<const FaceTessellation> framing;
+  // The pieces of its edges that have a face across, as (index into its
+  // object's edges, piece), filed within seamReach(): where a stroke that
+  // leaves the face goes on.
+  SegmentGrid seams;
 };
 
 // A triangle mesh with its adjacency, normals and (when the style draws
@@ -84,13 +89,18 @@ class PreparedScene {
   // The edges of an object's faces and what lies across each piece of them
   // (FaceEdge::face numbers the object's faces).
   std::span<const FaceEdge> edges(int object) const { return edges_[object]; }
+  // How far from its edge's polyline a point that a stroke tracer found on
+  // a face's boundary may lie: the edges' sampling (chord) tolerance, and
+  // the trims' of their curves.
+  double seamReach() const { return seamReach_; }
 
  private:
   void build();
+  void fileSeams();
 
   Scene scene_;
   SceneImportance importance_;
-  double diagonal_ = 0.0, lineTolerance_ = 0.0;
+  double diagonal_ = 0.0, lineTolerance_ = 0.0, seamReach_ = 0.0;
   std::vector<PartKind> kinds_;
   std::vector<int> slots_;      // per part: index into surfaces_ or meshes_
   std::vector<int> firstPart_;  // per object: its first part

@@ -54,11 +54,12 @@ std::vector<Stroke> finished(std::vector<Stroke> built, std::span<const Light> l
   std::stable_sort(built.begin(), built.end(), byKindAndPart);
   std::vector<Stroke> out;
   out.reserve(built.size());
-  for (Stroke& s : built) {
-    if (s.points.size() < 2) continue;
-    for (StrokeVertex& v : s.points) v.tone = shadingTone(v.n, lights);
-    out.push_back(std::move(s));
-  }
+  for (Stroke& s : built)
+    if (s.points.size() >= 2) out.push_back(std::move(s));
+  parallelFor(out.size(), 64, [&](std::size_t a, std::size_t b) {
+    for (std::size_t i = a; i < b; ++i)
+      for (StrokeVertex& v : out[i].points) v.tone = shadingTone(v.n, lights);
+  });
   return out;
 }
 
@@ -75,8 +76,7 @@ std::vector<Stroke> merged(std::vector<Stroke> own, FixedIt first, FixedIt last)
 
 class Generator {
  public:
-  explicit Generator(const PreparedScene& scene, std::shared_ptr<const SeamIndex> seams = nullptr)
-      : scene_(scene), style_(scene.scene().style), seams_(std::move(seams)) {
+  explicit Generator(const PreparedScene& scene) : scene_(scene), style_(scene.scene().style) {
     diag_ = scene.diagonal();
     if (scene.scene().objects.empty()) return;
     if (!(diag_ > 0.0) || !std::isfinite(diag_))
@@ -87,9 +87,6 @@ class Generator {
                         style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
-    // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
-    if (!seams_ && (style_.isoclines > 0 || style_.orthoclines > 0 || style_.curvatureLines > 0))
-      seams_ = std::make_shared<SeamIndex>(scene);
   }
 
   FixedStrokes fixed() const {
@@ -101,7 +98,6 @@ class Generator {
                                      kIsoclineSeeds);
     for (const Family& f : fixedFamilies()) traceFamily(f, nullptr, built);
     out.strokes = finished(std::move(built), scene_.scene().lights);
-    out.seams = seams_;
     return out;
   }
 
@@ -348,64 +344,74 @@ class Generator {
     });
     if (style_.separation > 0.0) separateStrokes(traced, style_.separation * diag_);
     // Strokes that leave their face through a smooth join run on across it.
-    std::vector<std::vector<Stroke>> lines(traced.size());
+    std::vector<Crossings> crossings(traced.size());
     parallelFor(traced.size(), 16, [&](std::size_t a, std::size_t b) {
-      for (std::size_t i = a; i < b; ++i) lines[i] = strokeLine(f, static_cast<int>(i), view, std::move(traced[i]));
+      for (std::size_t i = a; i < b; ++i) crossings[i] = crossed(f, static_cast<int>(i), view, traced[i]);
     });
+    std::size_t count = built.size();
+    for (const Crossings& c : crossings) count += 1 + c.before.size() + c.after.size();
+    built.reserve(count);
     int next = 0;
-    for (auto& line : lines) {
-      if (line.size() > 1) {
-        for (Stroke& s : line) s.line = next;
-        ++next;
+    for (std::size_t i = 0; i < traced.size(); ++i) {
+      Crossings& c = crossings[i];
+      const std::size_t first = built.size();
+      for (auto it = c.before.rbegin(); it != c.before.rend(); ++it) {
+        std::reverse(it->points.begin(), it->points.end());
+        built.push_back(std::move(*it));
       }
-      for (Stroke& s : line) built.push_back(std::move(s));
+      built.push_back({f.kind, f.seeds[i].part, std::move(traced[i].points), c.level});
+      for (Stroke& s : c.after) built.push_back(std::move(s));
+      if (built.size() - first > 1) lineUp(std::span(built).subspan(first), next++);
     }
   }
 
-  // The stroke of seed i and, where it leaves its face through a smooth
-  // join, the strokes that continue it on the faces beyond (at most
-  // kMaxCrossings each way), in order along the line.
+  // Seed i's stroke t: its level, and the strokes that continue it on the
+  // faces beyond where it leaves its face through a smooth join (at most
+  // kMaxCrossings each way), each in order away from t.
   static constexpr int kMaxCrossings = 8;
-  std::vector<Stroke> strokeLine(const Family& f, int i, const ViewSpec* view, TracedStroke t) const {
-    const Seed& seed = f.seeds[i];
-    std::vector<Stroke> line;
-    const FieldKind kind = i % 2 ? f.odd : f.even;
-    const bool crosses = seams_ && kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
+  struct Crossings {
+    std::optional<StrokeLevel> level;
     std::vector<Stroke> before, after;
-    if (crosses && t.points.size() >= 2) {
+  };
+  Crossings crossed(const Family& f, int i, const ViewSpec* view, const TracedStroke& t) const {
+    Crossings out;
+    out.level = isoclineLevel(f, i, view);
+    const Seed& seed = f.seeds[i];
+    const FieldKind kind = i % 2 ? f.odd : f.even;
+    // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
+    const bool crosses = kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
+    if (crosses && t.points.size() >= 2 && (t.exitBefore || t.exitAfter)) {
       const DirectionField field{kind, directionFor(f, seed, view), diag_};
-      continueLine(f, seed.part, t.exitBefore, field, before);
-      continueLine(f, seed.part, t.exitAfter, field, after);
+      continueLine(f, seed.part, t.exitBefore, field, out.before);
+      continueLine(f, seed.part, t.exitAfter, field, out.after);
     }
-    for (auto it = before.rbegin(); it != before.rend(); ++it) {
-      std::reverse(it->points.begin(), it->points.end());
-      line.push_back(std::move(*it));
+    return out;
+  }
+
+  // The strokes of one line, in order along it: its number and each one's
+  // share of its arc length.
+  static void lineUp(std::span<Stroke> line, int number) {
+    std::vector<double> length(line.size(), 0.0);
+    double total = 0.0;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      line[k].line = number;
+      for (std::size_t v = 1; v < line[k].points.size(); ++v)
+        length[k] += (line[k].points[v].p - line[k].points[v - 1].p).norm();
+      total += length[k];
     }
-    line.push_back({f.kind, seed.part, std::move(t.points), isoclineLevel(f, i, view)});
-    for (Stroke& s : after) line.push_back(std::move(s));
-    if (line.size() > 1) {
-      std::vector<double> length(line.size(), 0.0);
-      double total = 0.0;
-      for (std::size_t k = 0; k < line.size(); ++k) {
-        for (std::size_t v = 1; v < line[k].points.size(); ++v)
-          length[k] += (line[k].points[v].p - line[k].points[v - 1].p).norm();
-        total += length[k];
-      }
-      double at = 0.0;
-      for (std::size_t k = 0; k < line.size() && total > 0.0; ++k) {
-        line[k].arcBegin = at / total;
-        at += length[k];
-        line[k].arcEnd = at / total;
-      }
+    double at = 0.0;
+    for (std::size_t k = 0; k < line.size() && total > 0.0; ++k) {
+      line[k].arcBegin = at / total;
+      at += length[k];
+      line[k].arcEnd = at / total;
     }
-    return line;
   }
 
   // Follows an exit across smooth joins, appending one stroke per face.
   void continueLine(const Family& f, PartId part, std::optional<TraceExit> exit, const DirectionField& field,
                     std::vector<Stroke>& out) const {
     for (int hop = 0; hop < kMaxCrossings && exit; ++hop) {
-      const std::optional<SeamEntry> entry = seams_->across(scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
+      const std::optional<SeamEntry> entry = acrossSeam(scene_, scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
       if (!entry) return;
       const SurfacePart& p = scene_.surface(entry->part);
       TraceOptions to = traceOptions(f, p);
@@ -488,7 +494,6 @@ class Generator {
 
   const PreparedScene& scene_;
   const Style& style_;
-  std::shared_ptr<const SeamIndex> seams_;
   double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
 };
 
@@ -497,7 +502,7 @@ class Generator {
 FixedStrokes fixedStrokes(const PreparedScene& scene) { return Generator(scene).fixed(); }
 
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const FixedStrokes& fixed, const ViewSpec& view) {
-  return merged(Generator(scene, fixed.seams).view(fixed, view), fixed.strokes.begin(), fixed.strokes.end());
+  return merged(Generator(scene).view(fixed, view), fixed.strokes.begin(), fixed.strokes.end());
 }
 
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view) {

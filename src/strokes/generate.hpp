@@ -5,7 +5,6 @@
 // and shared by every view.
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include "prepared/prepared_scene.hpp"
@@ -20,13 +19,9 @@ namespace silimp {
 // iso-parametric lines, finished (tone set), sorted by (kind, part, seed);
 // and the seeds of the importance strokes, which follow isoclines of the
 // view direction and so are traced per view.
-class SeamIndex;
 struct FixedStrokes {
   std::vector<Stroke> strokes;
   std::vector<Seed> isoclineSeeds;
-  // Where strokes cross smooth joins: built with the fixed strokes and used
-  // by every view's isoclines.
-  std::shared_ptr<const SeamIndex> seams;
 };
 
 FixedStrokes fixedStrokes(const PreparedScene& scene);

@@ -5,9 +5,7 @@
 #pragma once
 
 #include <optional>
-#include <vector>
 
-#include "nurbs/segment_grid.hpp"
 #include "prepared/prepared_scene.hpp"
 
 namespace silimp {
@@ -18,23 +16,12 @@ struct SeamEntry {
   Vec2 uv = Vec2::Zero();
 };
 
-// The faces' edges of a prepared scene, indexed by face, for finding what
-// lies across a boundary point.
-class SeamIndex {
- public:
-  explicit SeamIndex(const PreparedScene& scene);
-  // The face across the boundary point uv of `from`, when the two meet there
-  // smoothly: their outward normals within `creaseAngleDegrees` (creases and
-  // open boundaries stop strokes). The point across is the nearest point of
-  // the neighbour's edge.
-  std::optional<SeamEntry> across(const SurfacePart& from, const Vec2& uv, double creaseAngleDegrees) const;
-
- private:
-  const PreparedScene& scene_;
-  // Per part: the pieces of its edges that have a face across, as (index
-  // into its object's edges, piece), within reach of tolerance_.
-  std::vector<SegmentGrid> piecesOfPart_;
-  double tolerance_ = 0.0;
-};
+// The face across the boundary point uv of `from`, when the two meet there
+// smoothly: their outward normals within `creaseAngleDegrees` (creases and
+// open boundaries stop strokes). The point across is the nearest point of
+// the neighbour's edge. Looked up in the part's filed seams
+// (SurfacePart::seams).
+std::optional<SeamEntry> acrossSeam(const PreparedScene& scene, const SurfacePart& from, const Vec2& uv,
+                                    double creaseAngleDegrees);
 
 }  // namespace silimp

@@ -21,7 +21,9 @@ std::string_view strokeKindName(StrokeKind k);
 // triangle's corners.
 struct MeshPoint {
   int triangle = -1;  // -1: on no triangle (an isolated vertex)
-  Vec2 bary = Vec2::Zero();  // (b1, b2)
+  // (b1, b2), unaligned: a vertex is then 96 bytes, not 112, and strokes
+  // are copied and merged by the hundred thousand.
+  Eigen::Matrix<double, 2, 1, Eigen::DontAlign> bary = Vec2::Zero();
 };
 
 struct StrokeVertex {

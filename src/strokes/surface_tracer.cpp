@@ -30,11 +30,16 @@ class Tracer {
     const std::optional<Vec2> dir0 = fieldDirection(field_, sp0);
     if (!dir0) return out;
     f0_ = inclination(sp0, field_.d).f;
-    std::vector<StrokeVertex> back, fwd;
+    // Both halves grow in scratch kept by the thread, so that a stroke
+    // costs one allocation of its own, not a vector's doublings.
+    thread_local std::vector<StrokeVertex> back, fwd;
+    back.clear();
+    fwd.clear();
     // A closed curve (isoclines round a bump, parallels) ends where it
     // started: then there is no other way to go.
     if (!march(uv0, sp0, *dir0, 0.5 * o_.length, fwd, out.exitAfter))
       march(uv0, sp0, -*dir0, 0.5 * o_.length, back, out.exitBefore);
+    out.points.reserve(back.size() + 1 + fwd.size());
     out.points.assign(back.rbegin(), back.rend());
     out.seedIndex = static_cast<int>(out.points.size());
     out.points.push_back(vertex(uv0, sp0));
