@@ -338,16 +338,23 @@ class Generator {
   }
 
   void traceFamily(const Family& f, const ViewSpec* view, std::vector<Stroke>& built) const {
+    // Strokes that leave their face through a smooth join run on across it
+    // (after even spacing, which may shorten them, when that is asked for).
+    const bool spaced = style_.separation > 0.0;
     std::vector<TracedStroke> traced(f.seeds.size());
-    parallelFor(f.seeds.size(), 16, [&](std::size_t a, std::size_t b) {
-      for (std::size_t i = a; i < b; ++i) traced[i] = trace(f, static_cast<int>(i), view);
-    });
-    if (style_.separation > 0.0) separateStrokes(traced, style_.separation * diag_);
-    // Strokes that leave their face through a smooth join run on across it.
     std::vector<Crossings> crossings(traced.size());
-    parallelFor(traced.size(), 16, [&](std::size_t a, std::size_t b) {
-      for (std::size_t i = a; i < b; ++i) crossings[i] = crossed(f, static_cast<int>(i), view, traced[i]);
+    parallelFor(f.seeds.size(), 16, [&](std::size_t a, std::size_t b) {
+      for (std::size_t i = a; i < b; ++i) {
+        traced[i] = trace(f, static_cast<int>(i), view);
+        if (!spaced) crossings[i] = crossed(f, static_cast<int>(i), view, traced[i]);
+      }
     });
+    if (spaced) {
+      separateStrokes(traced, style_.separation * diag_);
+      parallelFor(traced.size(), 16, [&](std::size_t a, std::size_t b) {
+        for (std::size_t i = a; i < b; ++i) crossings[i] = crossed(f, static_cast<int>(i), view, traced[i]);
+      });
+    }
     std::size_t count = built.size();
     for (const Crossings& c : crossings) count += 1 + c.before.size() + c.after.size();
     built.reserve(count);
@@ -508,7 +515,9 @@ std::vector<Stroke> generateStrokes(const PreparedScene& scene, const FixedStrok
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view) {
   const Generator g(scene);
   FixedStrokes fixed = g.fixed();
-  return merged(g.view(fixed, view), std::make_move_iterator(fixed.strokes.begin()),
+  std::vector<Stroke> own = g.view(fixed, view);
+  if (own.empty()) return std::move(fixed.strokes);
+  return merged(std::move(own), std::make_move_iterator(fixed.strokes.begin()),
                 std::make_move_iterator(fixed.strokes.end()));
 }
 
