@@ -187,7 +187,10 @@ int runCompare(const CompareCliOptions& o) {
   co.seed = o.seed;
   std::vector<CompareResult> results;
   for (const Named& s : surfacesOf(o.input)) results.push_back(compareSurface(s.name, *s.surface, co));
-  if (!o.plot.empty()) writePlot(o.plot, results);
+  if (!o.plot.empty()) {
+    writePlot(o.plot, results);
+    if (!o.common.quiet) std::cerr << "silimp: wrote " << o.plot << "\n";
+  }
   if (o.jsonOut) {
     json surfaces = json::array();
     for (const CompareResult& r : results) {
@@ -228,7 +231,7 @@ const CommandRegistration reg(
       sub.add_option("--seed", o->seed, "Seed of the Monte Carlo directions")
           ->check(seedNumber());
       addThreadsOption(sub, o->common);
-      sub.add_flag("--quiet", o->common.quiet, "Print nothing (with --plot)");
+      sub.add_flag("--quiet", o->common.quiet, "Print nothing: no table, no line saying the plot was written");
       sub.footer(
           "Per level: N, triangles, mean and max error per triangle (|mesh - analytic| / mean analytic triangle\n"
           "value; a triangle's value is the average of its edges), observed order log(e_prev/e)/log(N/N_prev),\n"

@@ -230,8 +230,10 @@ int runPicture(const ImportanceCliOptions& o) {
   PrepareOptions po;
   po.importance = importanceOptions(o);
   const PreparedScene scene(loadScene(o.file), po);
-  renderImportancePicture(scene, o.picture, o.width > 0 ? o.width : scene.scene().width,
-                          o.height > 0 ? o.height : scene.scene().height);
+  const int width = o.width > 0 ? o.width : scene.scene().width;
+  const int height = o.height > 0 ? o.height : scene.scene().height;
+  renderImportancePicture(scene, o.picture, width, height);
+  if (!o.common.quiet) std::cerr << "silimp: wrote " << o.picture << " (" << width << "x" << height << ")\n";
   return kExitOk;
 }
 
@@ -274,7 +276,7 @@ const CommandRegistration reg(
                      "Normaliser: the area-weighted quantile of the raw values that becomes 1 (1: the maximum)")
           ->check(numberIn(1e-9, 1.0));
       addThreadsOption(sub, o->common);
-      sub.add_flag("--quiet", o->common.quiet, "No progress line (--maps)");
+      sub.add_flag("--quiet", o->common.quiet, "No line saying what was written (--maps, -o)");
       sub.footer(
           "--cells keys: face, u0, u1, v0, v1, paper (Eq. 3 at the centre: (|N_u| du + |N_v| dv)/pi), exact (hull\n"
           "perimeter of the corner normals / 2pi), intrinsic (sigma at the centre, expected silhouette length\n"

@@ -77,7 +77,7 @@ int runInfo(const InfoOptions& o) {
   }
   const Box3 box = scene.bounds();
   if (o.json) {
-    json j{{"file", o.file}, {"kind", fileFormatName(detectFileFormat(o.file))}, {"unit", scene.unit},
+    json j{{"file", o.file}, {"kind", fileFormatName(detectFileFormat(o.file))}, {"unit", scene.unit.empty() ? json(nullptr) : json(scene.unit)},
            {"objects", scene.objects.size()}, {"faces", faces.size()}, {"surfaces", faces},
            {"meshes", meshes}, {"bbox", boxJson(box)}, {"skipped_faces", skipped.size()}, {"skipped", skipped},
            {"warnings", warnings}, {"read_in_part", losses}};
@@ -85,7 +85,8 @@ int runInfo(const InfoOptions& o) {
     return kExitOk;
   }
   std::ostringstream s;
-  s << o.file << ": " << fileFormatName(detectFileFormat(o.file)) << ", unit " << scene.unit << "\n";
+  s << o.file << ": " << fileFormatName(detectFileFormat(o.file))
+    << (scene.unit.empty() ? std::string(", no unit stated") : ", unit " + scene.unit) << "\n";
   s << "  objects   " << scene.objects.size() << "\n";
   s << "  faces     " << faces.size() << " (" << rational << " rational, " << trimmed << " trimmed)\n";
   for (const json& f : faces) {
@@ -93,6 +94,9 @@ int runInfo(const InfoOptions& o) {
     if (f.contains("degree"))
       s << " degree " << f["degree"][0] << "x" << f["degree"][1] << ", poles " << f["poles"][0] << "x" << f["poles"][1]
         << (f["rational"].get<bool>() ? ", rational" : "");
+    const json& d = f["domain"];
+    s << ", domain [" << d[0].get<double>() << ", " << d[1].get<double>() << "] x [" << d[2].get<double>() << ", "
+      << d[3].get<double>() << "]";
     if (f["trim_loops"].get<int>() > 0) s << ", " << f["trim_loops"] << " trim loop(s)";
     if (f.contains("name")) s << "  \"" << f["name"].get<std::string>() << "\"";
     s << "\n";

@@ -29,7 +29,7 @@ namespace {
 struct RenderCliOptions {
   std::string input, output, linesJson;
   std::optional<int> width, height;
-  std::string camera;  // "", "ortho", "persp"
+  std::string camera;  // "", "orthographic" ("ortho"), "perspective" ("persp")
   std::string dir, eye, target, up, light;
   std::optional<double> fov, margin;
   std::string kinds;
@@ -89,8 +89,8 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
   if (o.width) scene.width = *o.width;
   if (o.height) scene.height = *o.height;
   CameraSpec& c = scene.camera;
-  if (o.camera == "ortho") c.projection = Projection::Orthographic;
-  if (o.camera == "persp") c.projection = Projection::Perspective;
+  if (o.camera == "orthographic" || o.camera == "ortho") c.projection = Projection::Orthographic;
+  if (o.camera == "perspective" || o.camera == "persp") c.projection = Projection::Perspective;
   if (!o.dir.empty()) {
     c.direction = parseVec3(o.dir, "--dir");
     if (!(c.direction->norm() > 0.0)) throw InputError("--dir: view direction must not be zero");
@@ -229,7 +229,9 @@ const CommandRegistration reg(
           ->required();
       sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(numberIn(16, 16384));
       sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(numberIn(16, 16384));
-      sub.add_option("--camera", o->camera, "Projection: ortho or persp")->check(CLI::IsMember({"ortho", "persp"}));
+      // The scene JSON's words, and their short forms.
+      sub.add_option("--camera", o->camera, "Projection: orthographic (ortho) or perspective (persp)")
+          ->check(CLI::IsMember({"orthographic", "perspective", "ortho", "persp"}));
       sub.add_option("--dir", o->dir, "View direction x,y,z (into the scene; orthographic)");
       sub.add_option("--eye", o->eye, "Eye position x,y,z");
       sub.add_option("--target", o->target, "Point looked at x,y,z");

@@ -132,7 +132,8 @@ Scene loadScene(const std::string& path) {
   Scene scene;
   scene.path = path;
   scene.objects.push_back(loadGeometry(path));
-  if (const char* u = unitName(scene.objects[0].metersPerUnit)) scene.unit = u;
+  const char* u = unitName(scene.objects[0].metersPerUnit);
+  scene.unit = u ? u : "";
   return scene;
 }
 

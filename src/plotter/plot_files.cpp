@@ -46,6 +46,8 @@ std::string plotSvg(const PenPlot& plot) {
   number(out, plot.heightMm);
   out += "\">\n";
   for (const PenLayer& layer : plot.layers) {
+    // A pen with nothing to draw gets no layer.
+    if (std::none_of(layer.paths.begin(), layer.paths.end(), [](const PlotPath& p) { return p.size() >= 2; })) continue;
     const Pen& pen = layer.pen;
     const std::string n = std::to_string(pen.number);
     out += "<g id=\"pen" + n + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + n + " pen ";

@@ -62,6 +62,8 @@ std::string svgDocument(const Drawing& d) {
   out += "<rect width=\"" + std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" fill=\"" +
          svgColour(d.background) + "\"/>\n";
   for (const DrawGroup& g : d.groups) {
+    // A kind that is off, or has nothing visible, writes no group.
+    if (std::none_of(g.paths.begin(), g.paths.end(), [](const DrawPath& p) { return p.points.size() >= 2; })) continue;
     out += "<g id=\"" + g.id + "\"";
     if (g.filled) {
       out += " fill=\"" + svgColour(g.color) + "\" stroke=\"none\"";

@@ -70,7 +70,7 @@ struct Style {
 
 struct Scene {
   std::string path;  // the scene file, or the geometry file it was made from
-  std::string unit = "mm";
+  std::string unit = "mm";  // its length unit's short name; empty: a lone file that states none (a mesh, IRIT)
   std::vector<SceneObject> objects;
   CameraSpec camera;
   std::vector<Light> lights{Light{}};

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "support/test_support.hpp"
@@ -13,6 +14,7 @@ namespace silimp::test {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 int lineCount(const std::string& s) {
   int n = 0;
@@ -140,6 +142,61 @@ TEST(Cli, InfoJsonCountsFaces) {
   EXPECT_EQ(j["faces"], 2);
   EXPECT_EQ(j["surfaces"][1]["rational"], true);
   EXPECT_EQ(j["surfaces"][0]["degree"], json::array({1, 1}));
+}
+
+// `info FILE --json`, parsed, and `info FILE`'s text (both must succeed).
+std::pair<json, std::string> infoOf(const std::string& file) {
+  const RunResult js = runSilimp({"info", file, "--json"});
+  const RunResult text = runSilimp({"info", file});
+  EXPECT_EQ(js.status, 0) << js.err;
+  EXPECT_EQ(text.status, 0) << text.err;
+  return {js.status == 0 ? json::parse(js.out) : json(), text.out};
+}
+
+// The text says what the JSON says: each face's domain; and a file that
+// states no unit (a mesh) reports none, where a surface file reports its own.
+TEST(Cli, InfoShowsDomainsAndOnlyStatedUnits) {
+  TempDir t;
+  const auto [j, text] = infoOf(t.write("patch.json", kPatch));
+  EXPECT_EQ(j["unit"], "mm");
+  EXPECT_NE(text.find(", unit mm\n"), std::string::npos) << text;
+  for (const json& f : j["surfaces"]) {
+    std::ostringstream domain;
+    domain << "domain [" << f["domain"][0].get<double>() << ", " << f["domain"][1].get<double>() << "] x ["
+           << f["domain"][2].get<double>() << ", " << f["domain"][3].get<double>() << "]";
+    EXPECT_NE(text.find(domain.str()), std::string::npos) << domain.str() << "\n" << text;
+  }
+  const auto [mesh, meshText] = infoOf(t.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_TRUE(mesh["unit"].is_null()) << mesh;
+  EXPECT_NE(meshText.find("no unit stated"), std::string::npos) << meshText;
+  EXPECT_EQ(meshText.find("unit mm"), std::string::npos) << meshText;
+}
+
+// Every command that writes a file says so on stderr, unless --quiet.
+TEST(Cli, EveryWriterSaysWhatItWrote) {
+  TempDir t;
+  const auto surf = t.write("patch.json", kPatch);
+  struct Case {
+    std::vector<std::string> args;
+    std::string file;
+  };
+  const std::vector<Case> cases{
+      {{"importance", surf, "-o", t.file("imp.svg"), "--width", "160", "--height", "120"}, t.file("imp.svg")},
+      {{"compare", surf, "--levels", "4,8", "--plot", t.file("conv.svg")}, t.file("conv.svg")}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args[0]);
+    const RunResult r = runSilimp(c.args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(c.file));
+    EXPECT_NE(r.err.find("silimp: wrote " + c.file), std::string::npos) << r.err;
+    fs::remove(c.file);
+    std::vector<std::string> quiet = c.args;
+    quiet.push_back("--quiet");
+    const RunResult q = runSilimp(quiet);
+    ASSERT_EQ(q.status, 0) << q.err;
+    EXPECT_TRUE(fs::exists(c.file));
+    EXPECT_TRUE(q.err.empty()) << q.err;
+  }
 }
 
 struct Bad {

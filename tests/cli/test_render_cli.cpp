@@ -103,6 +103,45 @@ TEST(RenderCli, SummaryAndLinesJsonBesideThePicture) {
   }
 }
 
+// --camera takes the scene JSON's words and their short forms, the same projection either way.
+TEST(RenderCli, CameraTakesTheSceneWordsAndTheShortForms) {
+  TempDir t;
+  auto render = [&](const std::string& camera, const std::string& name) {
+    return runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", t.file(name + ".svg"), "--lines-json",
+                      t.file(name + ".json"), "--camera", camera, "--width", "80", "--height", "100", "--isoclines",
+                      "40", "--orthoclines", "40", "--quiet"});
+  };
+  for (const auto& [word, shortForm] : {std::pair{"perspective", "persp"}, std::pair{"orthographic", "ortho"}}) {
+    SCOPED_TRACE(word);
+    ASSERT_EQ(render(word, word).status, 0);
+    ASSERT_EQ(render(shortForm, shortForm).status, 0);
+    EXPECT_EQ(json::parse(slurp(t.file(std::string(word) + ".json")))["view"]["projection"], word);
+    EXPECT_TRUE(slurp(t.file(std::string(word) + ".svg")) == slurp(t.file(std::string(shortForm) + ".svg")));
+  }
+  const RunResult bad = render("fisheye", "bad");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--camera"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(t.file("bad.svg")));
+}
+
+// Kinds that are off write no group: every <g> holds a path.
+TEST(RenderCli, NoEmptyGroups) {
+  TempDir t;
+  const std::string svg = t.file("outline.svg");
+  const RunResult r = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--kinds", "silhouette",
+                                 "--width", "80", "--height", "100", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string s = slurp(svg);
+  int groups = 0;
+  for (std::size_t at = s.find("<g "); at != std::string::npos; at = s.find("<g ", at + 1)) {
+    ++groups;
+    const std::size_t end = s.find("</g>", at);
+    ASSERT_NE(end, std::string::npos);
+    EXPECT_NE(s.substr(at, end - at).find("<path"), std::string::npos) << s.substr(at, 80);
+  }
+  EXPECT_EQ(groups, 1) << s.substr(0, 600);  // the silhouettes only
+}
+
 TEST(RenderCli, SameSeedSameBytesOnOneAndTwoThreads) {
   TempDir t;
   const RunResult a = runSilimp(smallDinner(t.file("a.svg"), t.file("a.json"), 1, 7));
