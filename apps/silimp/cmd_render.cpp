@@ -88,6 +88,9 @@ void applyKinds(const std::string& list, Style& s) {
 void applyOptions(const RenderCliOptions& o, Scene& scene) {
   if (o.width) scene.width = *o.width;
   if (o.height) scene.height = *o.height;
+  // One side alone: the other follows the framed scene (Camera::fittedSize).
+  if (o.width && !o.height) scene.height = 0;
+  if (o.height && !o.width) scene.width = 0;
   CameraSpec& c = scene.camera;
   if (o.camera == "orthographic" || o.camera == "ortho") c.projection = Projection::Orthographic;
   if (o.camera == "perspective" || o.camera == "persp") c.projection = Projection::Perspective;
@@ -165,7 +168,8 @@ int runRender(const RenderCliOptions& o) {
   Scene scene = loadScene(o.input);
   const bool partial = !reportReadingLosses(scene, o.strict).empty();
   applyOptions(o, scene);
-  if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
+  if (scene.width < 0 || scene.height < 0 || (scene.width == 0 && scene.height == 0) || scene.width > 16384 ||
+      scene.height > 16384)
     throw InputError("picture size must be between 1x1 and 16384x16384 pixels");
 
   std::size_t skipped = 0;  // faces of the input missing from the drawing
@@ -227,8 +231,8 @@ const CommandRegistration reg(
       sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")->required();
       sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension); with --plot .svg or .hpgl")
           ->required();
-      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width)")->check(numberIn(16, 16384));
-      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height)")->check(numberIn(16, 16384));
+      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width); alone, the height follows the framed scene")->check(numberIn(16, 16384));
+      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height); alone, the width follows the framed scene")->check(numberIn(16, 16384));
       // The scene JSON's words, and their short forms.
       sub.add_option("--camera", o->camera, "Projection: orthographic (ortho) or perspective (persp)")
           ->check(CLI::IsMember({"orthographic", "perspective", "ortho", "persp"}));

@@ -137,14 +137,10 @@ std::vector<FaceEdge> faceEdges(std::span<const Face> faces, double chordTol) {
   const double tol = 2.0 * chordTol + 1e-6 * size + trimTol;
   // Pieces of the edges without declared neighbours.
   auto searched = [&](const SampledEdge& e) { return !e.declared && !e.kink; };
-  double length = 0.0;
-  std::size_t pieces = 0;
+  std::vector<std::span<const Vec3>> lines;
   for (const SampledEdge& e : edges)
-    if (searched(e)) {
-      length += polylineLength(e.edge.p);
-      pieces += e.edge.p.size() - 1;
-    }
-  SegmentGrid grid(SegmentGrid::cellFor(size, tol, length / double(std::max<std::size_t>(pieces, 1)), pieces), tol);
+    if (searched(e)) lines.emplace_back(e.edge.p);
+  SegmentGrid grid(SegmentGrid::cellFor(lines, tol), tol);
   for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
     if (!searched(edges[e])) continue;
     const auto& p = edges[e].edge.p;

@@ -67,4 +67,18 @@ double SegmentGrid::cellFor(double extent, double reach, double meanPiece, std::
   return std::max({2.0 * reach, std::min(extent / 256.0, 16.0 * meanPiece), extent * 1e-6, 1e-300});
 }
 
+double SegmentGrid::cellFor(std::span<const std::span<const Vec3>> polylines, double reach) {
+  Box3 box;
+  double length = 0.0;
+  std::size_t pieces = 0;
+  for (const auto& line : polylines)
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      box.add(line[i]);
+      if (i == 0) continue;
+      length += (line[i] - line[i - 1]).norm();
+      ++pieces;
+    }
+  return cellFor(box.diagonal(), reach, length / double(std::max<std::size_t>(pieces, 1)), pieces);
+}
+
 }  // namespace silimp

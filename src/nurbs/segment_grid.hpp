@@ -38,6 +38,9 @@ class SegmentGrid {
   // has millions, and no finer than 2 reaches (a stretch then meets at most
   // 27 cells) or a millionth of the extent; one cell for a few pieces.
   static double cellFor(double extent, double reach, double meanPiece, std::size_t pieces);
+  // The same for the pieces of these polylines: their extent, mean piece
+  // length and count.
+  static double cellFor(std::span<const std::span<const Vec3>> polylines, double reach);
 
  private:
   std::int64_t cellKey(const Vec3& p, int dx = 0, int dy = 0, int dz = 0) const;

@@ -129,19 +129,10 @@ void PreparedScene::fileSeams() {
       SurfacePart& p = surfaces_[i];
       const std::vector<FaceEdge>& edges = edges_[p.object];
       const std::vector<int>& own = edgesOfFace[p.object][p.faceIndex];
-      Box3 box;
-      double length = 0.0;
-      std::size_t pieces = 0;
-      for (int e : own)
-        for (std::size_t k = 0; k < edges[e].p.size(); ++k) {
-          box.add(edges[e].p[k]);
-          if (k == 0) continue;
-          length += (edges[e].p[k] - edges[e].p[k - 1]).norm();
-          ++pieces;
-        }
       // A trim of millions of points costs a lookup per query, not a walk.
-      const double mean = length / double(std::max<std::size_t>(pieces, 1));
-      p.seams = SegmentGrid(SegmentGrid::cellFor(box.diagonal(), seamReach_, mean, pieces), seamReach_);
+      std::vector<std::span<const Vec3>> lines;
+      for (int e : own) lines.emplace_back(edges[e].p);
+      p.seams = SegmentGrid(SegmentGrid::cellFor(lines, seamReach_), seamReach_);
       for (int e : own) {
         if (edges[e].kind == FaceEdgeKind::Kink) continue;
         for (std::size_t k = 0; k + 1 < edges[e].p.size(); ++k)

@@ -133,6 +133,25 @@ Camera Camera::frame(const CameraSpec& spec, std::span<const std::span<const Vec
   return c;
 }
 
+std::pair<int, int> Camera::fittedSize(const CameraSpec& spec, std::span<const std::span<const Vec3>> parts, int width,
+                                      int height) {
+  if ((width > 0) == (height > 0)) return {width, height};
+  // Framed in a square of the given side, the extent's half-sizes about the
+  // picture's centre (where the framing centres it) give the proportions.
+  const int side = std::max(width, height);
+  const Camera c = frame(spec, parts, side, side);
+  double hx = 0.0, hy = 0.0;
+  for (const auto& part : parts)
+    for (const Vec3& p : part) {
+      const ScreenPoint s = c.project(p);
+      hx = std::max(hx, std::abs(s.x - 0.5 * side));
+      hy = std::max(hy, std::abs(s.y - 0.5 * side));
+    }
+  const double ratio = width > 0 ? hy / std::max(hx, 1e-300) : hx / std::max(hy, 1e-300);
+  const int other = static_cast<int>(std::clamp(std::lround(side * ratio), 16L, 16384L));
+  return width > 0 ? std::pair{width, other} : std::pair{other, height};
+}
+
 ScreenPoint Camera::project(const Vec3& p) const {
   const Vec3 q = p - eye_;
   const double z = q.dot(forward_);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <utility>
 
 #include "core/vec.hpp"
 #include "scene/scene.hpp"
@@ -31,6 +32,11 @@ class Camera {
   static Camera frame(const CameraSpec& spec, std::span<const Vec3> extent, int width, int height);
   // The same over several point lists (e.g. one per tessellated part).
   static Camera frame(const CameraSpec& spec, std::span<const std::span<const Vec3>> extent, int width, int height);
+  // A picture size with the framed extent's proportions when one side is
+  // given and the other is 0 (both given: unchanged): the other side
+  // follows, within [16, 16384] pixels, so the margin holds all round.
+  static std::pair<int, int> fittedSize(const CameraSpec& spec, std::span<const std::span<const Vec3>> extent,
+                                        int width, int height);
 
   Projection projection() const { return projection_; }
   int width() const { return width_; }

@@ -18,7 +18,9 @@ std::string linesJson(const Camera& camera, const PreparedScene& scene, const st
   json j;
   j["view"] = {{"projection", view.projection == Projection::Orthographic ? "orthographic" : "perspective"},
                {"direction", vec3(view.direction)},
-               {"eye", vec3(view.eye)}};
+               {"eye", vec3(view.eye)},
+               {"width", camera.width()},
+               {"height", camera.height()}};
   json list = json::array();
   for (const StrokePiece& piece : pieces) {
     if (!piece.visible || piece.stroke < 0 || piece.stroke >= static_cast<int>(strokes.size())) continue;

@@ -38,7 +38,8 @@ struct RenderTimings {  // milliseconds
   double tessellate = 0, importance = 0, strokes = 0, depth = 0, visibility = 0, style = 0;
 };
 
-// One view to draw: a camera (unset fields framed automatically) and a picture size.
+// One view to draw: a camera (unset fields framed automatically) and a
+// picture size (one side 0: it follows the framed scene's proportions).
 struct ViewRequest {
   CameraSpec camera;
   int width = 1024, height = 1024;

@@ -79,13 +79,14 @@ SceneView prepareView(const PreparedScene& scene, const ViewRequest& request, co
   // for the pixel size at its nearest point.
   const CameraSpec spec = cameraSpecFor(scene.scene(), request.camera);
   const std::vector<std::span<const Vec3>> framing = framingVertices(scene);
-  const Camera coarse = Camera::frame(spec, framing, request.width, request.height);
+  const auto [width, height] = Camera::fittedSize(spec, framing, request.width, request.height);
+  const Camera coarse = Camera::frame(spec, framing, width, height);
   std::vector<double> tol(framing.size());
   for (std::size_t i = 0; i < tol.size(); ++i)
     tol[i] = std::max(options.tessellationPixels * finestPixel(coarse, framing[i]), 1e-6 * diag);
   SceneView v;
   v.tessellation = tessellateScene(scene, tol, options.opaque);
-  v.camera = Camera::frame(spec, v.tessellation.vertices(), request.width, request.height);
+  v.camera = Camera::frame(spec, v.tessellation.vertices(), width, height);
   v.msTessellate = msSince(t0);
   t0 = std::chrono::steady_clock::now();
   v.buffer = std::make_shared<const DepthBuffer>(v.tessellation, v.camera, options.bufferScale);

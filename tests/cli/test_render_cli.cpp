@@ -142,6 +142,46 @@ TEST(RenderCli, NoEmptyGroups) {
   EXPECT_EQ(groups, 1) << s.substr(0, 600);  // the silhouettes only
 }
 
+// One side alone: the other follows the framed scene, so the drawing keeps
+// the camera's margin on all four sides and reaches it on one axis; either
+// side alone gives the same proportions.
+TEST(RenderCli, OneSideAloneKeepsTheFramedProportions) {
+  TempDir t;
+  const double margin = 0.05;  // CameraSpec's default, which the scene keeps
+  auto render = [&](const char* side, const char* pixels, const std::string& name) {
+    const RunResult r = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", t.file(name + ".svg"),
+                                   "--lines-json", t.file(name + ".json"), side, pixels, "--isoclines", "0",
+                                   "--orthoclines", "0", "--quiet"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return json::parse(slurp(t.file(name + ".json")));
+  };
+  const json byWidth = render("--width", "300", "w"), byHeight = render("--height", "300", "h");
+  const double w1 = byWidth["view"]["width"], h1 = byWidth["view"]["height"];
+  const double w2 = byHeight["view"]["width"], h2 = byHeight["view"]["height"];
+  EXPECT_EQ(w1, 300);
+  EXPECT_EQ(h2, 300);
+  EXPECT_GT(h1, 1.2 * w1);  // a wine glass stands tall
+  EXPECT_NEAR(w2, h2 * w1 / h1, 1.5);  // each side rounded to a pixel
+  for (const json* j : {&byWidth, &byHeight}) {
+    const double w = (*j)["view"]["width"], h = (*j)["view"]["height"];
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+    for (const json& s : (*j)["strokes"])
+      for (const json& p : s["points2d"]) {
+        x0 = std::min(x0, p[0].get<double>());
+        x1 = std::max(x1, p[0].get<double>());
+        y0 = std::min(y0, p[1].get<double>());
+        y1 = std::max(y1, p[1].get<double>());
+      }
+    ASSERT_LT(x0, x1);
+    EXPECT_GE(x0, margin * w - 1.0);
+    EXPECT_LE(x1, (1 - margin) * w + 1.0);
+    EXPECT_GE(y0, margin * h - 1.0);
+    EXPECT_LE(y1, (1 - margin) * h + 1.0);
+    // Filled to the margin on one axis or the other.
+    EXPECT_LT(std::min(x0 - margin * w, y0 - margin * h), 0.02 * std::max(w, h)) << x0 << " " << y0;
+  }
+}
+
 TEST(RenderCli, SameSeedSameBytesOnOneAndTwoThreads) {
   TempDir t;
   const RunResult a = runSilimp(smallDinner(t.file("a.svg"), t.file("a.json"), 1, 7));

@@ -348,8 +348,10 @@ TEST_P(RenderOutput, LinesJsonHasTheDocumentedKeys) {
   const Rendered& R = rendered(GetParam());
   const json j = linesOf(R);
   EXPECT_EQ(keysOf(j), (std::set<std::string>{"view", "strokes"}));
-  EXPECT_EQ(keysOf(j.at("view")), (std::set<std::string>{"projection", "direction", "eye"}));
+  EXPECT_EQ(keysOf(j.at("view")), (std::set<std::string>{"projection", "direction", "eye", "width", "height"}));
   EXPECT_EQ(j["view"]["projection"], GetParam().perspective ? "perspective" : "orthographic");
+  EXPECT_EQ(j["view"]["width"], R.result.camera.width());
+  EXPECT_EQ(j["view"]["height"], R.result.camera.height());
   EXPECT_NEAR(vec3Of(j["view"]["direction"]).norm(), 1.0, 1e-12);
   const std::set<std::string> surfaceKeys{"type", "part", "object", "face", "points3d", "uv", "points2d"},
       meshKeys{"type", "part", "object", "triangle", "barycentric", "points3d", "points2d"};
