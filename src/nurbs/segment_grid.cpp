@@ -38,7 +38,9 @@ void SegmentGrid::add(int line, int segment, const Vec3& a, const Vec3& b) {
       for (int y = 0; y <= ny; ++y)
         for (int z = 0; z <= nz; ++z) filed_.emplace_back(cellKey(lo, x, y, z), piece);
   }
-  // Once per cell: a piece's stretches share cells.
+  // Once per cell: a piece's stretches share cells (one stretch's cells
+  // are distinct already).
+  if (n == 1) return;
   std::sort(filed_.begin() + std::ptrdiff_t(first), filed_.end());
   filed_.erase(std::unique(filed_.begin() + std::ptrdiff_t(first), filed_.end()), filed_.end());
 }
