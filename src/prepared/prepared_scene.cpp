@@ -110,7 +110,9 @@ void PreparedScene::build() {
     for (std::size_t o = b; o < e; ++o)
       if (!scene_.objects[o].faces.empty()) edges_[o] = faceEdges(scene_.objects[o].faces, lineTolerance_);
   });
-  fileSeams();
+  // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
+  const Style& style = scene_.style;
+  if (style.isoclines > 0 || style.orthoclines > 0 || style.curvatureLines > 0) fileSeams();
 }
 
 void PreparedScene::fileSeams() {

@@ -38,7 +38,8 @@ struct SurfacePart {
   std::shared_ptr<const FaceTessellation> framing;
   // The pieces of its edges that have a face across, as (index into its
   // object's edges, piece), filed within seamReach(): where a stroke that
-  // leaves the face goes on.
+  // leaves the face goes on. Filed only when the style traces strokes
+  // (isoclines, orthoclines, lines of curvature).
   SegmentGrid seams;
 };
 
