@@ -12,6 +12,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -57,6 +61,28 @@ std::string temporaryName(const std::filesystem::path& p, long pid, std::uint64_
   return name;
 }
 
+// Whether `name` is a temporary for `p` (prefix, PID-N, extension) of a
+// process that no longer runs.
+bool staleTemporaryOf(const std::string& name, const std::string& prefix, const std::string& ext) {
+  if (name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+    return false;
+  const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());  // PID-N
+  const std::size_t dash = middle.find('-');
+  if (dash == 0 || dash == std::string::npos || dash + 1 == middle.size() ||
+      middle.find_first_not_of("0123456789-") != std::string::npos || middle.find('-', dash + 1) != std::string::npos)
+    return false;
+  const long pid = std::strtol(middle.substr(0, dash).c_str(), nullptr, 10);
+  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+// Hidden temporaries seen in each folder, listed on the first write there:
+// a folder is read once per process, not once per file (a run writing
+// thousands of frames into one folder would otherwise pay for all of them at
+// every frame). Temporaries left after that listing wait for the next run.
+std::mutex gListedMutex;
+std::map<std::string, std::vector<std::string>> gListed;
+
 // Temporaries for `p` left by processes that no longer run (killed with
 // SIGKILL, which cannot be caught): removed before writing p again. A
 // temporary of a running process (another writer of p) is left alone.
@@ -65,19 +91,19 @@ void removeStaleTemporaries(const std::filesystem::path& p) {
   const std::string prefix = temporaryPrefix(p), ext = p.extension().string();
   std::error_code ec;
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() + ext.size() || name.compare(0, prefix.size(), prefix) != 0 ||
-        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
-      continue;
-    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());  // PID-N
-    const std::size_t dash = middle.find('-');
-    if (dash == 0 || dash == std::string::npos || dash + 1 == middle.size() ||
-        middle.find_first_not_of("0123456789-") != std::string::npos || middle.find('-', dash + 1) != std::string::npos)
-      continue;
-    const long pid = std::strtol(middle.substr(0, dash).c_str(), nullptr, 10);
-    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(it->path(), ec);
-  }
+  const std::lock_guard<std::mutex> lock(gListedMutex);
+  auto [listed, fresh] = gListed.try_emplace(fs::absolute(dir, ec).lexically_normal().string());
+  std::vector<std::string>& names = listed->second;
+  if (fresh)
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      std::string name = it->path().filename().string();
+      if (name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos) names.push_back(std::move(name));
+    }
+  std::erase_if(names, [&](const std::string& name) {
+    if (!staleTemporaryOf(name, prefix, ext)) return false;
+    fs::remove(dir / name, ec);
+    return true;
+  });
 }
 
 std::atomic<std::uint64_t> gTemporaries{0};
