@@ -11,8 +11,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "nurbs/bounds.hpp"
@@ -79,13 +81,19 @@ struct SubdivisionSurface::Impl {
   std::vector<int> edgeUserStart;
   std::vector<std::pair<int, int>> edgeUsers;  // (ptex face, edge)
   std::vector<bool> edgeManifold;
-  // Per ptex face (Catmull-Clark): its patches' bounds and the breaks between them.
-  std::vector<std::vector<PatchBounds>> ptexPatches;
-  std::vector<std::vector<double>> ptexBreaksU, ptexBreaksV;
+  // Per ptex face (Catmull-Clark): its patches, as a CSR of (array, index).
+  // Their bounds are made on first request, once per face: building a surface
+  // to evaluate it needs no normal cones.
+  std::vector<int> patchStart;
+  std::vector<std::pair<int, int>> patchOf;
+  mutable std::vector<std::vector<PatchBounds>> ptexPatches;
+  mutable std::unique_ptr<std::once_flag[]> patchOnce;
 
   bool triangular() const { return scheme == SubdivisionScheme::Loop; }
   SurfaceDerivs evaluate(int face, double u, double v, int order) const;
-  void boundPatches();
+  void indexPatches();
+  std::vector<double> breaks(int face, bool alongU) const;
+  void boundPatches(int face) const;
 };
 
 namespace {
@@ -207,53 +215,69 @@ void sortUnique(std::vector<double>& xs) {
 
 }  // namespace
 
-void SubdivisionSurface::Impl::boundPatches() {
+void SubdivisionSurface::Impl::indexPatches() {
   const int ptex = patches->GetNumPtexFaces();
   ptexPatches.assign(ptex, {});
-  ptexBreaksU.assign(ptex, {});
-  ptexBreaksV.assign(ptex, {});
+  patchStart.assign(static_cast<std::size_t>(ptex) + 1, 0);
+  patchOnce = std::make_unique<std::once_flag[]>(static_cast<std::size_t>(ptex));
   if (triangular()) return;
   const Far::PatchTable& table = *patches;
-  for (int a = 0; a < table.GetNumPatchArrays(); ++a) {
-    const Far::PatchDescriptor::Type type = table.GetPatchArrayDescriptor(a).GetType();
-    for (int i = 0; i < table.GetNumPatches(a); ++i) {
-      const Far::PatchParam param = table.GetPatchParam(a, i);
-      const int face = param.GetFaceId();
-      double u0 = 0.0, v0 = 0.0, u1 = 1.0, v1 = 1.0;
-      param.Unnormalize(u0, v0);
-      param.Unnormalize(u1, v1);
-      PatchBounds pb;
-      pb.domain = {u0, u1, v0, v1};
-      if (type == Far::PatchDescriptor::REGULAR) {
-        std::array<Vec3, 16> samples;  // 4 a + b at (kSampleAt[a], kSampleAt[b])
-        for (int sa = 0; sa < 4; ++sa)
-          for (int sb = 0; sb < 4; ++sb) {
-            const double u = u0 + (u1 - u0) * kSampleAt[sa], v = v0 + (v1 - v0) * kSampleAt[sb];
-            samples[4 * sa + sb] = evaluate(face, u, v, 0).p;
-          }
-        const Eigen::Matrix4d& inv = bezierFromSamples();
-        std::vector<Vec3> poles(16, Vec3::Zero());  // 4 i + j, i along u
-        for (int i = 0; i < 4; ++i)
-          for (int j = 0; j < 4; ++j) {
-            for (int a = 0; a < 4; ++a)
-              for (int b = 0; b < 4; ++b) poles[4 * i + j] += inv(i, a) * inv(j, b) * samples[4 * a + b];
-            pb.box.add(poles[4 * i + j]);
-          }
-        pb.cone = normalCone(NurbsSurface(3, 3, {u0, u0, u0, u0, u1, u1, u1, u1}, {v0, v0, v0, v0, v1, v1, v1, v1},
-                                          4, 4, poles));
-      } else {
-        for (const int cv : table.GetPatchVertices(a, i)) pb.box.add(Vec3(points[cv].x, points[cv].y, points[cv].z));
-      }
-      ptexPatches[face].push_back(pb);
-      addBreak(ptexBreaksU[face], u0);
-      addBreak(ptexBreaksU[face], u1);
-      addBreak(ptexBreaksV[face], v0);
-      addBreak(ptexBreaksV[face], v1);
-    }
+  for (int a = 0; a < table.GetNumPatchArrays(); ++a)
+    for (int i = 0; i < table.GetNumPatches(a); ++i) ++patchStart[table.GetPatchParam(a, i).GetFaceId() + 1];
+  for (int f = 0; f < ptex; ++f) patchStart[f + 1] += patchStart[f];
+  patchOf.resize(static_cast<std::size_t>(patchStart[ptex]));
+  std::vector<int> fill(patchStart.begin(), patchStart.end() - 1);
+  for (int a = 0; a < table.GetNumPatchArrays(); ++a)
+    for (int i = 0; i < table.GetNumPatches(a); ++i) patchOf[fill[table.GetPatchParam(a, i).GetFaceId()]++] = {a, i};
+}
+
+std::vector<double> SubdivisionSurface::Impl::breaks(int face, bool alongU) const {
+  std::vector<double> xs;
+  for (int k = patchStart[face]; k < patchStart[face + 1]; ++k) {
+    const Far::PatchParam param = patches->GetPatchParam(patchOf[k].first, patchOf[k].second);
+    double u0 = 0.0, v0 = 0.0, u1 = 1.0, v1 = 1.0;
+    param.Unnormalize(u0, v0);
+    param.Unnormalize(u1, v1);
+    addBreak(xs, alongU ? u0 : v0);
+    addBreak(xs, alongU ? u1 : v1);
   }
-  for (int f = 0; f < ptex; ++f) {
-    sortUnique(ptexBreaksU[f]);
-    sortUnique(ptexBreaksV[f]);
+  sortUnique(xs);
+  return xs;
+}
+
+void SubdivisionSurface::Impl::boundPatches(int face) const {
+  const Far::PatchTable& table = *patches;
+  std::vector<PatchBounds>& out = ptexPatches[face];
+  out.reserve(static_cast<std::size_t>(patchStart[face + 1] - patchStart[face]));
+  for (int k = patchStart[face]; k < patchStart[face + 1]; ++k) {
+    const auto [a, i] = patchOf[k];
+    const Far::PatchParam param = table.GetPatchParam(a, i);
+    double u0 = 0.0, v0 = 0.0, u1 = 1.0, v1 = 1.0;
+    param.Unnormalize(u0, v0);
+    param.Unnormalize(u1, v1);
+    PatchBounds pb;
+    pb.domain = {u0, u1, v0, v1};
+    if (table.GetPatchArrayDescriptor(a).GetType() == Far::PatchDescriptor::REGULAR) {
+      std::array<Vec3, 16> samples;  // 4 a + b at (kSampleAt[a], kSampleAt[b])
+      for (int sa = 0; sa < 4; ++sa)
+        for (int sb = 0; sb < 4; ++sb) {
+          const double u = u0 + (u1 - u0) * kSampleAt[sa], v = v0 + (v1 - v0) * kSampleAt[sb];
+          samples[4 * sa + sb] = evaluate(face, u, v, 0).p;
+        }
+      const Eigen::Matrix4d& inv = bezierFromSamples();
+      std::vector<Vec3> poles(16, Vec3::Zero());  // 4 i + j, i along u
+      for (int pi = 0; pi < 4; ++pi)
+        for (int pj = 0; pj < 4; ++pj) {
+          for (int sa = 0; sa < 4; ++sa)
+            for (int sb = 0; sb < 4; ++sb) poles[4 * pi + pj] += inv(pi, sa) * inv(pj, sb) * samples[4 * sa + sb];
+          pb.box.add(poles[4 * pi + pj]);
+        }
+      pb.cone = normalCone(NurbsSurface(3, 3, {u0, u0, u0, u0, u1, u1, u1, u1}, {v0, v0, v0, v0, v1, v1, v1, v1},
+                                        4, 4, poles));
+    } else {
+      for (const int cv : table.GetPatchVertices(a, i)) pb.box.add(Vec3(points[cv].x, points[cv].y, points[cv].z));
+    }
+    out.push_back(pb);
   }
 }
 
@@ -377,7 +401,7 @@ SubdivisionSurface::SubdivisionSurface(const PolygonMesh& control, const Subdivi
       }
     }
   }
-  impl->boundPatches();
+  impl->indexPatches();
   impl_ = std::move(impl);
 }
 
@@ -391,10 +415,12 @@ SurfaceDerivs SubdivisionSurface::derivs(int ptexFace, double u, double v, int o
 
 Box3 SubdivisionSurface::bounds(int ptexFace) const { return impl_->ptexBounds[ptexFace]; }
 const std::vector<PatchBounds>& SubdivisionSurface::patches(int ptexFace) const {
-  return impl_->ptexPatches[ptexFace];
+  const Impl& m = *impl_;
+  std::call_once(m.patchOnce[ptexFace], [&] { m.boundPatches(ptexFace); });
+  return m.ptexPatches[ptexFace];
 }
-const std::vector<double>& SubdivisionSurface::breaksU(int ptexFace) const { return impl_->ptexBreaksU[ptexFace]; }
-const std::vector<double>& SubdivisionSurface::breaksV(int ptexFace) const { return impl_->ptexBreaksV[ptexFace]; }
+std::vector<double> SubdivisionSurface::breaksU(int ptexFace) const { return impl_->breaks(ptexFace, true); }
+std::vector<double> SubdivisionSurface::breaksV(int ptexFace) const { return impl_->breaks(ptexFace, false); }
 
 PtexEdgePoint SubdivisionSurface::across(int ptexFace, int edge, double t) const {
   const Impl& m = *impl_;

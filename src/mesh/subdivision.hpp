@@ -78,10 +78,10 @@ class SubdivisionSurface {
   // and normal cone come from its Bézier form (sampled and solved for, which
   // also covers boundary patches). An end-cap Gregory patch lies in its
   // control points' box and gets a cone that says nothing. Loop: none (its
-  // patches are triangles).
+  // patches are triangles). Made on the first call for that face (thread-safe).
   const std::vector<PatchBounds>& patches(int ptexFace) const;
-  const std::vector<double>& breaksU(int ptexFace) const;
-  const std::vector<double>& breaksV(int ptexFace) const;
+  std::vector<double> breaksU(int ptexFace) const;
+  std::vector<double> breaksV(int ptexFace) const;
 
   // One Face per ptex face, in ptex order, sharing this surface's tables
   // read-only (safe across threads). Named "ptex N"; sourceIndex is the
