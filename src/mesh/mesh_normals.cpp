@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/memory.hpp"
 #include "core/parallel.hpp"
 
 namespace silimp {
@@ -15,8 +16,9 @@ constexpr std::size_t kGrain = 8192;
 FaceGeometry faceGeometry(const TriMesh& mesh) {
   FaceGeometry g;
   const std::size_t nt = mesh.triangles.size();
-  g.normals.resize(nt);
-  g.areas.resize(nt);
+  // Huge pages, as the topology's arrays: a million triangles fault ~100 times, not ~6000.
+  resizeHuge(g.normals, nt);
+  resizeHuge(g.areas, nt);
   parallelFor(nt, kGrain, [&](std::size_t t0, std::size_t t1) {
     for (std::size_t t = t0; t < t1; ++t) {
       const Eigen::Vector3i& f = mesh.triangles[t];
