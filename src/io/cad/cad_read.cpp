@@ -65,7 +65,10 @@ const char* statusText(IFSelect_ReturnStatus s) {
 // What the file says it holds, for the check that it all came through:
 // its faces (STEP faces; IGES bounded and trimmed surfaces and faces, or
 // its surfaces where it has none of those) and the entities that failed
-// OCCT's checks. Counted before the reader is gone.
+// OCCT's checks made while reading (the syntactic ones: the semantic pass
+// over the whole model costs about a tenth of a load, and bad types, missing
+// parameters and dangling references are all caught while reading). Counted
+// before the reader is gone.
 bool isIgesFace(int type) { return type == 143 || type == 144 || type == 510; }
 bool isIgesSurface(int type) {
   return type == 108 || type == 114 || type == 118 || type == 120 || type == 122 || type == 128 || type == 140 ||
@@ -88,7 +91,7 @@ void countDeclared(XSControl_Reader& r, CadDocument& out) {
     }
   }
   out.declaredFaces = faces > 0 ? faces : surfaces;
-  Interface_CheckIterator checks = r.WS()->ModelCheckList();
+  Interface_CheckIterator checks = r.WS()->ModelCheckList(Standard_False);
   for (checks.Start(); checks.More(); checks.Next()) out.faultyEntities += checks.Value()->HasFailed();
 }
 
