@@ -32,14 +32,16 @@ double binomial(int n, int k) {
 template <class A, class B, class R, class Op>
 void addProduct(const Bernstein<A>& a, const Bernstein<B>& b, Bernstein<R>& out, Op op) {
   const int M = a.m + b.m, N = a.n + b.n;
+  // The v factors once (they do not depend on i, k).
+  std::vector<double> cvs(static_cast<std::size_t>(a.n + 1) * (b.n + 1));
+  for (int j = 0; j <= a.n; ++j)
+    for (int l = 0; l <= b.n; ++l) cvs[j * (b.n + 1) + l] = binomial(a.n, j) * binomial(b.n, l) / binomial(N, j + l);
   for (int i = 0; i <= a.m; ++i)
     for (int k = 0; k <= b.m; ++k) {
       const double cu = binomial(a.m, i) * binomial(b.m, k) / binomial(M, i + k);
       for (int j = 0; j <= a.n; ++j)
-        for (int l = 0; l <= b.n; ++l) {
-          const double cv = binomial(a.n, j) * binomial(b.n, l) / binomial(N, j + l);
-          out.at(i + k, j + l) += (cu * cv) * op(a.at(i, j), b.at(k, l));
-        }
+        for (int l = 0; l <= b.n; ++l)
+          out.at(i + k, j + l) += (cu * cvs[j * (b.n + 1) + l]) * op(a.at(i, j), b.at(k, l));
     }
 }
 
@@ -113,19 +115,20 @@ NormalCone coneAround(const std::vector<Vec3>& vs) {
   for (const Vec3& d : dirs) axis += d;
   if (!(axis.norm() > 1e-12 * double(dirs.size()))) return none;
   axis.normalize();
+  // The smallest cosine to `ax` (at most 1) and the first direction at it.
+  const Vec3* far = nullptr;
   auto spread = [&](const Vec3& ax) {
-    double worst = 1.0;  // smallest cosine
-    for (const Vec3& d : dirs) worst = std::min(worst, ax.dot(d));
-    return worst;
+    double worst = ax.dot(dirs.front());
+    far = &dirs.front();
+    for (const Vec3& d : dirs)
+      if (const double c = ax.dot(d); c < worst) worst = c, far = &d;
+    return std::min(1.0, worst);
   };
   // Pull the axis towards the worst direction (a few Badoiu-Clarkson steps
   // on the sphere); keep the best axis seen.
   double best = spread(axis);
   Vec3 bestAxis = axis;
   for (int it = 1; it <= 24 && best > 0.0; ++it) {
-    const Vec3* far = &dirs.front();
-    for (const Vec3& d : dirs)
-      if (axis.dot(d) < axis.dot(*far)) far = &d;
     axis = (axis + (*far - axis) / double(it + 1)).normalized();
     const double s = spread(axis);
     if (s > best) {
