@@ -5,8 +5,10 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "render/render_scene.hpp"
 
 namespace silimp {
@@ -36,14 +38,28 @@ std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
 
 bool finite(const StrokeVertex& v) { return v.p.allFinite() && v.n.allFinite() && v.uv.allFinite() && v.mesh.bary.allFinite(); }
 
+// x - x is 0 for a finite x and NaN otherwise, so one sum over the whole
+// stroke says whether any coordinate is not finite (without a branch per value).
+bool allFinite(const Stroke& s) {
+  double acc = 0.0;
+  for (const StrokeVertex& v : s.points)
+    acc += (v.p - v.p).sum() + (v.n - v.n).sum() + (v.uv - v.uv).sum() + (v.mesh.bary - v.mesh.bary).sum();
+  return acc == 0.0;
+}
+
 // Strokes enter visibility here: a non-finite vertex is an internal error
 // (debug builds stop on it); in release the stroke is cut there into its
 // finite runs, and the number of strokes cut is reported.
 int cutAtNonFinite(std::vector<Stroke>& strokes) {
+  std::vector<std::uint8_t> whole(strokes.size());
+  parallelFor(strokes.size(), 256, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i) whole[i] = allFinite(strokes[i]);
+  });
   int cut = 0;
   std::vector<Stroke> extra;
-  for (Stroke& s : strokes) {
-    if (std::all_of(s.points.begin(), s.points.end(), finite)) continue;
+  for (std::size_t k = 0; k < strokes.size(); ++k) {
+    if (whole[k]) continue;
+    Stroke& s = strokes[k];
     ++cut;
     std::vector<StrokeVertex> all = std::move(s.points);
     s.points.clear();
