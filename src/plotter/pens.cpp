@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "scene/colour.hpp"
 
 namespace silimp {
 namespace {
@@ -73,12 +74,9 @@ void setPen(PenTable& table, const std::string& spec) {
   if (!(w >= 0.05 && w <= 20.0)) throw InputError("--pen: \"" + spec + "\": width must be between 0.05 and 20 mm");
   pen.widthMm = w;
   if (b != std::string::npos) {
-    const std::string c = spec.substr(b + 1);
-    unsigned r = 0, g = 0, bl = 0;
-    if (c.size() != 7 || c[0] != '#' || std::sscanf(c.c_str() + 1, "%2x%2x%2x%n", &r, &g, &bl, &used) != 3 ||
-        used != 6)
-      throw InputError(bad);
-    pen.color = {r / 255.0, g / 255.0, bl / 255.0};
+    const std::optional<Vec3> c = parseColour(spec.substr(b + 1));
+    if (!c) throw InputError(bad);
+    pen.color = {c->x(), c->y(), c->z()};
   }
   addPen(table, pen);
 }
@@ -97,13 +95,9 @@ void mapPens(PenTable& table, const std::string& spec) {
       table.hiddenPen = n;
       continue;
     }
-    bool known = false;
-    for (int k = 0; k < kStrokeKindCount; ++k)
-      if (strokeKindName(static_cast<StrokeKind>(k)) == kind) {
-        table.kindPen[k] = n;
-        known = true;
-      }
-    if (!known)
+    const std::optional<StrokeKind> k = strokeKindNamed(kind);
+    if (k) table.kindPen[static_cast<int>(*k)] = n;
+    else
       throw InputError("--pen-map: unknown stroke kind \"" + kind +
                        "\" (expected silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric, "
                        "hidden)");

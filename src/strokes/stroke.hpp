@@ -8,14 +8,9 @@
 
 #include "core/vec.hpp"
 #include "prepared/part.hpp"
+#include "scene/stroke_kind.hpp"
 
 namespace silimp {
-
-enum class StrokeKind { Silhouette, Boundary, Crease, Isocline, Orthocline, Curvature, Isoparametric };
-constexpr int kStrokeKindCount = 7;
-
-// "silhouette", "boundary", "crease", "isocline", "orthocline", "curvature", "isoparametric".
-std::string_view strokeKindName(StrokeKind k);
 
 // A point of a triangle mesh: p = (1 - b1 - b2) V0 + b1 V1 + b2 V2 of the
 // triangle's corners.

@@ -1,4 +1,4 @@
-#include "strokes/stroke.hpp"
+#include "scene/stroke_kind.hpp"
 
 namespace silimp {
 
@@ -13,6 +13,12 @@ std::string_view strokeKindName(StrokeKind k) {
     case StrokeKind::Isoparametric: return "isoparametric";
   }
   return "unknown";
+}
+
+std::optional<StrokeKind> strokeKindNamed(std::string_view name) {
+  for (int k = 0; k < kStrokeKindCount; ++k)
+    if (strokeKindName(static_cast<StrokeKind>(k)) == name) return static_cast<StrokeKind>(k);
+  return std::nullopt;
 }
 
 }  // namespace silimp

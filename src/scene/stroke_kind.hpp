@@ -1,0 +1,18 @@
+// The kinds of line a drawing is made of: named in the style, the scene
+// JSON, the command line, the pen table and the lines JSON alike.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace silimp {
+
+enum class StrokeKind { Silhouette, Boundary, Crease, Isocline, Orthocline, Curvature, Isoparametric };
+constexpr int kStrokeKindCount = 7;
+
+// "silhouette", "boundary", "crease", "isocline", "orthocline", "curvature", "isoparametric".
+std::string_view strokeKindName(StrokeKind k);
+// The kind with that name; none for any other text.
+std::optional<StrokeKind> strokeKindNamed(std::string_view name);
+
+}  // namespace silimp
