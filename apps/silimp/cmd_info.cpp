@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/cad_model.hpp"
 #include "io/load.hpp"
+#include "scene/colour.hpp"
 #include "mesh/mesh_topology.hpp"
 
 namespace silimp::cli {
@@ -40,6 +41,7 @@ json faceJson(const Face& f) {
   j["domain"] = {d.u0, d.u1, d.v0, d.v1};
   j["periodic"] = {f.surface->periodicU(), f.surface->periodicV()};
   j["reversed"] = f.reversed;
+  if (f.color) j["color"] = colourText(*f.color);
   if (f.trim) {
     j["trim_loops"] = f.trim->loops().size();
     j["trim_curves"] = f.trim->curveCount();
@@ -98,6 +100,7 @@ int runInfo(const InfoOptions& o) {
     s << ", domain [" << d[0].get<double>() << ", " << d[1].get<double>() << "] x [" << d[2].get<double>() << ", "
       << d[3].get<double>() << "]";
     if (f["trim_loops"].get<int>() > 0) s << ", " << f["trim_loops"] << " trim loop(s)";
+    if (f.contains("color")) s << ", colour " << f["color"].get<std::string>();
     if (f.contains("name")) s << "  \"" << f["name"].get<std::string>() << "\"";
     s << "\n";
   }

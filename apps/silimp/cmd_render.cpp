@@ -22,6 +22,7 @@
 #include "render/cairo_output.hpp"
 #include "render/lines_json.hpp"
 #include "render/render_scene.hpp"
+#include "scene/colour.hpp"
 
 namespace silimp::cli {
 namespace {
@@ -40,6 +41,8 @@ struct RenderCliOptions {
   bool strict = false;
   std::optional<std::uint64_t> seed;
   std::string hidden;
+  std::string background, colorSource;
+  std::vector<std::string> kindColors;  // KIND=#rrggbb
   int scale = 2;
   PlotCliOptions plot;
   CommonOptions common;
@@ -130,6 +133,25 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
   if (o.seed) s.seed = *o.seed;
   if (o.hidden == "drop") s.hidden = HiddenStyle::Drop;
   if (o.hidden == "dashed") s.hidden = HiddenStyle::Dashed;
+  if (o.background == "none") {
+    s.clearBackground = true;
+  } else if (!o.background.empty()) {
+    const std::optional<Vec3> c = parseColour(o.background);
+    if (!c) throw InputError("--background: expected #rrggbb or none, got \"" + o.background + "\"");
+    s.background = *c;
+    s.clearBackground = false;
+  }
+  for (const std::string& spec : o.kindColors) {
+    const std::size_t eq = spec.find('=');
+    const std::optional<StrokeKind> k = strokeKindNamed(std::string_view(spec).substr(0, eq));
+    const std::optional<Vec3> c = eq == std::string::npos ? std::nullopt : parseColour(spec.substr(eq + 1));
+    if (!k || !c)
+      throw InputError("--color: expected KIND=#rrggbb (KIND: silhouette, boundary, crease, isocline, orthocline, "
+                       "curvature, isoparametric), got \"" + spec + "\"");
+    s.kindColors[static_cast<int>(*k)] = *c;
+  }
+  if (o.colorSource == "ink") s.colors = ColorSource::Ink;
+  if (o.colorSource == "file") s.colors = ColorSource::File;
 }
 
 // One-line progress bar on stderr, redrawn in place.
@@ -267,6 +289,13 @@ const CommandRegistration reg(
           ->check(seedNumber());
       sub.add_option("--hidden", o->hidden, "Hidden lines: drop, or dashed (grey dashes)")
           ->check(CLI::IsMember({"drop", "dashed"}));
+      sub.add_option("--background", o->background, "Background colour #rrggbb, or none (transparent PNG; no background "
+                                                     "in SVG and PDF) (scene: style.background)");
+      sub.add_option("--color", o->kindColors, "KIND=#rrggbb: the colour of one kind of line (repeatable; scene: "
+                                               "style.colors)");
+      sub.add_option("--colors", o->colorSource, "Line colours: ink (each kind's), or file (the faces' colours from "
+                                                 "STEP/IGES and objects[].color, else ink) (scene: style.color_source)")
+          ->check(CLI::IsMember({"ink", "file"}));
       sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
       sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));
       addPlotOptions(sub, o->plot);

@@ -14,6 +14,7 @@
 #include "io/load.hpp"
 #include "io/surface_json.hpp"
 #include "io/units.hpp"
+#include "scene/colour.hpp"
 #include "scene/transform.hpp"
 
 namespace silimp {
@@ -38,6 +39,12 @@ bool boolean(const json& j, const std::string& where) {
 std::string string(const json& j, const std::string& where) {
   if (!j.is_string()) fail(where, "expected a string");
   return j.get<std::string>();
+}
+
+Vec3 colour(const json& j, const std::string& where) {
+  const std::optional<Vec3> c = j.is_string() ? parseColour(j.get<std::string>()) : std::nullopt;
+  if (!c) fail(where, "expected a colour \"#rrggbb\"");
+  return *c;
 }
 
 Vec3 vec3(const json& j, const std::string& where) {
@@ -129,7 +136,8 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   checkKeys(j, where,
             {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
              "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
-             "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed"});
+             "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed", "background",
+             "colors", "color_source"});
   auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = boolean(j.at(k), where + "." + k); };
   auto count = [&](const char* k, int& v) { if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000); };
   auto real = [&](const char* k, double& v, double lo, double hi) {
@@ -174,6 +182,26 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
     if (!j.at("seed").is_number_unsigned()) fail(where + ".seed", "expected a non-negative integer");
     s.seed = j.at("seed").get<std::uint64_t>();
   }
+  if (j.contains("background")) {
+    s.clearBackground = j.at("background") == "none";
+    if (!s.clearBackground) s.background = colour(j.at("background"), where + ".background");
+  }
+  if (j.contains("colors")) {
+    const json& c = j.at("colors");
+    if (!c.is_object()) fail(where + ".colors", "expected an object of stroke kinds and \"#rrggbb\" colours");
+    for (const auto& [name, value] : c.items()) {
+      const std::optional<StrokeKind> k = strokeKindNamed(name);
+      if (!k)
+        fail(where + ".colors." + name,
+             "not a stroke kind (silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric)");
+      s.kindColors[static_cast<int>(*k)] = colour(value, where + ".colors." + name);
+    }
+  }
+  if (j.contains("color_source")) {
+    const std::string c = string(j.at("color_source"), where + ".color_source");
+    if (c != "ink" && c != "file") fail(where + ".color_source", "expected \"ink\" or \"file\"");
+    s.colors = c == "file" ? ColorSource::File : ColorSource::Ink;
+  }
 }
 
 void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
@@ -203,7 +231,9 @@ void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
 SceneObject parseObject(const json& j, const std::string& where, const std::filesystem::path& base,
                         std::map<std::string, SceneObject>& cache, double sceneMeters) {
   if (!j.is_object()) fail(where, "expected an object");
-  checkKeys(j, where, {"name", "file", "surface", "surfaces", "subdivision", "select", "transform", "transparent", "importance"});
+  checkKeys(j, where,
+            {"name", "file", "surface", "surfaces", "subdivision", "select", "transform", "transparent", "importance",
+             "color"});
   SceneObject obj;
   const int sources = int(j.contains("file")) + int(j.contains("surface")) + int(j.contains("surfaces"));
   if (sources != 1) fail(where, "give exactly one of \"file\", \"surface\" or \"surfaces\"");
@@ -238,6 +268,7 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
   if (obj.name.empty()) obj.name = where;
   if (j.contains("transparent")) obj.transparent = boolean(j.at("transparent"), where + ".transparent");
   if (j.contains("importance")) obj.importance = boolean(j.at("importance"), where + ".importance");
+  if (j.contains("color")) obj.color = colour(j.at("color"), where + ".color");
   // Objects from files in another length unit are scaled into the scene's,
   // before their own transform (which is written in scene units).
   if (sceneMeters > 0.0 && obj.metersPerUnit > 0.0 && std::abs(obj.metersPerUnit / sceneMeters - 1.0) > 1e-12)

@@ -17,17 +17,20 @@ namespace silimp {
 namespace {
 
 void draw(cairo_t* cr, const Drawing& d) {
-  cairo_set_source_rgb(cr, d.background.r, d.background.g, d.background.b);
-  cairo_paint(cr);
+  if (!d.clearBackground) {
+    cairo_set_source_rgb(cr, d.background.r, d.background.g, d.background.b);
+    cairo_paint(cr);
+  }
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   for (const DrawGroup& g : d.groups) {
-    cairo_set_source_rgb(cr, g.color.r, g.color.g, g.color.b);
     if (g.dash.empty()) cairo_set_dash(cr, nullptr, 0, 0.0);
     else cairo_set_dash(cr, g.dash.data(), static_cast<int>(g.dash.size()), 0.0);
     for (const DrawPath& p : g.paths) {
       if (p.points.size() < 2) continue;
+      const Rgb& c = p.color ? *p.color : g.color;
+      cairo_set_source_rgb(cr, c.r, c.g, c.b);
       cairo_new_path(cr);
       cairo_move_to(cr, p.points[0].x(), p.points[0].y());
       for (std::size_t i = 1; i < p.points.size(); ++i) cairo_line_to(cr, p.points[i].x(), p.points[i].y());

@@ -3,6 +3,7 @@
 // Plumbing (the output side of paper §4).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct Rgb {
 struct DrawPath {
   std::vector<Vec2> points;  // output pixels, y down
   double width = 0.0;        // stroked groups: this path's pen width; 0: the group's
+  std::optional<Rgb> color;  // this path's colour (the colour of its face); none: the group's
 };
 
 struct DrawGroup {
@@ -33,6 +35,7 @@ struct DrawGroup {
 struct Drawing {
   int width = 0, height = 0;
   Rgb background{1.0, 1.0, 1.0};
+  bool clearBackground = false;  // no background: transparent PNG, SVG and PDF without one
   std::vector<DrawGroup> groups;  // drawn in order (later on top)
   std::size_t pathCount() const;
   std::size_t pointCount() const;

@@ -13,6 +13,8 @@ constexpr StrokeKind kOrder[kStrokeKindCount] = {StrokeKind::Orthocline, StrokeK
                                                  StrokeKind::Crease,     StrokeKind::Boundary,
                                                  StrokeKind::Silhouette};
 
+Rgb rgb(const Vec3& c) { return {c.x(), c.y(), c.z()}; }
+
 bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == StrokeKind::Curvature; }
 
 // Filled outline of a variable-width polyline: (x, y, half-width) points,
@@ -45,8 +47,29 @@ StrokeStyle strokeStyleFor(const Style& s) {
   set(StrokeKind::Orthocline, {0.2, 0.2, 0.2}, 0.8 * L, 0.15, true, false);
   set(StrokeKind::Curvature, {0.12, 0.12, 0.12}, L, 0.25, true, false);
   set(StrokeKind::Isoparametric, {0.3, 0.3, 0.3}, 0.6 * L, 0.5, true, false);
+  for (int k = 0; k < kStrokeKindCount; ++k)
+    if (const std::optional<Vec3>& c = s.kindColors[k]) {
+      st.kinds[k].color = rgb(*c);
+      st.kinds[k].colorGiven = true;
+    }
   st.hidden = s.hidden;
   st.threshold = s.threshold;
+  st.background = rgb(s.background);
+  st.clearBackground = s.clearBackground;
+  return st;
+}
+
+StrokeStyle strokeStyleFor(const PreparedScene& scene) {
+  StrokeStyle st = strokeStyleFor(scene.scene().style);
+  if (scene.scene().style.colors != ColorSource::File) return st;
+  st.partColors.resize(static_cast<std::size_t>(scene.partCount()));
+  for (const SurfacePart& p : scene.surfaces()) {
+    const std::optional<Vec3>& own = p.face->color;
+    const std::optional<Vec3>& object = scene.scene().objects[p.object].color;
+    if (own || object) st.partColors[p.id.index] = rgb(own ? *own : *object);
+  }
+  for (const MeshPart& m : scene.meshes())
+    if (const std::optional<Vec3>& c = scene.scene().objects[m.object].color) st.partColors[m.id.index] = rgb(*c);
   return st;
 }
 
@@ -68,6 +91,8 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
   Drawing d;
   d.width = width;
   d.height = height;
+  d.background = style.background;
+  d.clearBackground = style.clearBackground;
   const bool dashed = style.hidden == HiddenStyle::Dashed;
   // Group index per kind, visible and hidden.
   int visibleGroup[kStrokeKindCount], hiddenGroup[kStrokeKindCount];
@@ -110,12 +135,15 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
       continue;
     }
     DrawGroup& g = d.groups[visibleGroup[static_cast<int>(k)]];
+    const std::size_t part = static_cast<std::size_t>(strokes[piece.stroke].part.index);
+    const std::optional<Rgb> colour =
+        !ks.colorGiven && part < style.partColors.size() ? style.partColors[part] : std::nullopt;
     if (!ks.variable) {
       if (!(ks.width >= style.minWidth)) continue;
       std::vector<Vec2> pts;
       for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
       pts = simplifyPolyline<2>(pts, style.simplify);
-      if (pts.size() >= 2) g.paths.push_back({std::move(pts), 0.0});
+      if (pts.size() >= 2) g.paths.push_back({std::move(pts), 0.0, colour});
       continue;
     }
     // Variable width: runs where the pen is wide enough, each a filled outline.
@@ -125,7 +153,7 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
         std::vector<Vec3> c = simplifyPolyline<3>(run, style.simplify);
         double len = 0.0;
         for (std::size_t i = 1; i < c.size(); ++i) len += (c[i].head<2>() - c[i - 1].head<2>()).norm();
-        if (len > 0.25) g.paths.push_back({outline(c), 0.0});
+        if (len > 0.25) g.paths.push_back({outline(c), 0.0, colour});
       }
       run.clear();
     };

@@ -19,6 +19,7 @@ struct KindStyle {
   double floor = 1.0;   // fraction of the width at zero importance / tone
   bool variable = false;  // width follows importance or tone, ends tapered (drawn as filled outlines)
   bool dashHidden = false;  // with HiddenStyle::Dashed, its hidden parts are drawn dashed
+  bool colorGiven = false;  // the style names this kind's colour: the faces' colours do not replace it
 };
 
 struct StrokeStyle {
@@ -31,6 +32,11 @@ struct StrokeStyle {
   double taper = 0.2;          // fraction of a stroke's length over which each end tapers
   double minWidth = 0.08;      // thinnest pen (pixels): tapered tips end at it
   double simplify = 0.1;       // Douglas-Peucker tolerance in pixels
+  Rgb background{1.0, 1.0, 1.0};
+  bool clearBackground = false;
+  // Per part (PartId index): the colour its visible lines take, unless their
+  // kind's colour is given; empty, or none for a part: the kind's ink.
+  std::vector<std::optional<Rgb>> partColors;
   const KindStyle& of(StrokeKind k) const { return kinds[static_cast<int>(k)]; }
 };
 
@@ -39,6 +45,9 @@ struct StrokeStyle {
 // by importance and shading strokes (orthoclines) by tone, at
 // Style::lineWidth, tapered.
 StrokeStyle strokeStyleFor(const Style& style);
+// The same, with the parts' colours when the style takes colours from the
+// files (Style::colors): a face's own colour, else its object's.
+StrokeStyle strokeStyleFor(const PreparedScene& scene);
 
 // Pen width of a stroke of kind k at a vertex lying at fraction `arc` of
 // the whole stroke's length; 0 where the stroke is not drawn (importance

@@ -59,8 +59,9 @@ std::string svgDocument(const Drawing& d) {
   out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + std::to_string(d.width) +
          "\" height=\"" + std::to_string(d.height) + "\" viewBox=\"0 0 " + std::to_string(d.width) + " " +
          std::to_string(d.height) + "\">\n";
-  out += "<rect width=\"" + std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" fill=\"" +
-         svgColour(d.background) + "\"/>\n";
+  if (!d.clearBackground)
+    out += "<rect width=\"" + std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" fill=\"" +
+           svgColour(d.background) + "\"/>\n";
   for (const DrawGroup& g : d.groups) {
     // A kind that is off, or has nothing visible, writes no group.
     if (std::none_of(g.paths.begin(), g.paths.end(), [](const DrawPath& p) { return p.points.size() >= 2; })) continue;
@@ -93,6 +94,7 @@ std::string svgDocument(const Drawing& d) {
       }
       if (g.filled) out += 'Z';
       out += '"';
+      if (p.color) out += (g.filled ? " fill=\"" : " stroke=\"") + svgColour(*p.color) + '"';
       if (!g.filled && p.width > 0.0) {
         out += " stroke-width=\"";
         appendNumber(out, p.width, 3);

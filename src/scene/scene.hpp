@@ -3,6 +3,7 @@
 // Plain data; io/scene_json.hpp reads it, render/ draws it (paper §3–4, Fig. 12).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "mesh/trimesh.hpp"
 #include "nurbs/face.hpp"
+#include "scene/stroke_kind.hpp"
 
 namespace silimp {
 
@@ -23,6 +25,7 @@ struct SceneObject {
   bool importance = true;         // false: no importance/shading strokes, only lines
   std::vector<std::string> warnings;  // what loading skipped, and why
   double metersPerUnit = 0.0;     // length unit of the source file (0: not stated)
+  std::optional<Vec3> color;      // RGB in [0, 1]: for faces whose file gives none (scene JSON objects[].color)
   Box3 bounds() const;
 };
 
@@ -44,6 +47,9 @@ struct Light {
 
 enum class SeedPlacement { Random, Stratified, BlueNoise };
 enum class HiddenStyle { Drop, Dashed };
+// Where the lines' colours come from: each kind's ink, or the colours the
+// files give their faces (and the scene its objects), falling back to ink.
+enum class ColorSource { Ink, File };
 
 // What to draw and how (paper §3: importance strokes along isoclines, cosine
 // shading strokes along orthoclines; plus silhouettes, boundaries, creases).
@@ -66,6 +72,11 @@ struct Style {
   double lineWidth = 1.0;      // base stroke width in output pixels
   double silhouetteWidth = 2.0;
   std::uint64_t seed = 1;
+  // Colours, RGB in [0, 1].
+  Vec3 background{1.0, 1.0, 1.0};
+  bool clearBackground = false;  // no background at all: a transparent PNG, an SVG or PDF without one
+  std::array<std::optional<Vec3>, kStrokeKindCount> kindColors;  // unset: the kind's own ink
+  ColorSource colors = ColorSource::Ink;
 };
 
 struct Scene {

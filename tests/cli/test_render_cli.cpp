@@ -15,9 +15,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <thread>
 
 #include "support/test_support.hpp"
@@ -140,6 +142,91 @@ TEST(RenderCli, NoEmptyGroups) {
     EXPECT_NE(s.substr(at, end - at).find("<path"), std::string::npos) << s.substr(at, 80);
   }
   EXPECT_EQ(groups, 1) << s.substr(0, 600);  // the silhouettes only
+}
+
+// The text of group `id` in an SVG ("" when it has none).
+std::string svgGroup(const std::string& svg, const std::string& id) {
+  const std::size_t at = svg.find("<g id=\"" + id + "\"");
+  if (at == std::string::npos) return "";
+  return svg.substr(at, svg.find("</g>", at) - at);
+}
+int occurrences(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+// Colours: the background (or none), a kind's colour, and with --colors
+// file each object's colour from the scene JSON on its own lines only; a
+// kind whose colour is given keeps it.
+TEST(RenderCli, ColoursOfTheBackgroundKindsAndObjects) {
+  TempDir t;
+  const std::string scene = t.write("two.json", R"({"objects": [
+      {"name": "ball", "surface": {"type": "sphere", "radius": 1}, "color": "#ff8000"},
+      {"name": "ring", "surface": {"type": "torus", "center": [2.6, 0, 0], "major": 0.9, "minor": 0.3}}],
+    "style": {"isoclines": 300, "orthoclines": 0, "color_source": "file"}})");
+  const std::string svg = t.file("c.svg"), png = t.file("c.png");
+  const RunResult r = runSilimp({"render", scene, "-o", svg, "--background", "none", "--color", "silhouette=#00ff00",
+                                 "--width", "240", "--height", "120", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string s = slurp(svg);
+  EXPECT_EQ(s.find("<rect"), std::string::npos);
+  const std::string silhouettes = svgGroup(s, "silhouette"), isoclines = svgGroup(s, "isocline");
+  EXPECT_NE(silhouettes.find("stroke=\"#00ff00\""), std::string::npos) << silhouettes.substr(0, 200);
+  EXPECT_EQ(silhouettes.find("#ff8000"), std::string::npos);
+  // The ball's isoclines in its colour, the ring's (no colour) in the group's.
+  const int paths = occurrences(isoclines, "<path"), orange = occurrences(isoclines, "fill=\"#ff8000\"");
+  EXPECT_GT(orange, 0);
+  EXPECT_LT(orange, paths);
+
+  const RunResult ink = runSilimp({"render", scene, "-o", svg, "--colors", "ink", "--background", "#102030", "--width",
+                                   "240", "--height", "120", "--quiet"});
+  ASSERT_EQ(ink.status, 0) << ink.err;
+  const std::string s2 = slurp(svg);
+  EXPECT_NE(s2.find("<rect width=\"240\" height=\"120\" fill=\"#102030\"/>"), std::string::npos);
+  EXPECT_EQ(s2.find("#ff8000"), std::string::npos);
+
+  for (const char* bad : {"--background=white", "--color=outline=#000000", "--color=crease=#12345", "--colors=paint"}) {
+    const RunResult b = runSilimp({"render", scene, "-o", png, bad, "--quiet"});
+    EXPECT_EQ(b.status, 2) << bad << ": " << b.err;
+    EXPECT_EQ(lines(b.err), 1) << b.err;
+    EXPECT_FALSE(fs::exists(png)) << bad;
+  }
+}
+
+// --colors file on a STEP file: every line takes a colour the file's
+// COLOUR_RGB entries give (read here from the text, not through OCCT).
+TEST(RenderCli, FileColoursComeFromTheStepFile) {
+  SILIMP_NEED_SHARED_DATA();
+  const std::string step = sharedData("cad/step/trj2_io1-ca-214.stp");
+  std::set<std::string> given;
+  const std::string text = slurp(step);
+  for (std::size_t at = text.find("COLOUR_RGB("); at != std::string::npos; at = text.find("COLOUR_RGB(", at + 1)) {
+    double c[3];
+    const std::size_t comma = text.find(',', at);
+    ASSERT_EQ(std::sscanf(text.c_str() + comma + 1, "%lf,%lf,%lf", &c[0], &c[1], &c[2]), 3);
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "#%02x%02x%02x", int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)),
+                  int(std::lround(c[2] * 255)));
+    given.insert(hex);
+  }
+  ASSERT_FALSE(given.empty());
+  TempDir t;
+  const std::string svg = t.file("trj2.svg");
+  const RunResult r = runSilimp({"render", step, "-o", svg, "--colors", "file", "--width", "200", "--quiet"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string s = slurp(svg);
+  std::set<std::string> used;
+  int paths = 0;
+  for (std::size_t at = s.find("<path"); at != std::string::npos; at = s.find("<path", at + 1)) {
+    ++paths;
+    const std::string path = s.substr(at, s.find("/>", at) - at);
+    for (const char* attr : {" fill=\"", " stroke=\""})
+      if (const std::size_t c = path.find(attr); c != std::string::npos) used.insert(path.substr(c + std::strlen(attr), 7));
+  }
+  ASSERT_GT(paths, 0);
+  EXPECT_GE(used.size(), 2u);
+  for (const std::string& c : used) EXPECT_TRUE(given.count(c)) << c << " is not a colour of the file";
 }
 
 // One side alone: the other follows the framed scene, so the drawing keeps

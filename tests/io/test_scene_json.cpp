@@ -92,6 +92,27 @@ TEST_F(SceneJson, CameraLightsStyleOutput) {
   EXPECT_EQ(s.height, 200);
 }
 
+TEST_F(SceneJson, ColoursOfTheBackgroundKindsAndObjects) {
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}, "color": "#FF8000"},
+                                        {"surface": {"type": "sphere"}}],
+      "style": {"background": "#102030", "colors": {"silhouette": "#00ff00", "isocline": "#000080"},
+                "color_source": "file"}})");
+  EXPECT_NEAR((s.style.background - Vec3(16, 32, 48) / 255.0).norm(), 0.0, 1e-15);
+  EXPECT_FALSE(s.style.clearBackground);
+  ASSERT_TRUE(s.style.kindColors[static_cast<int>(StrokeKind::Silhouette)]);
+  EXPECT_EQ(*s.style.kindColors[static_cast<int>(StrokeKind::Silhouette)], Vec3(0, 1, 0));
+  ASSERT_TRUE(s.style.kindColors[static_cast<int>(StrokeKind::Isocline)]);
+  EXPECT_EQ(*s.style.kindColors[static_cast<int>(StrokeKind::Isocline)], Vec3(0, 0, 128 / 255.0));
+  EXPECT_FALSE(s.style.kindColors[static_cast<int>(StrokeKind::Boundary)]);
+  EXPECT_EQ(s.style.colors, ColorSource::File);
+  ASSERT_TRUE(s.objects[0].color);
+  EXPECT_EQ(*s.objects[0].color, Vec3(1, 128 / 255.0, 0));
+  EXPECT_FALSE(s.objects[1].color);
+  const Scene clear = parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"background": "none"}})");
+  EXPECT_TRUE(clear.style.clearBackground);
+  EXPECT_EQ(clear.style.colors, ColorSource::Ink);
+}
+
 struct Bad {
   const char* name;
   const char* text;
@@ -123,6 +144,15 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"placement", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"placement": "grid"}})",
             "style.placement"},
         Bad{"size", R"({"objects": [{"surface": {"type": "torus"}}], "output": {"width": 100000}})", "output.width"},
+        Bad{"background", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"background": "white"}})",
+            "style.background"},
+        Bad{"kindcolour", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"outline": "#000000"}}})",
+            "style.colors.outline"},
+        Bad{"colourtext", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"crease": "#12345"}}})",
+            "style.colors.crease"},
+        Bad{"colorsource", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"color_source": "paint"}})",
+            "style.color_source"},
+        Bad{"objectcolour", R"({"objects": [{"surface": {"type": "torus"}, "color": [1, 0, 0]}]})", ".color"},
         Bad{"singular", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"scale": 0}}]})", "scale"},
         Bad{"affine", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"matrix":
             [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}}]})", "affine"}),

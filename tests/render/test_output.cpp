@@ -5,10 +5,13 @@
 // and the surfaces (loaded again from the file) evaluated at its (u, v).
 #include <gtest/gtest.h>
 
+#include <cairo.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 #include <set>
 
@@ -517,6 +520,57 @@ INSTANTIATE_TEST_SUITE_P(All, RenderOutput,
                          ::testing::Values(Case{"orthographic", false, false}, Case{"perspective", true, false},
                                            Case{"dashed", false, true}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Colours as the writers put them: no background at all when it is clear
+// (the PNG's corner has alpha 0, the SVG no <rect>), a path's own colour
+// over its group's, read back by Cairo's PNG decoder and the XML reader.
+TEST(DrawingColours, ClearBackgroundAndPathColours) {
+  Drawing d;
+  d.width = 40;
+  d.height = 30;
+  d.clearBackground = true;
+  DrawGroup fill;
+  fill.id = "isocline";
+  fill.filled = true;
+  fill.color = {0.5, 0.5, 0.5};
+  fill.paths.push_back({{{10, 10}, {20, 10}, {20, 20}, {10, 20}}, 0.0, Rgb{1.0, 0.0, 0.0}});
+  fill.paths.push_back({{{25, 10}, {35, 10}, {35, 20}, {25, 20}}, 0.0, std::nullopt});
+  d.groups.push_back(fill);
+  TempDir t;
+  const std::string png = t.file("c.png"), svg = t.file("c.svg");
+  writePng(d, png);
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  ASSERT_EQ(cairo_image_surface_get_format(s), CAIRO_FORMAT_ARGB32);
+  cairo_surface_flush(s);
+  const auto pixel = [&](int x, int y) {
+    std::uint32_t px;
+    std::memcpy(&px, cairo_image_surface_get_data(s) + y * cairo_image_surface_get_stride(s) + 4 * x, 4);
+    return px;  // premultiplied ARGB
+  };
+  EXPECT_EQ(pixel(1, 1) >> 24, 0u) << "the corner is not transparent";
+  EXPECT_EQ(pixel(15, 15), 0xffff0000u) << std::hex << pixel(15, 15);  // the path's red
+  EXPECT_EQ(pixel(30, 15), 0xff808080u) << std::hex << pixel(30, 15);  // the group's grey
+  cairo_surface_destroy(s);
+
+  writeSvg(d, svg);
+  const XmlElement root = parseXml(readFile(svg));
+  for (const XmlElement& e : root.children) EXPECT_NE(e.name, "rect");
+  ASSERT_EQ(root.children.size(), 1u);
+  const XmlElement& g = root.children[0];
+  EXPECT_EQ(g.attr("fill"), "#808080");
+  ASSERT_EQ(g.children.size(), 2u);
+  EXPECT_EQ(g.children[0].attr("fill"), "#ff0000");
+  EXPECT_EQ(g.children[1].attr("fill"), "");
+
+  d.clearBackground = false;
+  d.background = {16 / 255.0, 32 / 255.0, 48 / 255.0};
+  writeSvg(d, svg);
+  const XmlElement opaque = parseXml(readFile(svg));
+  ASSERT_FALSE(opaque.children.empty());
+  EXPECT_EQ(opaque.children[0].name, "rect");
+  EXPECT_EQ(opaque.children[0].attr("fill"), "#102030");
+}
 
 // The checkers themselves: broken documents are rejected by the XML reader
 // and by rsvg-convert (so either catches a malformed SVG).
