@@ -146,8 +146,7 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
     const std::optional<StrokeKind> k = strokeKindNamed(std::string_view(spec).substr(0, eq));
     const std::optional<Vec3> c = eq == std::string::npos ? std::nullopt : parseColour(spec.substr(eq + 1));
     if (!k || !c)
-      throw InputError("--color: expected KIND=#rrggbb (KIND: silhouette, boundary, crease, isocline, orthocline, "
-                       "curvature, isoparametric), got \"" + spec + "\"");
+      throw InputError("--color: expected KIND=#rrggbb (KIND: " + strokeKindNames() + "), got \"" + spec + "\"");
     s.kindColors[static_cast<int>(*k)] = *c;
   }
   if (o.colorSource == "ink") s.colors = ColorSource::Ink;

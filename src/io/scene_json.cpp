@@ -191,9 +191,7 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
     if (!c.is_object()) fail(where + ".colors", "expected an object of stroke kinds and \"#rrggbb\" colours");
     for (const auto& [name, value] : c.items()) {
       const std::optional<StrokeKind> k = strokeKindNamed(name);
-      if (!k)
-        fail(where + ".colors." + name,
-             "not a stroke kind (silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric)");
+      if (!k) fail(where + ".colors." + name, "not a stroke kind (" + strokeKindNames() + ")");
       s.kindColors[static_cast<int>(*k)] = colour(value, where + ".colors." + name);
     }
   }

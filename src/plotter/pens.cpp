@@ -76,7 +76,7 @@ void setPen(PenTable& table, const std::string& spec) {
   if (b != std::string::npos) {
     const std::optional<Vec3> c = parseColour(spec.substr(b + 1));
     if (!c) throw InputError(bad);
-    pen.color = {c->x(), c->y(), c->z()};
+    pen.color = rgbOf(*c);
   }
   addPen(table, pen);
 }
@@ -96,11 +96,8 @@ void mapPens(PenTable& table, const std::string& spec) {
       continue;
     }
     const std::optional<StrokeKind> k = strokeKindNamed(kind);
-    if (k) table.kindPen[static_cast<int>(*k)] = n;
-    else
-      throw InputError("--pen-map: unknown stroke kind \"" + kind +
-                       "\" (expected silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric, "
-                       "hidden)");
+    if (!k) throw InputError("--pen-map: unknown stroke kind \"" + kind + "\" (expected " + strokeKindNames() + ", hidden)");
+    table.kindPen[static_cast<int>(*k)] = n;
   }
 }
 

@@ -14,6 +14,7 @@ namespace silimp {
 struct Rgb {
   double r = 0, g = 0, b = 0;
 };
+inline Rgb rgbOf(const Vec3& c) { return {c.x(), c.y(), c.z()}; }
 
 // A polyline (stroked with the group's pen, or `width` when > 0) or a closed
 // outline (filled with the group's colour, non-zero winding).

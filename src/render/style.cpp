@@ -13,8 +13,6 @@ constexpr StrokeKind kOrder[kStrokeKindCount] = {StrokeKind::Orthocline, StrokeK
                                                  StrokeKind::Crease,     StrokeKind::Boundary,
                                                  StrokeKind::Silhouette};
 
-Rgb rgb(const Vec3& c) { return {c.x(), c.y(), c.z()}; }
-
 bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == StrokeKind::Curvature; }
 
 // Filled outline of a variable-width polyline: (x, y, half-width) points,
@@ -49,12 +47,12 @@ StrokeStyle strokeStyleFor(const Style& s) {
   set(StrokeKind::Isoparametric, {0.3, 0.3, 0.3}, 0.6 * L, 0.5, true, false);
   for (int k = 0; k < kStrokeKindCount; ++k)
     if (const std::optional<Vec3>& c = s.kindColors[k]) {
-      st.kinds[k].color = rgb(*c);
+      st.kinds[k].color = rgbOf(*c);
       st.kinds[k].colorGiven = true;
     }
   st.hidden = s.hidden;
   st.threshold = s.threshold;
-  st.background = rgb(s.background);
+  st.background = rgbOf(s.background);
   st.clearBackground = s.clearBackground;
   return st;
 }
@@ -66,10 +64,10 @@ StrokeStyle strokeStyleFor(const PreparedScene& scene) {
   for (const SurfacePart& p : scene.surfaces()) {
     const std::optional<Vec3>& own = p.face->color;
     const std::optional<Vec3>& object = scene.scene().objects[p.object].color;
-    if (own || object) st.partColors[p.id.index] = rgb(own ? *own : *object);
+    if (own || object) st.partColors[p.id.index] = rgbOf(own ? *own : *object);
   }
   for (const MeshPart& m : scene.meshes())
-    if (const std::optional<Vec3>& c = scene.scene().objects[m.object].color) st.partColors[m.id.index] = rgb(*c);
+    if (const std::optional<Vec3>& c = scene.scene().objects[m.object].color) st.partColors[m.id.index] = rgbOf(*c);
   return st;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/atomic_file.hpp"
+#include "scene/colour.hpp"
 
 namespace silimp {
 namespace {
@@ -45,12 +46,7 @@ void appendNumber(std::string& out, double x, int decimals = 2) {
 
 }  // namespace
 
-std::string svgColour(const Rgb& c) {
-  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
-  return buf;
-}
+std::string svgColour(const Rgb& c) { return colourText(Vec3(c.r, c.g, c.b)); }
 
 std::string svgDocument(const Drawing& d) {
   std::string out;

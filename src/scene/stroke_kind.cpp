@@ -21,4 +21,10 @@ std::optional<StrokeKind> strokeKindNamed(std::string_view name) {
   return std::nullopt;
 }
 
+std::string strokeKindNames() {
+  std::string s;
+  for (int k = 0; k < kStrokeKindCount; ++k) (s += k ? ", " : "") += strokeKindName(static_cast<StrokeKind>(k));
+  return s;
+}
+
 }  // namespace silimp

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace silimp {
@@ -14,5 +15,7 @@ constexpr int kStrokeKindCount = 7;
 std::string_view strokeKindName(StrokeKind k);
 // The kind with that name; none for any other text.
 std::optional<StrokeKind> strokeKindNamed(std::string_view name);
+// Every kind's name, in order, joined by ", " (for messages).
+std::string strokeKindNames();
 
 }  // namespace silimp
