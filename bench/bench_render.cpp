@@ -8,7 +8,8 @@
 //
 //   Render/...       in-process, from the loaded Scene (1 and 2 threads);
 //                    Render/SecondView draws another view with a kept
-//                    SceneRenderer (no importance, no fixed strokes again)
+//                    SceneRenderer (no importance, no fixed strokes again);
+//                    Render/ToneSeeds what seed counts that follow the tone add
 //   Load/...         loadScene (the STEP through the OCCT module)
 //   Process/...      `silimp render FILE -o OUT.svg --quiet` as a child process
 //   Occt/...         the baseline (silhouettes and sharp edges only)
@@ -38,6 +39,7 @@
 #include "core/parallel.hpp"
 #include "io/load.hpp"
 #include "render/render_scene.hpp"
+#include "render/seed_density.hpp"
 #include "render/svg_writer.hpp"
 #include "strokes/generate.hpp"
 
@@ -135,6 +137,14 @@ void BM_PrepareView(benchmark::State& state) {
   }
   state.counters["tessellate_ms"] = tess / double(state.iterations());
   state.counters["depth_ms"] = depth / double(state.iterations());
+}
+
+// What seed counts that follow the tone add to a view (render/seed_density.hpp):
+// the projected areas and the depth buffer's outline estimate.
+void BM_ToneSeeds(benchmark::State& state) {
+  const Fixture& f = fixture();
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(toneSeeds(*f.prepared, f.view).seeds.data());
 }
 
 void BM_Importance(benchmark::State& state) {
@@ -300,6 +310,7 @@ BENCHMARK(BM_RenderToSvg)->Name("Render/Full")->Arg(1)->Arg(2)->Unit(benchmark::
 BENCHMARK(BM_SecondView)->Name("Render/SecondView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Prepare)->Name("Render/Prepare")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PrepareView)->Name("Render/PrepareView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ToneSeeds)->Name("Render/ToneSeeds")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Importance)->Name("Render/Importance")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Strokes)->Name("Render/Strokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ViewStrokes)->Name("Render/ViewStrokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

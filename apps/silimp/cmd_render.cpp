@@ -36,7 +36,7 @@ struct RenderCliOptions {
   std::string kinds;
   bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
-  std::optional<double> length, threshold, lineWidth, silhouetteWidth;
+  std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone;
   bool absoluteLength = false;
   bool strict = false;
   std::optional<std::uint64_t> seed;
@@ -62,7 +62,7 @@ Vec3 parseVec3(const std::string& text, const char* option) {
 }
 
 // Default seed counts for kinds named in --kinds whose count is 0.
-constexpr int kDefaultCurvature = 2000, kDefaultIsoparametric = 400, kDefaultImportance = 4000;
+constexpr int kDefaultCurvature = 2000, kDefaultIsoparametric = 400;
 
 void applyKinds(const std::string& list, Style& s) {
   std::map<std::string, bool> on{{"silhouette", false}, {"boundary", false}, {"crease", false}, {"isocline", false},
@@ -80,9 +80,9 @@ void applyKinds(const std::string& list, Style& s) {
   s.silhouettes = on["silhouette"];
   s.boundaries = on["boundary"];
   s.creases = on["crease"];
-  auto count = [](bool enabled, int current, int fallback) { return enabled ? (current > 0 ? current : fallback) : 0; };
-  s.isoclines = count(on["isocline"], s.isoclines, kDefaultImportance);
-  s.orthoclines = count(on["orthocline"], s.orthoclines, kDefaultImportance);
+  auto count = [](bool enabled, int current, int fallback) { return enabled ? (current != 0 ? current : fallback) : 0; };
+  s.isoclines = count(on["isocline"], s.isoclines, Style::kFollowTone);
+  s.orthoclines = count(on["orthocline"], s.orthoclines, Style::kFollowTone);
   s.curvatureLines = count(on["curvature"], s.curvatureLines, kDefaultCurvature);
   s.isoparametric = count(on["isoparametric"], s.isoparametric, kDefaultIsoparametric);
 }
@@ -128,6 +128,7 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
     s.lengthAbsolute = o.absoluteLength;
   }
   if (o.threshold) s.threshold = *o.threshold;
+  if (o.tone) s.tone = *o.tone;
   if (o.lineWidth) s.lineWidth = *o.lineWidth;
   if (o.silhouetteWidth) s.silhouetteWidth = *o.silhouetteWidth;
   if (o.seed) s.seed = *o.seed;
@@ -236,10 +237,11 @@ int runRender(const RenderCliOptions& o) {
     if (r.strokesCut > 0)
       missing += ", " + std::to_string(r.strokesCut) + " strokes cut at non-finite points (an internal error)";
     std::fprintf(stderr,
-                 "silimp: wrote %s (%dx%d): %zu strokes, %zu visible pieces, %zu paths%s; %.0f ms "
+                 "silimp: wrote %s (%dx%d): %zu strokes (%d importance and %d shading seeds), %zu visible pieces, "
+                 "%zu paths%s; %.0f ms "
                  "(tessellation %.0f, depth %.0f, importance %.0f, strokes %.0f, visibility %.0f, style %.0f)\n",
-                 o.output.c_str(), r.camera.width(), r.camera.height(), r.strokes.size(), visible,
-                 paths, missing.c_str(),
+                 o.output.c_str(), r.camera.width(), r.camera.height(), r.strokes.size(), r.isoclineSeeds,
+                 r.orthoclineSeeds, visible, paths, missing.c_str(),
                  r.ms.tessellate + r.ms.depth + r.ms.importance + r.ms.strokes + r.ms.visibility + r.ms.style,
                  r.ms.tessellate, r.ms.depth, r.ms.importance, r.ms.strokes, r.ms.visibility, r.ms.style);
   }
@@ -272,8 +274,16 @@ const CommandRegistration reg(
       sub.add_flag("--no-creases", o->noCreases, "No crease lines");
       sub.add_flag("--no-isoclines", o->noIsoclines, "No importance strokes");
       sub.add_flag("--no-orthoclines", o->noOrthoclines, "No shading strokes");
-      sub.add_option("--isoclines", o->isoclines, "Importance strokes (seed count)")->check(numberIn(0, 10000000));
-      sub.add_option("--orthoclines", o->orthoclines, "Shading strokes (seed count)")->check(numberIn(0, 10000000));
+      sub.add_option("--isoclines", o->isoclines,
+                     "Importance strokes (seed count; default: as many as give the tone in this picture)")
+          ->check(numberIn(0, 10000000));
+      sub.add_option("--orthoclines", o->orthoclines,
+                     "Shading strokes (seed count; default: as many as give the tone in this picture)")
+          ->check(numberIn(0, 10000000));
+      sub.add_option("--tone", o->tone,
+                     "Share of each object's area on screen that its outlines and default-count strokes ink "
+                     "(scene: style.tone; default 0.12)")
+          ->check(numberIn(0.001, 1.0));
       sub.add_option("--curvature", o->curvature, "Strokes along lines of curvature (seed count)")
           ->check(numberIn(0, 10000000));
       sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")->check(numberIn(0, 10000000));

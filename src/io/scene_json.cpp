@@ -137,9 +137,18 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
             {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
              "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
              "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed", "background",
-             "colors", "color_source"});
+             "colors", "color_source", "tone"});
   auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = boolean(j.at(k), where + "." + k); };
   auto count = [&](const char* k, int& v) { if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000); };
+  // A seed count, or "auto": as many as give the tone in the picture.
+  auto seeds = [&](const char* k, int& v) {
+    if (j.contains(k) && j.at(k).is_string()) {
+      if (j.at(k).get<std::string>() != "auto") fail(where + "." + k, "expected a seed count or \"auto\"");
+      v = Style::kFollowTone;
+    } else {
+      count(k, v);
+    }
+  };
   auto real = [&](const char* k, double& v, double lo, double hi) {
     if (!j.contains(k)) return;
     v = number(j.at(k), where + "." + k);
@@ -148,14 +157,15 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   b("silhouettes", s.silhouettes);
   b("boundaries", s.boundaries);
   b("creases", s.creases);
-  count("isoclines", s.isoclines);
-  count("orthoclines", s.orthoclines);
+  seeds("isoclines", s.isoclines);
+  seeds("orthoclines", s.orthoclines);
   count("curvature", s.curvatureLines);
   count("isoparametric", s.isoparametric);
   real("length", s.strokeLength, 0.0, 1e12);
   b("length_absolute", s.lengthAbsolute);
   b("length_by_importance", s.lengthByImportance);
   real("threshold", s.threshold, 0.0, 1.0);
+  real("tone", s.tone, 0.001, 1.0);
   real("crease_angle", s.creaseAngleDegrees, 0.0, 180.0);
   real("separation", s.separation, 0.0, 1e12);
   b("inverse_shading", s.inverseShading);

@@ -112,7 +112,7 @@ void PreparedScene::build() {
   });
   // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
   const Style& style = scene_.style;
-  if (style.isoclines > 0 || style.orthoclines > 0 || style.curvatureLines > 0) fileSeams();
+  if (style.isoclines != 0 || style.orthoclines != 0 || style.curvatureLines > 0) fileSeams();
 }
 
 void PreparedScene::fileSeams() {

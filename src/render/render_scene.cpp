@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "render/seed_density.hpp"
+
 namespace silimp {
 namespace {
 
@@ -26,15 +28,28 @@ SceneRenderer::SceneRenderer(Scene scene, const RenderOptions& options) : option
   prepared_ = std::make_shared<const PreparedScene>(std::move(scene), po);
   prepareMs_.importance = msSince(t0);
   report(options_, "strokes", 0.2);
+  if (prepared_->scene().style.followsTone()) return;
   t0 = std::chrono::steady_clock::now();
   fixed_ = silimp::fixedStrokes(*prepared_);
+  kept_ = true;
   prepareMs_.strokes = msSince(t0);
 }
 
 SceneRenderer::SceneRenderer(std::shared_ptr<const PreparedScene> prepared, const RenderOptions& options)
     : options_(options), prepared_(std::move(prepared)) {
+  if (prepared_->scene().style.followsTone()) return;
   const auto t0 = std::chrono::steady_clock::now();
   fixed_ = silimp::fixedStrokes(*prepared_);
+  kept_ = true;
+  prepareMs_.strokes = msSince(t0);
+}
+
+void SceneRenderer::keepDensityOf(const ViewRequest& request) {
+  const SceneView view = prepareView(*prepared_, request, options_);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ToneSeeds tone = toneSeeds(*prepared_, view);
+  fixed_ = silimp::fixedStrokes(*prepared_, &tone);
+  kept_ = true;
   prepareMs_.strokes = msSince(t0);
 }
 
@@ -48,11 +63,23 @@ RenderResult SceneRenderer::render(const ViewRequest& request) const {
   const SceneView view = prepareView(*prepared_, request, options_);
   report(options_, "strokes", kPrepared + 0.1);
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Stroke> strokes = generateStrokes(*prepared_, fixed_, view.camera.view());
+  std::vector<Stroke> strokes;
+  int seeds[2] = {fixed_.isoclines, fixed_.orthoclines};
+  if (kept_) {
+    strokes = generateStrokes(*prepared_, fixed_, view.camera.view());
+  } else {
+    const ToneSeeds tone = toneSeeds(*prepared_, view);
+    FixedStrokes own = silimp::fixedStrokes(*prepared_, &tone);
+    seeds[0] = own.isoclines;
+    seeds[1] = own.orthoclines;
+    strokes = generateStrokes(*prepared_, std::move(own), view.camera.view());
+  }
   const double strokeMs = msSince(t0);
   report(options_, "visibility", 0.8);
   RenderResult r = renderStrokes(*prepared_, view, std::move(strokes), options_);
   r.ms.strokes = strokeMs;
+  r.isoclineSeeds = seeds[0];
+  r.orthoclineSeeds = seeds[1];
   report(options_, "done", 1.0);
   return r;
 }

@@ -62,6 +62,7 @@ struct RenderResult {
   Drawing drawing;
   RenderTimings ms;
   int triangles = 0;  // rasterised by the depth buffer's tessellation
+  int isoclineSeeds = 0, orthoclineSeeds = 0;  // seeds of the importance and shading strokes
   // Strokes that reached visibility with a non-finite vertex (an internal
   // error: debug builds stop; release cuts them there and says so).
   int strokesCut = 0;
@@ -84,13 +85,22 @@ RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, st
 // silhouettes and importance isoclines, visibility, style. Deterministic for
 // the scene's seed whatever the thread count; const and safe to call from
 // several threads.
+//
+// Seed counts that follow the tone (Style::followsTone) depend on the
+// picture: then each view makes its own fixed strokes for its picture,
+// until keepDensityOf settles them from one view for all later ones.
 class SceneRenderer {
  public:
   explicit SceneRenderer(Scene scene, const RenderOptions& options = {});
   SceneRenderer(std::shared_ptr<const PreparedScene> prepared, const RenderOptions& options = {});
 
   const PreparedScene& prepared() const { return *prepared_; }
+  // The fixed strokes every view draws; none (and no seeds) while each view makes its own.
   const FixedStrokes& fixedStrokes() const { return fixed_; }
+  bool keepsFixedStrokes() const { return kept_; }
+  // Makes the fixed strokes with the seed counts that give the tone in this
+  // view, and keeps them for every later view (frames stay coherent).
+  void keepDensityOf(const ViewRequest& view);
   // What making them cost (importance: the prepared scene; strokes: the fixed ones).
   const RenderTimings& preparation() const { return prepareMs_; }
 
@@ -102,6 +112,7 @@ class SceneRenderer {
   RenderOptions options_;
   std::shared_ptr<const PreparedScene> prepared_;
   FixedStrokes fixed_;
+  bool kept_ = false;
   RenderTimings prepareMs_;
 };
 

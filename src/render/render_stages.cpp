@@ -127,7 +127,8 @@ RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, st
   r.ms.visibility = msSince(t0);
   if (options.progress) options.progress("style", 0.95);
   t0 = std::chrono::steady_clock::now();
-  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene), view.camera.width(), view.camera.height());
+  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene, view.camera.width(), view.camera.height()),
+                          view.camera.width(), view.camera.height());
   r.ms.style = msSince(t0);
   r.strokes = std::move(strokes);
   return r;

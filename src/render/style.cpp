@@ -57,8 +57,14 @@ StrokeStyle strokeStyleFor(const Style& s) {
   return st;
 }
 
-StrokeStyle strokeStyleFor(const PreparedScene& scene) {
+double pictureWidthScale(StrokeKind kind, int width, int height) {
+  const bool outline = kind == StrokeKind::Silhouette || kind == StrokeKind::Boundary || kind == StrokeKind::Crease;
+  return std::clamp(std::sqrt(double(width) * double(height)) / 1024.0, outline ? 0.5 : 0.125, 1.0);
+}
+
+StrokeStyle strokeStyleFor(const PreparedScene& scene, int width, int height) {
   StrokeStyle st = strokeStyleFor(scene.scene().style);
+  for (int k = 0; k < kStrokeKindCount; ++k) st.kinds[k].width *= pictureWidthScale(StrokeKind(k), width, height);
   if (scene.scene().style.colors != ColorSource::File) return st;
   st.partColors.resize(static_cast<std::size_t>(scene.partCount()));
   for (const SurfacePart& p : scene.surfaces()) {

@@ -45,9 +45,16 @@ struct StrokeStyle {
 // by importance and shading strokes (orthoclines) by tone, at
 // Style::lineWidth, tapered.
 StrokeStyle strokeStyleFor(const Style& style);
-// The same, with the parts' colours when the style takes colours from the
-// files (Style::colors): a face's own colour, else its object's.
-StrokeStyle strokeStyleFor(const PreparedScene& scene);
+// Widths are for pictures of 1024 pixels or more (their geometric mean
+// side). A smaller picture is the 1024 one scaled down, its widths too, so
+// that lines do not swamp it and the tone stays: seeded strokes to an eighth
+// at most, outlines (silhouettes, boundaries, creases) to half, so that they
+// stay crisp.
+double pictureWidthScale(StrokeKind kind, int width, int height);
+// The style of a width x height picture of the scene (pictureWidthScale),
+// with the parts' colours when the style takes colours from the files
+// (Style::colors): a face's own colour, else its object's.
+StrokeStyle strokeStyleFor(const PreparedScene& scene, int width, int height);
 
 // Pen width of a stroke of kind k at a vertex lying at fraction `arc` of
 // the whole stroke's length; 0 where the stroke is not drawn (importance

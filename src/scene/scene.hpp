@@ -54,9 +54,17 @@ enum class ColorSource { Ink, File };
 // What to draw and how (paper §3: importance strokes along isoclines, cosine
 // shading strokes along orthoclines; plus silhouettes, boundaries, creases).
 struct Style {
+  // A seed count that follows the picture: the count that gives `tone` in
+  // the view being drawn (render/seed_density.hpp), or kNominalSeeds where
+  // strokes are made without a picture.
+  static constexpr int kFollowTone = -1;
+  static constexpr int kNominalSeeds = 4000;
   bool silhouettes = true, boundaries = true, creases = true;
-  int isoclines = 4000;        // importance strokes (seed count)
-  int orthoclines = 4000;      // cosine shading strokes (seed count)
+  int isoclines = kFollowTone;    // importance strokes (seed count; 0: none)
+  int orthoclines = kFollowTone;  // cosine shading strokes (seed count; 0: none)
+  // The share of an object's area on screen that its outlines and seeded
+  // strokes ink, for counts that follow the tone.
+  double tone = 0.12;
   int curvatureLines = 0;      // strokes along lines of curvature
   int isoparametric = 0;       // strokes along u and v lines
   double strokeLength = 0.05;  // fraction of the scene's diagonal (absolute if lengthAbsolute)
@@ -77,6 +85,7 @@ struct Style {
   bool clearBackground = false;  // no background at all: a transparent PNG, an SVG or PDF without one
   std::array<std::optional<Vec3>, kStrokeKindCount> kindColors;  // unset: the kind's own ink
   ColorSource colors = ColorSource::Ink;
+  bool followsTone() const { return isoclines == kFollowTone || orthoclines == kFollowTone; }
 };
 
 struct Scene {

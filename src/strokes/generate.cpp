@@ -82,21 +82,26 @@ class Generator {
     if (!(diag_ > 0.0) || !std::isfinite(diag_))
       throw InputError("scene: the geometry has no extent (its bounding box is empty, flat to a point or not finite)");
     tol_ = kStrokeChordFraction * diag_;
-    length_ = style_.lengthAbsolute ? style_.strokeLength : style_.strokeLength * diag_;
-    const bool seeded = style_.isoclines > 0 || style_.orthoclines > 0 || style_.curvatureLines > 0 ||
+    length_ = seededStrokeLength(scene);
+    const bool seeded = style_.isoclines != 0 || style_.orthoclines != 0 || style_.curvatureLines > 0 ||
                         style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
   }
 
-  FixedStrokes fixed() const {
+  FixedStrokes fixed(const ToneSeeds* tone) const {
     FixedStrokes out;
     if (scene_.scene().objects.empty()) return out;
     std::vector<Stroke> built = edgeLines();
-    if (style_.isoclines > 0)
-      out.isoclineSeeds = placeSeeds(importanceTargets(true), style_.isoclines, style_.placement, style_.seed,
-                                     kIsoclineSeeds);
-    for (const Family& f : fixedFamilies()) traceFamily(f, nullptr, built);
+    if (style_.isoclines != 0) {
+      std::vector<SeedTarget> targets = importanceTargets(true);
+      out.isoclines = seedCount(style_.isoclines, tone, false, targets);
+      out.isoclineSeeds = placeSeeds(targets, out.isoclines, style_.placement, style_.seed, kIsoclineSeeds);
+    }
+    for (const Family& f : fixedFamilies(tone)) {
+      if (f.towards == Towards::Light) out.orthoclines = static_cast<int>(f.seeds.size());
+      traceFamily(f, nullptr, built);
+    }
     out.strokes = finished(std::move(built), scene_.scene().lights);
     return out;
   }
@@ -106,7 +111,7 @@ class Generator {
     std::vector<Stroke> built;
     if (!scene_.scene().objects.empty()) {
       built = silhouettes(view);
-      if (style_.isoclines > 0) {
+      if (style_.isoclines != 0) {
         Family f;
         f.kind = StrokeKind::Isocline;
         f.seeds = fixed.isoclineSeeds;
@@ -195,6 +200,29 @@ class Generator {
     if (style_.creases)
       for (auto& l : meshCreases(m.data, style_.creaseAngleDegrees, imp))
         out.push_back({StrokeKind::Crease, m.id, std::move(l)});
+  }
+
+  // --- seed counts -------------------------------------------------------------
+  // A family's seed count: the style's, or with kFollowTone the one that
+  // gives each object its ToneSeeds (shading: in proportion to its mean tone,
+  // the targets' mass over its area), shared out by setting the targets' shares.
+  static constexpr int kMaxToneSeeds = 400000;
+  int seedCount(int count, const ToneSeeds* tone, bool shading, std::vector<SeedTarget>& targets) const {
+    if (count != Style::kFollowTone) return count;
+    if (!tone) return Style::kNominalSeeds;
+    const std::size_t objects = scene_.scene().objects.size();
+    std::vector<double> mass(objects, 0.0), perMass(objects, 0.0);
+    for (const SeedTarget& t : targets) mass[t.object] += targetMass(t);
+    double total = 0.0;
+    for (std::size_t o = 0; o < objects; ++o) {
+      if (!(mass[o] > 0.0)) continue;
+      const double denominator = shading ? tone->area[o] : mass[o];
+      if (!(denominator > 0.0) || !std::isfinite(tone->seeds[o])) continue;
+      perMass[o] = tone->seeds[o] / denominator;
+      total += perMass[o] * mass[o];
+    }
+    for (SeedTarget& t : targets) t.share = perMass[t.object];
+    return static_cast<int>(std::min<double>(std::llround(total), kMaxToneSeeds));
   }
 
   // --- seed targets ------------------------------------------------------------
@@ -300,7 +328,7 @@ class Generator {
   }
 
   // --- seeded strokes ----------------------------------------------------------
-  std::vector<Family> fixedFamilies() const {
+  std::vector<Family> fixedFamilies(const ToneSeeds* tone) const {
     std::vector<Family> families;
     auto seeded = [&](StrokeKind kind, std::span<const SeedTarget> targets, int count, Purpose purpose) {
       Family f;
@@ -310,10 +338,11 @@ class Generator {
     };
     std::vector<ShadingGrid> grids;
     std::vector<std::vector<float>> meshWeights;
-    if (const Light* light = mainLight(scene_.scene().lights); style_.orthoclines > 0 && light) {
+    if (const Light* light = mainLight(scene_.scene().lights); style_.orthoclines != 0 && light) {
       const bool iso = style_.shadingIsoclines;
-      Family f = seeded(iso ? StrokeKind::Isocline : StrokeKind::Orthocline, shadingTargets(grids, meshWeights),
-                        style_.orthoclines, kShadingSeeds);
+      std::vector<SeedTarget> targets = shadingTargets(grids, meshWeights);
+      const int count = seedCount(style_.orthoclines, tone, true, targets);
+      Family f = seeded(iso ? StrokeKind::Isocline : StrokeKind::Orthocline, targets, count, kShadingSeeds);
       f.importanceStroke = false;
       f.even = f.odd = iso ? FieldKind::Isocline : FieldKind::Orthocline;
       f.towards = Towards::Light;
@@ -506,19 +535,26 @@ class Generator {
 
 }  // namespace
 
-FixedStrokes fixedStrokes(const PreparedScene& scene) { return Generator(scene).fixed(); }
+FixedStrokes fixedStrokes(const PreparedScene& scene, const ToneSeeds* tone) { return Generator(scene).fixed(tone); }
+
+double seededStrokeLength(const PreparedScene& scene) {
+  const Style& s = scene.scene().style;
+  return s.lengthAbsolute ? s.strokeLength : s.strokeLength * scene.diagonal();
+}
 
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const FixedStrokes& fixed, const ViewSpec& view) {
   return merged(Generator(scene).view(fixed, view), fixed.strokes.begin(), fixed.strokes.end());
 }
 
-std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view) {
-  const Generator g(scene);
-  FixedStrokes fixed = g.fixed();
-  std::vector<Stroke> own = g.view(fixed, view);
+std::vector<Stroke> generateStrokes(const PreparedScene& scene, FixedStrokes&& fixed, const ViewSpec& view) {
+  std::vector<Stroke> own = Generator(scene).view(fixed, view);
   if (own.empty()) return std::move(fixed.strokes);
   return merged(std::move(own), std::make_move_iterator(fixed.strokes.begin()),
                 std::make_move_iterator(fixed.strokes.end()));
+}
+
+std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view) {
+  return generateStrokes(scene, Generator(scene).fixed(nullptr), view);
 }
 
 }  // namespace silimp

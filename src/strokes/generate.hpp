@@ -22,15 +22,32 @@ namespace silimp {
 struct FixedStrokes {
   std::vector<Stroke> strokes;
   std::vector<Seed> isoclineSeeds;
+  int isoclines = 0, orthoclines = 0;  // seeds placed for the importance and the shading strokes
 };
 
-FixedStrokes fixedStrokes(const PreparedScene& scene);
+// What the families whose count follows the tone (Style::kFollowTone) get,
+// per object of the scene (render/seed_density.hpp works it out for a
+// view): the importance seeds that ink the style's tone on its picture, and
+// its 3-D area. Its shading strokes get as many at full tone, and fewer in
+// proportion to its mean tone.
+struct ToneSeeds {
+  std::vector<double> seeds, area;
+};
+
+// Without `tone`, counts that follow the tone are Style::kNominalSeeds.
+FixedStrokes fixedStrokes(const PreparedScene& scene, const ToneSeeds* tone = nullptr);
+
+// The 3-D length of a seeded stroke (Style::strokeLength, of the diagonal
+// unless absolute).
+double seededStrokeLength(const PreparedScene& scene);
 
 // Every stroke the style asks for from a view: the silhouettes and the
 // importance isoclines traced for it, and the fixed strokes. Deterministic
 // for scene.style.seed, whatever the thread count; sorted by (kind, part,
 // seed), a view's own strokes before fixed ones of the same kind and part.
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const FixedStrokes& fixed, const ViewSpec& view);
+// The same, taking the fixed strokes (made for this view alone).
+std::vector<Stroke> generateStrokes(const PreparedScene& scene, FixedStrokes&& fixed, const ViewSpec& view);
 // Both halves at once.
 std::vector<Stroke> generateStrokes(const PreparedScene& scene, const ViewSpec& view);
 

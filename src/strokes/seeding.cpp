@@ -31,12 +31,6 @@ double thresholded(const SeedTarget& t, std::size_t i) {
   return w;
 }
 
-double targetMass(const SeedTarget& t) {
-  double m = 0.0;
-  for (std::size_t i = 0; i < t.weight.size(); ++i) m += thresholded(t, i);
-  return m;
-}
-
 // Piecewise-constant density over a texel grid, sampled by inverting the
 // marginal over rows and then the row's conditional (continuous in both
 // coordinates, so stratified input stays stratified).
@@ -269,6 +263,12 @@ std::vector<Seed> surfaceSeeds(const SeedTarget& t, int k, SeedPlacement placeme
 
 }  // namespace
 
+double targetMass(const SeedTarget& t) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < t.weight.size(); ++i) m += thresholded(t, i);
+  return m;
+}
+
 std::vector<int> allocateSeeds(std::span<const double> weights, int n, std::uint64_t seed, std::uint64_t stream) {
   std::vector<int> counts(weights.size(), 0);
   double total = 0.0;
@@ -321,7 +321,7 @@ Vec2 shiftedSobol2(std::uint32_t i, std::uint32_t shiftX, std::uint32_t shiftY) 
 std::vector<Seed> placeSeeds(std::span<const SeedTarget> targets, int n, SeedPlacement placement,
                              std::uint64_t seed, std::uint64_t purpose) {
   std::vector<double> mass;
-  for (const SeedTarget& t : targets) mass.push_back(targetMass(t));
+  for (const SeedTarget& t : targets) mass.push_back(targetMass(t) * t.share);
   const std::vector<int> counts = allocateSeeds(mass, n, seed, seedStream(purpose, -2, -2));
   std::vector<Seed> out;
   for (std::size_t i = 0; i < targets.size(); ++i) {

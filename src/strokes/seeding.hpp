@@ -32,7 +32,11 @@ struct SeedTarget {
   std::span<const float> weight;   // seed mass: density x 3-D area (0 outside the trim)
   std::span<const float> density;  // density per unit area, for the threshold (may be empty)
   float threshold = 0.0f;          // entries with density < threshold get no seeds
+  double share = 1.0;              // multiplies the target's mass where n is split between targets
 };
+
+// A target's seed mass: its weights, less the entries below the threshold.
+double targetMass(const SeedTarget& t);
 
 struct Seed {
   PartId part;
@@ -53,7 +57,7 @@ std::vector<int> allocateSeeds(std::span<const double> weights, int n, std::uint
 // index 0 put one point in every elementary interval of area 2^-m.
 Vec2 shiftedSobol2(std::uint32_t i, std::uint32_t shiftX, std::uint32_t shiftY);
 
-// n seeds over all targets: split by total weight (allocateSeeds), then placed
+// n seeds over all targets: split by mass x share (allocateSeeds), then placed
 // inside each target by `placement`: Random (i.i.d. from the density; on
 // meshes the paper's P = V1 + a V12 + b V13, reflected when a + b > 1),
 // Stratified (a shifted (0,2)-sequence warped through the density: no two

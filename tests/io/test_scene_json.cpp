@@ -119,6 +119,21 @@ struct Bad {
   const char* expect;
 };
 
+TEST_F(SceneJson, SeedCountsFollowTheToneUnlessGiven) {
+  const Scene bare = parse(R"({"objects": [{"surface": {"type": "torus"}}]})");
+  EXPECT_EQ(bare.style.isoclines, Style::kFollowTone);
+  EXPECT_EQ(bare.style.orthoclines, Style::kFollowTone);
+  EXPECT_TRUE(bare.style.followsTone());
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}}],
+      "style": {"isoclines": 500, "orthoclines": "auto", "tone": 0.2}})");
+  EXPECT_EQ(s.style.isoclines, 500);
+  EXPECT_EQ(s.style.orthoclines, Style::kFollowTone);
+  EXPECT_DOUBLE_EQ(s.style.tone, 0.2);
+  const Scene given = parse(R"({"objects": [{"surface": {"type": "torus"}}],
+      "style": {"isoclines": 500, "orthoclines": 0}})");
+  EXPECT_FALSE(given.style.followsTone());
+}
+
 class SceneJsonErrors : public SceneJson, public ::testing::WithParamInterface<Bad> {};
 
 TEST_P(SceneJsonErrors, NameTheKey) {
@@ -150,6 +165,9 @@ INSTANTIATE_TEST_SUITE_P(
             "style.colors.outline"},
         Bad{"colourtext", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"crease": "#12345"}}})",
             "style.colors.crease"},
+        Bad{"seedword", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"isoclines": "many"}})",
+            "style.isoclines"},
+        Bad{"tone", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"tone": 0}})", "style.tone"},
         Bad{"colorsource", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"color_source": "paint"}})",
             "style.color_source"},
         Bad{"objectcolour", R"({"objects": [{"surface": {"type": "torus"}, "color": [1, 0, 0]}]})", ".color"},

@@ -1,0 +1,131 @@
+#include "render/seed_density.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/parallel.hpp"
+#include "render/style.hpp"
+
+namespace silimp {
+namespace {
+
+// Per part: the sum over its triangles of projected area / pixel size (that
+// is, pixels over the pixel length of a unit of world length at the triangle)
+// and its 3-D area.
+void reachAndArea(const SceneView& view, std::vector<double>& reach, std::vector<double>& area) {
+  const Camera& cam = view.camera;
+  const std::vector<TessellatedPart>& parts = view.tessellation.parts;
+  reach.assign(parts.size(), 0.0);
+  area.assign(parts.size(), 0.0);
+  parallelFor(parts.size(), 1, [&](std::size_t a, std::size_t b) {
+    for (std::size_t k = a; k < b; ++k) {
+      const auto pos = parts[k].positions();
+      for (const Eigen::Vector3i& t : parts[k].triangles()) {
+        const Vec3 c = (pos[t[1]] - pos[t[0]]).cross(pos[t[2]] - pos[t[0]]);
+        const Vec3 mid = (pos[t[0]] + pos[t[1]] + pos[t[2]]) / 3.0;
+        area[k] += 0.5 * c.norm();
+        const double depth = cam.depthOf(mid);
+        if (cam.projection() == Projection::Perspective && !(depth > cam.nearDepth())) continue;
+        reach[k] += 0.5 * std::abs(c.dot(cam.toViewer(mid))) / cam.pixelSize(depth);
+      }
+    }
+  });
+}
+
+// The world normal of a primitive's source triangle.
+Vec3 primitiveNormal(const SceneView& view, int prim) {
+  const TessellatedPart& part = view.tessellation.parts[view.buffer->partOf(prim)];
+  const auto pos = part.positions();
+  const Eigen::Vector3i& t = part.triangles()[view.buffer->sourceTriangle(prim)];
+  return (pos[t[1]] - pos[t[0]]).cross(pos[t[2]] - pos[t[0]]).normalized();
+}
+
+// Per object: its visible buffer pixels, and the length in buffer pixels of
+// the outlines it draws there, from the buffer's edges between neighbouring
+// pixels: against another object or nothing (counted for the nearer side),
+// a jump in depth within it (a silhouette in front of itself), or two of its
+// faces meeting at more than the crease angle; each times its line's width
+// over the silhouette width. A 4-neighbour count overstates a line's length
+// by 4/pi on average over directions.
+void visibleAndOutline(const PreparedScene& scene, const SceneView& view, const StrokeStyle& drawn,
+                       std::vector<double>& visible, std::vector<double>& outline) {
+  const DepthBuffer& buffer = *view.buffer;
+  const int w = buffer.width(), h = buffer.height();
+  std::vector<int> objectOfPart(scene.partCount());
+  for (int k = 0; k < scene.partCount(); ++k) objectOfPart[k] = scene.objectOf(PartId{k});
+  auto object = [&](int prim) { return prim < 0 ? -1 : objectOfPart[buffer.partOf(prim)]; };
+  const Style& style = scene.scene().style;
+  const double creaseCos = std::cos(style.creaseAngleDegrees * std::numbers::pi / 180.0);
+  const double outlineShare = style.silhouettes ? 1.0 : 0.0;
+  const double creaseShare =
+      style.creases ? drawn.of(StrokeKind::Crease).width / std::max(drawn.of(StrokeKind::Silhouette).width, 1e-3) : 0.0;
+  const std::size_t objects = scene.scene().objects.size();
+  const int bands = std::max(1, std::min(h, 64));
+  std::vector<std::vector<double>> vis(bands, std::vector<double>(objects, 0.0)), edge = vis;
+  parallelFor(bands, 1, [&](std::size_t a, std::size_t b) {
+    for (std::size_t band = a; band < b; ++band)
+      for (int y = int(band) * h / bands; y < int(band + 1) * h / bands; ++y)
+        for (int x = 0; x < w; ++x) {
+          const int p = buffer.primitive(x, y), o = object(p);
+          if (o >= 0) vis[band][o] += 1.0;
+          auto across = [&](int nx, int ny) {
+            const int q = nx < w && ny < h ? buffer.primitive(nx, ny) : -1, n = object(q);
+            const float d = o >= 0 ? buffer.depth(x, y) : DepthBuffer::kEmpty;
+            const float dn = n >= 0 ? buffer.depth(nx, ny) : DepthBuffer::kEmpty;
+            if (n != o) {
+              const int nearer = d <= dn ? o : n;
+              if (nearer >= 0) edge[band][nearer] += outlineShare;
+            } else if (o >= 0 && p != q) {
+              if (std::abs(d - dn) > 4.0 * (buffer.depthSlope(p) + buffer.depthSlope(q)))
+                edge[band][o] += outlineShare;
+              else if (buffer.partOf(p) != buffer.partOf(q) &&
+                       std::abs(primitiveNormal(view, p).dot(primitiveNormal(view, q))) < creaseCos)
+                edge[band][o] += creaseShare;
+            }
+          };
+          across(x + 1, y);
+          across(x, y + 1);
+        }
+  });
+  visible.assign(objects, 0.0);
+  outline.assign(objects, 0.0);
+  for (int band = 0; band < bands; ++band)
+    for (std::size_t o = 0; o < objects; ++o) {
+      visible[o] += vis[band][o];
+      outline[o] += edge[band][o] * std::numbers::pi / 4.0;
+    }
+}
+
+}  // namespace
+
+ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
+  std::vector<double> reach, area, visible, outline;
+  reachAndArea(view, reach, area);
+  const Style& style = scene.scene().style;
+  const StrokeStyle drawn = strokeStyleFor(scene, view.camera.width(), view.camera.height());
+  visibleAndOutline(scene, view, drawn, visible, outline);
+  const double lineWidth = std::max(drawn.of(StrokeKind::Isocline).width, 1e-3);
+  const double outlineWidth = drawn.of(StrokeKind::Silhouette).width;
+  const double scale = view.buffer->scale();
+  const double perReach = 1.0 / (lineWidth * seededStrokeLength(scene));
+  ToneSeeds out;
+  out.seeds.assign(scene.scene().objects.size(), 0.0);
+  out.area.assign(out.seeds.size(), 0.0);
+  std::vector<double> objectReach(out.seeds.size(), 0.0);
+  for (std::size_t k = 0; k < reach.size(); ++k) {
+    const TessellatedPart& part = view.tessellation.parts[k];
+    const int o = scene.objectOf(part.part);
+    objectReach[o] += reach[k] * (part.kind == PartKind::Mesh ? kSeedsPerInkOnMeshes : kSeedsPerInk);
+    out.area[o] += area[k];
+  }
+  for (std::size_t o = 0; o < out.seeds.size(); ++o) {
+    // Buffer pixels to output pixels: lengths by the scale, areas by its square.
+    const double inked = visible[o] > 0.0 ? outline[o] * scale * outlineWidth / visible[o] : 0.0;
+    // Half: both sides of a closed object project onto its outline.
+    out.seeds[o] = std::max(0.0, style.tone - inked) * 0.5 * objectReach[o] * perReach;
+  }
+  return out;
+}
+
+}  // namespace silimp
