@@ -11,13 +11,15 @@ namespace silimp {
 namespace {
 
 // Per part: the sum over its triangles of projected area / pixel size (that
-// is, pixels over the pixel length of a unit of world length at the triangle)
-// and its 3-D area.
-void reachAndArea(const SceneView& view, std::vector<double>& reach, std::vector<double>& area) {
+// is, pixels over the pixel length of a unit of world length at the triangle),
+// its 3-D area, and the sum of 3-D area x pixel size.
+void reachAndArea(const SceneView& view, std::vector<double>& reach, std::vector<double>& area,
+                  std::vector<double>& pixelArea) {
   const Camera& cam = view.camera;
   const std::vector<TessellatedPart>& parts = view.tessellation.parts;
   reach.assign(parts.size(), 0.0);
   area.assign(parts.size(), 0.0);
+  pixelArea.assign(parts.size(), 0.0);
   parallelFor(parts.size(), 1, [&](std::size_t a, std::size_t b) {
     for (std::size_t k = a; k < b; ++k) {
       const auto pos = parts[k].positions();
@@ -27,7 +29,9 @@ void reachAndArea(const SceneView& view, std::vector<double>& reach, std::vector
         area[k] += 0.5 * c.norm();
         const double depth = cam.depthOf(mid);
         if (cam.projection() == Projection::Perspective && !(depth > cam.nearDepth())) continue;
-        reach[k] += 0.5 * std::abs(c.dot(cam.toViewer(mid))) / cam.pixelSize(depth);
+        const double pixel = cam.pixelSize(depth);
+        reach[k] += 0.5 * std::abs(c.dot(cam.toViewer(mid))) / pixel;
+        pixelArea[k] += 0.5 * c.norm() * pixel;
       }
     }
   });
@@ -100,8 +104,8 @@ void visibleAndOutline(const PreparedScene& scene, const SceneView& view, const 
 }  // namespace
 
 ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
-  std::vector<double> reach, area, visible, outline;
-  reachAndArea(view, reach, area);
+  std::vector<double> reach, area, pixelArea, visible, outline;
+  reachAndArea(view, reach, area, pixelArea);
   const Style& style = scene.scene().style;
   const StrokeStyle drawn = strokeStyleFor(scene, view.camera.width(), view.camera.height());
   visibleAndOutline(scene, view, drawn, visible, outline);
@@ -112,18 +116,24 @@ ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
   ToneSeeds out;
   out.seeds.assign(scene.scene().objects.size(), 0.0);
   out.area.assign(out.seeds.size(), 0.0);
-  std::vector<double> objectReach(out.seeds.size(), 0.0);
+  out.hatchSpacing.assign(out.seeds.size(), HUGE_VAL);
+  std::vector<double> objectReach(out.seeds.size(), 0.0), objectPixelArea(out.seeds.size(), 0.0);
   for (std::size_t k = 0; k < reach.size(); ++k) {
     const TessellatedPart& part = view.tessellation.parts[k];
     const int o = scene.objectOf(part.part);
     objectReach[o] += reach[k] * (part.kind == PartKind::Mesh ? kSeedsPerInkOnMeshes : kSeedsPerInk);
     out.area[o] += area[k];
+    objectPixelArea[o] += pixelArea[k];
   }
+  const double hatchWidth = drawn.of(StrokeKind::Orthocline).width;
   for (std::size_t o = 0; o < out.seeds.size(); ++o) {
     // Buffer pixels to output pixels: lengths by the scale, areas by its square.
     const double inked = visible[o] > 0.0 ? outline[o] * scale * outlineWidth / visible[o] : 0.0;
     // Half: both sides of a closed object project onto its outline.
-    out.seeds[o] = std::max(0.0, style.tone - inked) * 0.5 * objectReach[o] * perReach;
+    const double share = std::max(0.0, style.tone - inked);
+    out.seeds[o] = share * 0.5 * objectReach[o] * perReach;
+    // Lines w pixels wide, s pixels apart, ink w / s of a face seen square on.
+    if (share > 0.0 && out.area[o] > 0.0) out.hatchSpacing[o] = hatchWidth * objectPixelArea[o] / out.area[o] / share;
   }
   return out;
 }

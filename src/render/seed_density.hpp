@@ -19,7 +19,9 @@ namespace silimp {
 //   the length of the buffer's edges between it and what lies behind it
 //   (another object or nothing), times the silhouette width;
 // - w: the line width (both widths as drawn, style.hpp's pictureWidthScale).
-// It gets kSeedsPerInk * max(0, tone - f) * P / (L * w) seeds.
+// It gets kSeedsPerInk * max(0, tone - f) * P / (L * w) seeds, and its flat
+// faces hatching lines w pixels wide, w / max(0, tone - f) pixels apart at
+// full shade (at its mean pixel size).
 ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view);
 
 // Seeded strokes shorten at trims, thresholds and (on meshes, more) where

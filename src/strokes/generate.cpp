@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "strokes/edges.hpp"
+#include "strokes/hatching.hpp"
 #include "strokes/line_joins.hpp"
 #include "strokes/mesh_tracer.hpp"
 #include "strokes/seam_crossing.hpp"
@@ -24,6 +25,9 @@ namespace {
 // The many short seeded strokes stay within this fraction of the scene's
 // diagonal of the true curves (0.5 px in a 1024 px picture of the scene).
 constexpr double kStrokeChordFraction = 5e-4;
+// Hatching lines are drawn at this fraction of the line width (the
+// shading strokes' pen, render/style.cpp).
+constexpr double kHatchWidth = 0.8;
 // Texels per side of the shading seed grids (at most; fewer when the face's
 // importance map is coarser).
 constexpr int kShadingGrid = 48;
@@ -87,6 +91,7 @@ class Generator {
                         style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
+    if (seeded) flat_ = flatFaces();
   }
 
   FixedStrokes fixed(const ToneSeeds* tone) const {
@@ -102,6 +107,7 @@ class Generator {
       if (f.towards == Towards::Light) out.orthoclines = static_cast<int>(f.seeds.size());
       traceFamily(f, nullptr, built);
     }
+    hatching(tone, built);
     out.strokes = finished(std::move(built), scene_.scene().lights);
     return out;
   }
@@ -202,6 +208,52 @@ class Generator {
         out.push_back({StrokeKind::Crease, m.id, std::move(l)});
   }
 
+  // --- hatching ----------------------------------------------------------------
+  // Each surface part's outward normal when it is flat (one job per face):
+  // N is constant there, so no field that follows it can be traced.
+  std::vector<std::optional<Vec3>> flatFaces() const {
+    const auto surfaces = scene_.surfaces();
+    std::vector<std::optional<Vec3>> flat(surfaces.size());
+    parallelFor(surfaces.size(), 8, [&](std::size_t a, std::size_t b) {
+      for (std::size_t i = a; i < b; ++i)
+        if (surfaces[i].framing) flat[i] = flatNormal(*surfaces[i].framing);
+    });
+    return flat;
+  }
+  bool isFlat(PartId part) const {
+    return !flat_.empty() && flat_[&scene_.surface(part) - scene_.surfaces().data()].has_value();
+  }
+
+  // Hatching lines on the flat faces of objects with importance, as shading
+  // strokes (one job per face).
+  void hatching(const ToneSeeds* tone, std::vector<Stroke>& built) const {
+    const auto surfaces = scene_.surfaces();
+    const std::vector<std::optional<Vec3>>& flat = flat_;
+    const Light* light = mainLight(scene_.scene().lights);
+    if (!light || style_.orthoclines == 0 || flat.empty()) return;
+    // Without a picture: ink the style's tone in a 1024 px picture of the scene.
+    const double nominal = kHatchWidth * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
+    std::vector<std::vector<Stroke>> jobs(surfaces.size());
+    parallelFor(surfaces.size(), 4, [&](std::size_t a, std::size_t b) {
+      for (std::size_t i = a; i < b; ++i) {
+        const SurfacePart& p = surfaces[i];
+        if (!flat[i] || !scene_.scene().objects[p.object].importance) continue;
+        HatchOptions ho;
+        ho.spacing = tone ? tone->hatchSpacing[p.object] : nominal;
+        if (!std::isfinite(ho.spacing)) continue;
+        ho.light = light->direction.normalized();
+        ho.up = Vec3::UnitZ();
+        const float t = shadingTone(*flat[i], scene_.scene().lights);
+        for (auto& line : hatchFace(*p.face, *p.framing, *flat[i], style_.inverseShading ? 1.0f - t : t, ho)) {
+          sampleImportance(p, line);
+          jobs[i].push_back({StrokeKind::Orthocline, p.id, std::move(line)});
+        }
+      }
+    });
+    for (auto& job : jobs)
+      for (Stroke& s : job) built.push_back(std::move(s));
+  }
+
   // --- seed counts -------------------------------------------------------------
   // A family's seed count: the style's, or with kFollowTone the one that
   // gives each object its ToneSeeds (shading: in proportion to its mean tone,
@@ -279,12 +331,13 @@ class Generator {
 
   // Shading seed targets: tone x area over the surface parts, then the mesh
   // parts, of objects with importance (the grids kept in `grids`, `meshWeights`).
+  // Flat faces are hatched instead: orthoclines are undefined there.
   std::vector<SeedTarget> shadingTargets(std::vector<ShadingGrid>& grids,
                                          std::vector<std::vector<float>>& meshWeights) const {
     const Scene& scene = scene_.scene();
     std::vector<const SurfacePart*> faces;
     for (const SurfacePart& p : scene_.surfaces())
-      if (scene.objects[p.object].importance) faces.push_back(&p);
+      if (scene.objects[p.object].importance && !isFlat(p.id)) faces.push_back(&p);
     grids.resize(faces.size());
     parallelFor(faces.size(), 1, [&](std::size_t a, std::size_t b) {
       for (std::size_t i = a; i < b; ++i) {
@@ -448,7 +501,7 @@ class Generator {
                     std::vector<Stroke>& out) const {
     for (int hop = 0; hop < kMaxCrossings && exit; ++hop) {
       const std::optional<SeamEntry> entry = acrossSeam(scene_, scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
-      if (!entry) return;
+      if (!entry || isFlat(entry->part)) return;
       const SurfacePart& p = scene_.surface(entry->part);
       TraceOptions to = traceOptions(f, p);
       TracedStroke t = continueOnSurface(*p.face, entry->uv, exit->tangent, exit->remaining, field, to);
@@ -531,6 +584,7 @@ class Generator {
   const PreparedScene& scene_;
   const Style& style_;
   double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
+  std::vector<std::optional<Vec3>> flat_;  // per surface part (none when nothing is traced)
 };
 
 }  // namespace

@@ -32,9 +32,14 @@ struct FixedStrokes {
 // proportion to its mean tone.
 struct ToneSeeds {
   std::vector<double> seeds, area;
+  // The 3-D spacing of hatching lines (strokes/hatching.hpp) that inks the
+  // tone on its flat faces at full shade; infinite: none.
+  std::vector<double> hatchSpacing;
 };
 
-// Without `tone`, counts that follow the tone are Style::kNominalSeeds.
+// Without `tone`, counts that follow the tone are Style::kNominalSeeds, and
+// hatching is spaced for a 1024 px picture of the scene. Shading strokes on
+// flat faces are hatching lines.
 FixedStrokes fixedStrokes(const PreparedScene& scene, const ToneSeeds* tone = nullptr);
 
 // The 3-D length of a seeded stroke (Style::strokeLength, of the diagonal

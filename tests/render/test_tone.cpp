@@ -1,4 +1,5 @@
-// Tone-aware density (Style::kFollowTone): the same scene drawn at 256,
+// Tone (render/seed_density.hpp): flat faces hatched by their tone, seeds
+// per object by the closed form, and tone-aware density (Style::kFollowTone): the same scene drawn at 256,
 // 512, 1024 and 4096 pixels inks the same share of the area it covers on
 // screen, within 20 % of the share at 1024, on shared files nobody here
 // modelled. The ink is measured on the PNG as Cairo draws it: the mean
@@ -16,6 +17,8 @@
 #include "render/cairo_output.hpp"
 #include "render/render_scene.hpp"
 #include "render/seed_density.hpp"
+#include "strokes/hatching.hpp"
+#include "strokes/shading.hpp"
 #include "render_files.hpp"
 #include "support/test_support.hpp"
 
@@ -83,6 +86,60 @@ TEST(ToneSeeds, GivenCountsAreKeptAtEverySize) {
   const RenderResult middle = renderer.render(ViewRequest{{}, 1024, 1024});
   EXPECT_NEAR(double(large.orthoclineSeeds) / middle.orthoclineSeeds, 2.0, 0.3);
 }
+
+// Flat faces of shared CAD parts are hatched by their tone: each flat face
+// whose tone calls for five lines or more carries hatching whose 3-D length
+// is its area x tone / spacing (the area integrated over the trimmed domain,
+// the spacing the view's ToneSeeds), within 30 %.
+class FlatFaces : public testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { SILIMP_NEED_SHARED_DATA(); }
+};
+
+double trimmedArea(const Face& face) {
+  const Domain d = face.surface->domain();
+  constexpr int n = 96;
+  const double du = (d.u1 - d.u0) / n, dv = (d.v1 - d.v0) / n;
+  double area = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = d.u0 + (i + 0.5) * du, v = d.v0 + (j + 0.5) * dv;
+      if (!face.inside(u, v)) continue;
+      const SurfaceDerivs s = face.surface->derivs(u, v, 1);
+      area += s.su.cross(s.sv).norm() * du * dv;
+    }
+  return area;
+}
+
+TEST_P(FlatFaces, AreHatchedByTheirTone) {
+  const SceneRenderer renderer(loadScene(sharedData(GetParam())));
+  const PreparedScene& prepared = renderer.prepared();
+  const ViewRequest request{prepared.scene().camera, 700, 700};
+  const ToneSeeds tone = toneSeeds(prepared, prepareView(prepared, request, RenderOptions{}));
+  const RenderResult r = renderer.render(request);
+  std::vector<double> length(prepared.partCount(), 0.0);
+  for (const Stroke& s : r.strokes)
+    if (s.kind == StrokeKind::Orthocline)
+      for (std::size_t i = 1; i < s.points.size(); ++i) length[s.part.index] += (s.points[i].p - s.points[i - 1].p).norm();
+  int checked = 0;
+  for (const SurfacePart& p : prepared.surfaces()) {
+    const std::optional<Vec3> n = p.framing ? flatNormal(*p.framing) : std::nullopt;
+    if (!n) continue;
+    const double t = shadingTone(*n, prepared.scene().lights), area = trimmedArea(*p.face);
+    const double expected = area * t / tone.hatchSpacing[p.object];
+    if (!(expected >= 5.0 * std::sqrt(area))) continue;
+    ++checked;
+    EXPECT_NEAR(length[p.id.index] / expected, 1.0, 0.3) << "face " << p.faceIndex << ", tone " << t;
+  }
+  EXPECT_GT(checked, 0) << "no flat face dark enough to check";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedFiles, FlatFaces,
+                         testing::Values("cad/iges/bearing.iges", "cad/step/trj2_io1-ca-214.stp",
+                                         "cad/step/linkrods.step", "cad/step/bug27693_cornetta-step.stp"),
+                         [](const testing::TestParamInfo<std::string>& i) {
+                           return std::regex_replace(i.param, std::regex("[^A-Za-z0-9]"), "_");
+                         });
 
 class InkCoverage : public testing::TestWithParam<std::string> {
  protected:
