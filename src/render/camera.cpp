@@ -20,12 +20,40 @@ Vec3 defaultViewDirection() { return -Vec3(0.6, -1.0, 0.75).normalized(); }
 
 CameraSpec cameraSpecFor(const Scene& scene) { return cameraSpecFor(scene, scene.camera); }
 
+std::optional<Vec3> scanFront(const Scene& scene, const Vec3& up) {
+  Vec3 sum = Vec3::Zero();
+  double area = 0.0;
+  for (const SceneObject& o : scene.objects) {
+    if (!o.mesh) continue;
+    const auto& p = o.mesh->positions;
+    for (const Eigen::Vector3i& t : o.mesh->triangles) {
+      const Vec3 c = (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]);
+      if (!c.allFinite()) continue;
+      sum += 0.5 * c;
+      area += 0.5 * c.norm();
+    }
+  }
+  const Vec3 level = sum - sum.dot(up) * up;
+  if (!(area > 0.0) || !(level.norm() > kScanFrontShare * area)) return std::nullopt;
+  return Vec3(level.normalized());
+}
+
 CameraSpec cameraSpecFor(const Scene& scene, CameraSpec c) {
   bool meshesOnly = !scene.objects.empty();
   for (const SceneObject& o : scene.objects) meshesOnly = meshesOnly && o.faces.empty() && o.mesh;
   if (!meshesOnly || c.up) return c;
   c.up = Vec3::UnitY();
-  if (!c.direction && !c.eye) c.direction = -Vec3(0.6, 0.75, 1.0).normalized();
+  if (!c.direction && !c.eye) {
+    c.direction = -Vec3(0.6, 0.75, 1.0).normalized();
+    // A scan looks at its scanner: the eye goes to the front it saw, 30
+    // degrees round to the right and as high as the default.
+    if (const std::optional<Vec3> front = scanFront(scene, Vec3::UnitY())) {
+      const double turn = 30.0 * M_PI / 180.0;
+      const Vec3 level = std::cos(turn) * *front + std::sin(turn) * Vec3::UnitY().cross(*front);
+      const double rise = 0.75 / Vec3(0.6, 0.75, 1.0).norm();
+      c.direction = -(std::sqrt(1.0 - rise * rise) * level + rise * Vec3::UnitY());
+    }
+  }
   const Vec3 d = c.eye && c.target ? Vec3(*c.target - *c.eye) : c.direction ? *c.direction : Vec3(Vec3::Zero());
   if (d.norm() > 0 && std::abs(d.normalized().dot(Vec3::UnitY())) > 0.999) c.up = Vec3::UnitZ();
   return c;

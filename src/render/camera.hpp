@@ -3,6 +3,7 @@
 // view-dependent strokes use (paper §3) and the world -> pixel map. Plumbing.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <utility>
 
@@ -89,9 +90,19 @@ Vec3 defaultViewDirection();
 // The scene's camera with its up axis settled: scenes made of meshes only
 // are taken as +y up (the OBJ/PLY convention: bunny, armadillo, cow), the
 // rest as +z up (CAD); an unset view direction is then the 3/4 view from
-// above-front for that up axis. Set fields are kept.
+// above-front for that up axis. The front of a scan (scanFront) is the side
+// its scanner saw; other shapes face -y (z up) or +z (y up). Set fields are
+// kept.
 CameraSpec cameraSpecFor(const Scene& scene);
 // The same for another camera of the scene's (another view).
 CameraSpec cameraSpecFor(const Scene& scene, CameraSpec camera);
+
+// A scan is open where the scanner did not see: its area-weighted normal sum
+// (which is zero for a closed surface) points to the side that was seen. The
+// horizontal part of that sum over the scene's meshes, as a unit vector, when
+// it exceeds kScanFrontShare of their area; none otherwise (a closed mesh,
+// or one open at its base only).
+inline constexpr double kScanFrontShare = 0.1;
+std::optional<Vec3> scanFront(const Scene& scene, const Vec3& up);
 
 }  // namespace silimp
