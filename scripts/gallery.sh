@@ -80,3 +80,28 @@ plot=$(mktemp --suffix=.svg)
 rsvg-convert -b white -w 1000 "$plot" -o "$out/plot-dinner-a4.png"
 rm -f "$plot"
 echo "$out/plot-dinner-a4.png"
+
+# The newcomer's first picture: every shared file drawn by the bare command
+# at 512 px wide (the height follows), listed in docs/gallery/defaults.md.
+data=$here/../shared/data
+mkdir -p "$out/defaults"
+page=$out/defaults.md
+{
+  echo "# Defaults: every shared file, drawn by the bare command"
+  echo
+  echo "Each picture is \`silimp render FILE -o NAME.png --width 512\`, with nothing else set:"
+  echo "the default view, tone, hatching and styles. \`scripts/gallery.sh\` regenerates them."
+  echo "The files are in \`../shared/data\` (credits in its SOURCES.md)."
+  echo
+} >"$page"
+for f in cad/step/screw.step cad/step/linkrods.step cad/step/trj2_io1-ca-214.stp \
+  cad/step/bug27693_cornetta-step.stp cad/iges/bearing.iges cad/iges/hammer.iges cad/iges/marsCapsule.igs \
+  cad/iges/ship_kcs.igs cad/iges/sunglasses_lens.igs cad/irit/ai_b58.step cad/irit/ai_wiggl.step \
+  cad/irit/ih_pawns.step cad/irit/ih_trim.itd cad/irit/il_dish.step cad/irit/ir_ornge.step cad/irit/ir_pawn.step \
+  cad/irit/ir_wdgls.step bezier/newell_teaset/teapot mesh/stanford-bunny.obj mesh/armadillo.obj mesh/cow.obj \
+  mesh/face.obj mesh/fandisk.off mesh/bob/bob_tri.obj mesh/spot/spot_triangulated.obj; do
+  name=$(basename "$f" | sed 's/\.[^.]*$//')
+  "$silimp" render "$data/$f" -o "$out/defaults/$name.png" --width 512 --quiet
+  echo "$out/defaults/$name.png"
+  printf '<a href="defaults/%s.png"><img src="defaults/%s.png" width="256" alt="%s"></a>\n' "$name" "$name" "$f" >>"$page"
+done
