@@ -81,6 +81,13 @@ rsvg-convert -b white -w 1000 "$plot" -o "$out/plot-dinner-a4.png"
 rm -f "$plot"
 echo "$out/plot-dinner-a4.png"
 
+# The named styles (docs/rendering.md, "Styles") on a shared CAD part.
+for style in illustration technical sketch; do
+  "$silimp" render "$here/../shared/data/cad/step/bug27693_cornetta-step.stp" -o "$out/style-$style.png" \
+    --width 700 --style "$style" --seed 1 --quiet
+  echo "$out/style-$style.png"
+done
+
 # The newcomer's first picture: every shared file drawn by the bare command
 # at 512 px wide (the height follows), listed in docs/gallery/defaults.md.
 data=$here/../shared/data

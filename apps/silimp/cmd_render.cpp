@@ -23,6 +23,7 @@
 #include "render/lines_json.hpp"
 #include "render/render_scene.hpp"
 #include "scene/colour.hpp"
+#include "scene/style_preset.hpp"
 
 namespace silimp::cli {
 namespace {
@@ -36,7 +37,8 @@ struct RenderCliOptions {
   std::string kinds;
   bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
-  std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone;
+  std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone, jitter;
+  std::string style;  // a preset (scene/style_preset.hpp)
   bool absoluteLength = false;
   bool strict = false;
   std::optional<std::uint64_t> seed;
@@ -113,6 +115,7 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
     scene.lights[0].direction = l.normalized();
   }
   Style& s = scene.style;
+  if (!o.style.empty()) applyStylePreset(o.style, s);
   if (o.isoclines) s.isoclines = *o.isoclines;
   if (o.orthoclines) s.orthoclines = *o.orthoclines;
   if (o.curvature) s.curvatureLines = *o.curvature;
@@ -129,6 +132,7 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
   }
   if (o.threshold) s.threshold = *o.threshold;
   if (o.tone) s.tone = *o.tone;
+  if (o.jitter) s.jitter = *o.jitter;
   if (o.lineWidth) s.lineWidth = *o.lineWidth;
   if (o.silhouetteWidth) s.silhouetteWidth = *o.silhouetteWidth;
   if (o.seed) s.seed = *o.seed;
@@ -298,6 +302,14 @@ const CommandRegistration reg(
           ->check(seedNumber());
       sub.add_option("--hidden", o->hidden, "Hidden lines: drop, or dashed (grey dashes)")
           ->check(CLI::IsMember({"drop", "dashed"}));
+      sub.add_option("--style", o->style,
+                     "Named style, which the other options override: illustration (the paper's look, the default), "
+                     "technical (outlines, creases, hatched flat faces, hidden lines dashed) or sketch (looser, "
+                     "wobbling lines) (scene: style.preset)")
+          ->check(CLI::IsMember({"illustration", "technical", "sketch"}));
+      sub.add_option("--jitter", o->jitter, "Lines wobble across by up to this many pixels, keyed to each stroke "
+                     "(scene: style.jitter; the sketch style: 1.2)")
+          ->check(numberIn(0.0, 100.0));
       sub.add_option("--background", o->background, "Background colour #rrggbb, or none (transparent PNG; no background "
                                                      "in SVG and PDF) (scene: style.background)");
       sub.add_option("--color", o->kindColors, "KIND=#rrggbb: the colour of one kind of line (repeatable; scene: "

@@ -1,4 +1,5 @@
 #include "io/scene_json.hpp"
+#include "scene/style_preset.hpp"
 
 #include <fnmatch.h>
 
@@ -137,7 +138,16 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
             {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
              "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
              "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed", "background",
-             "colors", "color_source", "tone"});
+             "colors", "color_source", "tone", "preset", "curved_shading", "jitter"});
+  // A preset first: the other keys override it.
+  if (j.contains("preset")) {
+    const std::string name = string(j.at("preset"), where + ".preset");
+    try {
+      applyStylePreset(name, s);
+    } catch (const InputError&) {
+      fail(where + ".preset", "expected " + stylePresetNames() + ", got \"" + name + "\"");
+    }
+  }
   auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = boolean(j.at(k), where + "." + k); };
   auto count = [&](const char* k, int& v) { if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000); };
   // A seed count, or "auto": as many as give the tone in the picture.
@@ -166,6 +176,8 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   b("length_by_importance", s.lengthByImportance);
   real("threshold", s.threshold, 0.0, 1.0);
   real("tone", s.tone, 0.001, 1.0);
+  real("jitter", s.jitter, 0.0, 100.0);
+  b("curved_shading", s.curvedShading);
   real("crease_angle", s.creaseAngleDegrees, 0.0, 180.0);
   real("separation", s.separation, 0.0, 1e12);
   b("inverse_shading", s.inverseShading);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace silimp {
@@ -30,6 +31,47 @@ std::vector<Vec2> outline(const std::vector<Vec3>& c) {
   return out;
 }
 
+// A stroke's own phase for the sketch style's wobble, from where it starts
+// in the scene (not its index, which changes with the view): the same stroke
+// wobbles the same way in every picture of it.
+double strokePhase(const Stroke& s) {
+  if (s.points.empty()) return 0.0;
+  const Vec3& p = s.points.front().p;
+  std::uint64_t h = 0x9E3779B97F4A7C15ull * (std::uint64_t(s.part.index) + 1);
+  for (int i = 0; i < 3; ++i) {
+    const double q = std::isfinite(p[i]) ? std::round(p[i] * 1e6) : 0.0;
+    h = (h ^ std::uint64_t(std::int64_t(q))) * 0xBF58476D1CE4E5B9ull;
+    h ^= h >> 31;
+  }
+  return double(h >> 11) * 0x1.0p-53;
+}
+
+// The piece's screen points moved across the line by the wobble: two sines
+// of the 3-D distance along the whole line (wavelengths w and w / 2.3), so
+// pieces of one line join up, and the wobble stays on the surface from view
+// to view.
+std::vector<Vec2> wobbled(const StrokePiece& piece, const Stroke& stroke, const StrokeStyle& style) {
+  std::vector<Vec2> pts;
+  for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
+  if (!(style.jitter > 0.0 && style.jitterWavelength > 0.0) || pts.size() < 2 || piece.arc.size() != pts.size())
+    return pts;
+  double strokeLength = 0.0;
+  for (std::size_t i = 1; i < stroke.points.size(); ++i) strokeLength += (stroke.points[i].p - stroke.points[i - 1].p).norm();
+  const double share = stroke.arcEnd - stroke.arcBegin;
+  const double cycles = (share > 0.0 ? strokeLength / share : strokeLength) / style.jitterWavelength;
+  const double phase = 2.0 * M_PI * strokePhase(stroke);
+  std::vector<Vec2> out(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Vec2 t = pts[std::min(i + 1, pts.size() - 1)] - pts[i == 0 ? 0 : i - 1];
+    const double len = t.norm();
+    const Vec2 across = len > 0.0 ? Vec2(-t.y() / len, t.x() / len) : Vec2(Vec2::Zero());
+    const double x = 2.0 * M_PI * cycles * piece.arc[i];
+    const double w = (2.0 / 3.0) * std::sin(x + phase) + (1.0 / 3.0) * std::sin(2.3 * x + 2.0 * phase);
+    out[i] = pts[i] + style.jitter * w * across;
+  }
+  return out;
+}
+
 }  // namespace
 
 StrokeStyle strokeStyleFor(const Style& s) {
@@ -52,6 +94,7 @@ StrokeStyle strokeStyleFor(const Style& s) {
     }
   st.hidden = s.hidden;
   st.threshold = s.threshold;
+  st.jitter = s.jitter;
   st.background = rgbOf(s.background);
   st.clearBackground = s.clearBackground;
   return st;
@@ -65,6 +108,8 @@ double pictureWidthScale(StrokeKind kind, int width, int height) {
 StrokeStyle strokeStyleFor(const PreparedScene& scene, int width, int height) {
   StrokeStyle st = strokeStyleFor(scene.scene().style);
   for (int k = 0; k < kStrokeKindCount; ++k) st.kinds[k].width *= pictureWidthScale(StrokeKind(k), width, height);
+  st.jitter *= pictureWidthScale(StrokeKind::Silhouette, width, height);
+  st.jitterWavelength = kJitterWavelength * scene.diagonal();
   if (scene.scene().style.colors != ColorSource::File) return st;
   st.partColors.resize(static_cast<std::size_t>(scene.partCount()));
   for (const SurfacePart& p : scene.surfaces()) {
@@ -132,9 +177,7 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
     if (!piece.visible) {
       const int gi = hiddenGroup[static_cast<int>(k)];
       if (gi < 0) continue;
-      std::vector<Vec2> pts;
-      for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
-      pts = simplifyPolyline<2>(pts, style.simplify);
+      std::vector<Vec2> pts = simplifyPolyline<2>(wobbled(piece, strokes[piece.stroke], style), style.simplify);
       if (pts.size() >= 2) d.groups[gi].paths.push_back({std::move(pts), 0.0});
       continue;
     }
@@ -144,13 +187,12 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
         !ks.colorGiven && part < style.partColors.size() ? style.partColors[part] : std::nullopt;
     if (!ks.variable) {
       if (!(ks.width >= style.minWidth)) continue;
-      std::vector<Vec2> pts;
-      for (const ScreenPoint& p : piece.screen) pts.emplace_back(p.x, p.y);
-      pts = simplifyPolyline<2>(pts, style.simplify);
+      std::vector<Vec2> pts = simplifyPolyline<2>(wobbled(piece, strokes[piece.stroke], style), style.simplify);
       if (pts.size() >= 2) g.paths.push_back({std::move(pts), 0.0, colour});
       continue;
     }
     // Variable width: runs where the pen is wide enough, each a filled outline.
+    const std::vector<Vec2> at = wobbled(piece, strokes[piece.stroke], style);
     std::vector<Vec3> run;
     auto flush = [&] {
       if (run.size() >= 2) {
@@ -163,10 +205,10 @@ Drawing drawStrokes(const std::vector<StrokePiece>& pieces, const std::vector<St
     };
     for (int i = 0; i < n; ++i) {
       const double w = penWidth(style, k, piece.points[i], piece.arc[i]);
-      const ScreenPoint& p = piece.screen[i];
-      if (w > 0.0 && std::isfinite(p.x) && std::isfinite(p.y)) {
-        if (!run.empty() && (run.back().head<2>() - Vec2(p.x, p.y)).norm() < 1e-6) continue;
-        run.emplace_back(p.x, p.y, 0.5 * std::max(w, style.minWidth));  // tapered tips end at the thinnest pen
+      const Vec2& p = at[i];
+      if (w > 0.0 && p.allFinite()) {
+        if (!run.empty() && (run.back().head<2>() - p).norm() < 1e-6) continue;
+        run.emplace_back(p.x(), p.y(), 0.5 * std::max(w, style.minWidth));  // tapered tips end at the thinnest pen
       } else {
         flush();
       }

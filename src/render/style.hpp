@@ -32,6 +32,8 @@ struct StrokeStyle {
   double taper = 0.2;          // fraction of a stroke's length over which each end tapers
   double minWidth = 0.08;      // thinnest pen (pixels): tapered tips end at it
   double simplify = 0.1;       // Douglas-Peucker tolerance in pixels
+  double jitter = 0.0;         // > 0: lines wobble across by up to this many pixels (stroke-keyed)
+  double jitterWavelength = 0.0;  // of the wobble, in 3-D units along the line
   Rgb background{1.0, 1.0, 1.0};
   bool clearBackground = false;
   // Per part (PartId index): the colour its visible lines take, unless their
@@ -51,6 +53,8 @@ StrokeStyle strokeStyleFor(const Style& style);
 // at most, outlines (silhouettes, boundaries, creases) to half, so that they
 // stay crisp.
 double pictureWidthScale(StrokeKind kind, int width, int height);
+// The sketch style's wobble repeats every this fraction of the scene's diagonal.
+inline constexpr double kJitterWavelength = 0.03;
 // The style of a width x height picture of the scene (pictureWidthScale),
 // with the parts' colours when the style takes colours from the files
 // (Style::colors): a face's own colour, else its object's.

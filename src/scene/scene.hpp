@@ -75,6 +75,8 @@ struct Style {
   double separation = 0.0;     // > 0: stop strokes this close (fraction of diagonal) to others
   SeedPlacement placement = SeedPlacement::Stratified;
   bool inverseShading = false;
+  bool curvedShading = true;   // false: shading strokes only as hatching of flat faces (the technical style)
+  double jitter = 0.0;         // > 0: lines wobble by up to this many pixels, keyed to each stroke (the sketch style)
   bool shadingIsoclines = false;  // shading strokes along isoclines instead of orthoclines
   HiddenStyle hidden = HiddenStyle::Drop;
   double lineWidth = 1.0;      // base stroke width in output pixels

@@ -391,7 +391,8 @@ class Generator {
     };
     std::vector<ShadingGrid> grids;
     std::vector<std::vector<float>> meshWeights;
-    if (const Light* light = mainLight(scene_.scene().lights); style_.orthoclines != 0 && light) {
+    const Light* light = mainLight(scene_.scene().lights);
+    if (style_.orthoclines != 0 && style_.curvedShading && light) {
       const bool iso = style_.shadingIsoclines;
       std::vector<SeedTarget> targets = shadingTargets(grids, meshWeights);
       const int count = seedCount(style_.orthoclines, tone, true, targets);

@@ -134,6 +134,17 @@ TEST_F(SceneJson, SeedCountsFollowTheToneUnlessGiven) {
   EXPECT_FALSE(given.style.followsTone());
 }
 
+TEST_F(SceneJson, APresetIsAppliedFirstAndTheOtherKeysOverrideIt) {
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}}],
+      "style": {"isoclines": 100, "preset": "technical"}})");
+  EXPECT_EQ(s.style.isoclines, 100);
+  EXPECT_EQ(s.style.hidden, HiddenStyle::Dashed);
+  EXPECT_FALSE(s.style.curvedShading);
+  const Scene sketch =
+      parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"preset": "sketch", "jitter": 2}})");
+  EXPECT_DOUBLE_EQ(sketch.style.jitter, 2.0);
+}
+
 class SceneJsonErrors : public SceneJson, public ::testing::WithParamInterface<Bad> {};
 
 TEST_P(SceneJsonErrors, NameTheKey) {
@@ -168,6 +179,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"seedword", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"isoclines": "many"}})",
             "style.isoclines"},
         Bad{"tone", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"tone": 0}})", "style.tone"},
+        Bad{"preset", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"preset": "oil"}})",
+            "style.preset"},
         Bad{"colorsource", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"color_source": "paint"}})",
             "style.color_source"},
         Bad{"objectcolour", R"({"objects": [{"surface": {"type": "torus"}, "color": [1, 0, 0]}]})", ".color"},
