@@ -82,7 +82,9 @@ void applyKinds(const std::string& list, Style& s) {
   s.silhouettes = on["silhouette"];
   s.boundaries = on["boundary"];
   s.creases = on["crease"];
-  auto count = [](bool enabled, int current, int fallback) { return enabled ? (current != 0 ? current : fallback) : 0; };
+  auto count = [](bool enabled, int current, int fallback) {
+    return enabled ? (current != 0 ? current : fallback) : 0;
+  };
   s.isoclines = count(on["isocline"], s.isoclines, Style::kFollowTone);
   s.orthoclines = count(on["orthocline"], s.orthoclines, Style::kFollowTone);
   s.curvatureLines = count(on["curvature"], s.curvatureLines, kDefaultCurvature);

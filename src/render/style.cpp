@@ -56,7 +56,8 @@ std::vector<Vec2> wobbled(const StrokePiece& piece, const Stroke& stroke, const 
   if (!(style.jitter > 0.0 && style.jitterWavelength > 0.0) || pts.size() < 2 || piece.arc.size() != pts.size())
     return pts;
   double strokeLength = 0.0;
-  for (std::size_t i = 1; i < stroke.points.size(); ++i) strokeLength += (stroke.points[i].p - stroke.points[i - 1].p).norm();
+  for (std::size_t i = 1; i < stroke.points.size(); ++i)
+    strokeLength += (stroke.points[i].p - stroke.points[i - 1].p).norm();
   const double share = stroke.arcEnd - stroke.arcBegin;
   const double cycles = (share > 0.0 ? strokeLength / share : strokeLength) / style.jitterWavelength;
   const double phase = 2.0 * M_PI * strokePhase(stroke);

@@ -49,9 +49,11 @@ INSTANTIATE_TEST_SUITE_P(
                     "cad/step/bug27693_cornetta-step.stp", "cad/iges/bearing.iges", "cad/iges/hammer.iges",
                     "cad/iges/sunglasses_lens.igs", "cad/iges/ship_kcs.igs", "cad/iges/marsCapsule.igs",
                     "cad/irit/ai_b58.step", "cad/irit/ih_pawns.itd", "cad/irit/il_dish.step", "cad/irit/ir_wdgls.step",
-                    "mesh/stanford-bunny.obj", "mesh/armadillo.obj", "mesh/cow.obj", "mesh/face.obj", "mesh/fandisk.off",
-                    "mesh/bob/bob_tri.obj", "mesh/spot/spot_triangulated.obj"),
-    [](const testing::TestParamInfo<std::string>& i) { return std::regex_replace(i.param, std::regex("[^A-Za-z0-9]"), "_"); });
+                    "mesh/stanford-bunny.obj", "mesh/armadillo.obj", "mesh/cow.obj", "mesh/face.obj",
+                    "mesh/fandisk.off", "mesh/bob/bob_tri.obj", "mesh/spot/spot_triangulated.obj"),
+    [](const testing::TestParamInfo<std::string>& i) {
+      return std::regex_replace(i.param, std::regex("[^A-Za-z0-9]"), "_");
+    });
 
 // A scan open at the back: the front half of a sphere, facing +x, as a mesh.
 // The default eye is on the side its normals face, the side a scanner saw;

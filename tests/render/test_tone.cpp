@@ -78,7 +78,8 @@ TEST(ToneSeeds, GivenCountsAreKeptAtEverySize) {
       "style": {"isoclines": 300, "orthoclines": "auto"}})",
                            "torus.json");
   const SceneRenderer renderer(std::move(scene));
-  const RenderResult small = renderer.render(ViewRequest{{}, 256, 256}), large = renderer.render(ViewRequest{{}, 2048, 2048});
+  const RenderResult small = renderer.render(ViewRequest{{}, 256, 256});
+  const RenderResult large = renderer.render(ViewRequest{{}, 2048, 2048});
   EXPECT_EQ(small.isoclineSeeds, 300);
   EXPECT_EQ(large.isoclineSeeds, 300);
   // The shading strokes follow the picture: above 1024 px, where widths stop
@@ -120,7 +121,8 @@ TEST_P(FlatFaces, AreHatchedByTheirTone) {
   std::vector<double> length(prepared.partCount(), 0.0);
   for (const Stroke& s : r.strokes)
     if (s.kind == StrokeKind::Orthocline)
-      for (std::size_t i = 1; i < s.points.size(); ++i) length[s.part.index] += (s.points[i].p - s.points[i - 1].p).norm();
+      for (std::size_t i = 1; i < s.points.size(); ++i)
+        length[s.part.index] += (s.points[i].p - s.points[i - 1].p).norm();
   int checked = 0;
   for (const SurfacePart& p : prepared.surfaces()) {
     const std::optional<Vec3> n = p.framing ? flatNormal(*p.framing) : std::nullopt;
@@ -177,8 +179,9 @@ TEST_P(InkCoverage, StaysWithinAFifthOfItsValueAt1024AcrossPictureSizes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedFiles, InkCoverage,
-                         testing::Values("cad/step/screw.step", "cad/step/linkrods.step", "cad/step/trj2_io1-ca-214.stp",
-                                         "cad/iges/bearing.iges", "cad/iges/sunglasses_lens.igs", "cad/iges/ship_kcs.igs",
+                         testing::Values("cad/step/screw.step", "cad/step/linkrods.step",
+                                         "cad/step/trj2_io1-ca-214.stp", "cad/iges/bearing.iges",
+                                         "cad/iges/sunglasses_lens.igs", "cad/iges/ship_kcs.igs",
                                          "cad/irit/ai_b58.step", "cad/irit/ih_pawns.step", "mesh/cow.obj",
                                          "mesh/stanford-bunny.obj", "mesh/armadillo.obj", "mesh/face.obj"),
                          [](const testing::TestParamInfo<std::string>& i) {
