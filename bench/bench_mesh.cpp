@@ -1,5 +1,5 @@
 // Mesh properties at scale (paper §2.1): adjacency of a ~1.1M-triangle mesh
-// (the bunny split 1:4 twice), normals and curvature, and OpenSubdiv limit
+// (the bunny split 1:4 twice), normals (and their bilateral filter) and curvature, and OpenSubdiv limit
 // patches of the spot control mesh (§2.2 on subdivision surfaces).
 //
 // Page faults can dominate: at a few microseconds each, every fresh 100 MB
@@ -20,6 +20,7 @@
 #include "io/mesh_reader.hpp"
 #include "mesh/mesh_curvature.hpp"
 #include "mesh/mesh_topology.hpp"
+#include "mesh/normal_filter.hpp"
 #include "mesh/subdivision.hpp"
 
 namespace silimp {
@@ -86,6 +87,19 @@ void BM_FaceAndVertexNormals(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FaceAndVertexNormals)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The bilateral filter (mesh/normal_filter.hpp): the cost of calm meshes,
+// against the face and vertex normals above. Arguments: threads, then the
+// scale (1: one pass; 3, the default: nine).
+void BM_NormalFilter(benchmark::State& state) {
+  const TriMesh& m = bigMesh();
+  const MeshTopology topo = buildTopology(m);
+  const FaceGeometry g = faceGeometry(m);
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  const double scale = static_cast<double>(state.range(1));
+  for (auto _ : state) benchmark::DoNotOptimize(filteredFaceNormals(m, topo, g, scale).data());
+}
+BENCHMARK(BM_NormalFilter)->Args({2, 1})->Args({1, 3})->Args({2, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Curvature(benchmark::State& state) {
   const TriMesh& m = bigMesh();
