@@ -37,7 +37,7 @@ struct RenderCliOptions {
   std::string kinds;
   bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
-  std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone, jitter;
+  std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone, jitter, normalSmoothing;
   std::string style;  // a preset (scene/style_preset.hpp)
   bool absoluteLength = false;
   bool strict = false;
@@ -135,6 +135,7 @@ void applyOptions(const RenderCliOptions& o, Scene& scene) {
   if (o.threshold) s.threshold = *o.threshold;
   if (o.tone) s.tone = *o.tone;
   if (o.jitter) s.jitter = *o.jitter;
+  if (o.normalSmoothing) s.normalSmoothing = *o.normalSmoothing;
   if (o.lineWidth) s.lineWidth = *o.lineWidth;
   if (o.silhouetteWidth) s.silhouetteWidth = *o.silhouetteWidth;
   if (o.seed) s.seed = *o.seed;
@@ -312,6 +313,11 @@ const CommandRegistration reg(
       sub.add_option("--jitter", o->jitter, "Lines wobble across by up to this many pixels, keyed to each stroke "
                      "(scene: style.jitter; the sketch style: 1.2)")
           ->check(numberIn(0.0, 100.0));
+      sub.add_option("--smooth-normals", o->normalSmoothing,
+                     "Meshes: filter the normals over this many edge lengths, keeping creases, before importance "
+                     "and strokes, so scan noise draws no small loops; 0: as they are (scene: style.normal_smoothing; "
+                     "default 3)")
+          ->check(numberIn(0.0, 10.0));
       sub.add_option("--background", o->background, "Background colour #rrggbb, or none (transparent PNG; no background "
                                                      "in SVG and PDF) (scene: style.background)");
       sub.add_option("--color", o->kindColors, "KIND=#rrggbb: the colour of one kind of line (repeatable; scene: "

@@ -8,6 +8,7 @@
 #include "core/memory.hpp"
 #include "core/parallel.hpp"
 #include "importance/spherical.hpp"
+#include "mesh/normal_filter.hpp"
 
 namespace silimp {
 namespace {
@@ -106,10 +107,11 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
   });
 }
 
-MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule) {
+MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule,
+                              double normalSmoothing) {
   MeshImportance m;
   const std::size_t nt = mesh.triangles.size(), ne = static_cast<std::size_t>(topo->edgeCount());
-  m.faces = std::make_shared<const FaceGeometry>(faceGeometry(mesh));
+  m.faces = std::make_shared<const FaceGeometry>(smoothedFaceGeometry(mesh, *topo, normalSmoothing));
   resizeHuge(m.edge, ne);
   resizeHuge(m.informative, ne);
   edgeImportance(mesh, *topo, m.faces->normals, m.edge, m.informative);
@@ -149,8 +151,8 @@ MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTop
   return m;
 }
 
-MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule) {
-  return meshImportance(mesh, std::make_shared<const MeshTopology>(buildTopology(mesh)), rule);
+MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule, double normalSmoothing) {
+  return meshImportance(mesh, std::make_shared<const MeshTopology>(buildTopology(mesh)), rule, normalSmoothing);
 }
 
 void normalizeMesh(MeshImportance& m, double normalizer) {

@@ -38,9 +38,13 @@ void edgeImportance(const TriMesh& mesh, const MeshTopology& topo, std::span<con
 // edges; 0 if it has none) and vertices (average of the informative incident
 // edges weighted by their length). The normalised arrays and seed weights
 // are left empty: normalizeMesh fills them. The face normals and areas are
-// computed here once and kept (MeshImportance::faces) for the later stages.
-MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule);
-MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule = TriangleRule::Average);
+// computed here once and kept (MeshImportance::faces) for the later stages;
+// normalSmoothing > 0 filters the normals first (smoothedFaceGeometry, in
+// mean edge lengths), so the angles are those of the filtered normals.
+MeshImportance meshImportance(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topo, TriangleRule rule,
+                              double normalSmoothing = 0.0);
+MeshImportance meshImportance(const TriMesh& mesh, TriangleRule rule = TriangleRule::Average,
+                              double normalSmoothing = 0.0);
 
 // Divides by `normalizer` (clamped to [0, 1]; 0 gives all zeros) and sets
 // seedWeight = triangleNormalized x triangle area.

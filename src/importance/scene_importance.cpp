@@ -12,6 +12,7 @@ namespace silimp {
 namespace {
 
 constexpr int kLargestMap = 16384;
+constexpr double kLargestSmoothing = 10.0;  // mean edge lengths: 100 filter passes
 
 void checkOptions(const ImportanceOptions& o) {
   const auto bad = [](const std::string& what) { throw InputError("importance options: " + what); };
@@ -24,6 +25,8 @@ void checkOptions(const ImportanceOptions& o) {
   if (!(o.normalizePercentile > 0.0 && o.normalizePercentile <= 1.0))
     bad("normalisation percentile " + std::to_string(o.normalizePercentile) + " outside (0, 1]");
   if (o.trimSamples < 1 || o.trimSamples > 64) bad("trim samples " + std::to_string(o.trimSamples) + " outside 1..64");
+  if (!(o.normalSmoothing >= 0.0 && o.normalSmoothing <= kLargestSmoothing))
+    bad("normal smoothing " + std::to_string(o.normalSmoothing) + " outside 0.." + std::to_string(kLargestSmoothing));
 }
 
 }  // namespace
@@ -90,7 +93,7 @@ SceneImportance computeImportance(const Scene& scene, const ImportanceOptions& o
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& obj = scene.objects[o];
     if (!obj.importance || !obj.mesh) continue;
-    out.objects[o].mesh = meshImportance(*obj.mesh, options.rule);
+    out.objects[o].mesh = meshImportance(*obj.mesh, options.rule, options.normalSmoothing);
     meshes.push_back(&*out.objects[o].mesh);
     triMeshes.push_back(obj.mesh.get());
   }

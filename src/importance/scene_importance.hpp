@@ -34,6 +34,12 @@ struct ImportanceOptions {
   // Also fill FaceImportance::paper/exact/intrinsic (all three methods), for
   // map files and comparisons; otherwise only `value` (the chosen method).
   bool allChannels = false;
+  // Meshes: the face normals are filtered at this scale (mean edge lengths;
+  // 0: as they are) before their dihedral angles are read, and strokes
+  // follow the filtered field (mesh/normal_filter.hpp). Theorem 1 holds for
+  // the mesh as it is, so the library's default is 0; the render pipeline
+  // sets it from Style::normalSmoothing.
+  double normalSmoothing = 0.0;
 };
 
 // The blocks that maps' channels view (importance_map.cpp).

@@ -138,7 +138,7 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
             {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
              "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
              "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed", "background",
-             "colors", "color_source", "tone", "preset", "curved_shading", "jitter"});
+             "colors", "color_source", "tone", "preset", "curved_shading", "jitter", "normal_smoothing"});
   // A preset first: the other keys override it.
   if (j.contains("preset")) {
     const std::string name = string(j.at("preset"), where + ".preset");
@@ -179,6 +179,7 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   real("jitter", s.jitter, 0.0, 100.0);
   b("curved_shading", s.curvedShading);
   real("crease_angle", s.creaseAngleDegrees, 0.0, 180.0);
+  real("normal_smoothing", s.normalSmoothing, 0.0, 10.0);
   real("separation", s.separation, 0.0, 1e12);
   b("inverse_shading", s.inverseShading);
   real("line_width", s.lineWidth, 0.0, 1000.0);

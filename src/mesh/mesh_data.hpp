@@ -21,8 +21,10 @@ struct MeshData {
   std::optional<MeshCurvature> curvature;  // when asked for
 };
 
-// `topology` and `faces` may be given (MeshImportance's) or null (built here).
+// `topology` and `faces` may be given (MeshImportance's) or null (built
+// here, with the normals filtered at normalSmoothing: normal_filter.hpp).
+// The vertex normals, and so the curvature, follow the face normals.
 MeshData prepareMesh(const TriMesh& mesh, std::shared_ptr<const MeshTopology> topology,
-                     std::shared_ptr<const FaceGeometry> faces, bool withCurvature);
+                     std::shared_ptr<const FaceGeometry> faces, bool withCurvature, double normalSmoothing = 0.0);
 
 }  // namespace silimp

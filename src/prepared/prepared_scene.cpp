@@ -101,7 +101,8 @@ void PreparedScene::build() {
       MeshPart& m = meshes_[i];
       const SceneObject& obj = scene_.objects[m.object];
       m.data = prepareMesh(*obj.mesh, m.importance ? m.importance->topology : nullptr,
-                           m.importance ? m.importance->faces : nullptr, curvatureLines && obj.importance);
+                           m.importance ? m.importance->faces : nullptr, curvatureLines && obj.importance,
+                           importance_.options.normalSmoothing);
     }
   });
   edges_.resize(scene_.objects.size());

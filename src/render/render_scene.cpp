@@ -25,6 +25,7 @@ SceneRenderer::SceneRenderer(Scene scene, const RenderOptions& options) : option
   auto t0 = std::chrono::steady_clock::now();
   PrepareOptions po;
   po.importance = options.importance;
+  po.importance.normalSmoothing = scene.style.normalSmoothing;
   prepared_ = std::make_shared<const PreparedScene>(std::move(scene), po);
   prepareMs_.importance = msSince(t0);
   report(options_, "strokes", 0.2);

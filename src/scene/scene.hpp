@@ -72,6 +72,10 @@ struct Style {
   bool lengthByImportance = false;  // scale each stroke's length by its seed's importance
   double threshold = 0.0;      // seeds only where normalised importance >= threshold
   double creaseAngleDegrees = 30.0;
+  // Meshes: the scale, in mean edge lengths, at which their normals are
+  // filtered before importance and tracing (0: as they are), so that scan
+  // noise does not draw small loops (mesh/normal_filter.hpp).
+  double normalSmoothing = 3.0;
   double separation = 0.0;     // > 0: stop strokes this close (fraction of diagonal) to others
   SeedPlacement placement = SeedPlacement::Stratified;
   bool inverseShading = false;

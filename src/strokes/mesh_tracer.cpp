@@ -8,6 +8,8 @@
 namespace silimp {
 namespace {
 
+constexpr double kConstantField = 1e-6;
+
 class MeshWalker {
  public:
   MeshWalker(const MeshData& m, const DirectionField& field, const MeshTraceOptions& o)
@@ -61,7 +63,10 @@ class MeshWalker {
         lo = std::min(lo, fk);
         hi = std::max(hi, fk);
       }
-      if (!(hi - lo > 1e-14)) return Vec3::Zero();  // f constant here: no level line, no gradient
+      // f constant here: no level line, no gradient. Normals that differ by
+      // less than a micro-radian are one normal written in single precision
+      // (or filtered from such), and would give a direction from noise.
+      if (!(hi - lo > kConstantField)) return Vec3::Zero();
       const Vec3 w = field_ == FieldKind::Orthocline ? grad : Vec3(n.cross(grad));
       const double len = w.norm();
       return len > 0.0 ? Vec3(w / len) : Vec3::Zero();

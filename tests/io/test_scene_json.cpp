@@ -145,6 +145,14 @@ TEST_F(SceneJson, APresetIsAppliedFirstAndTheOtherKeysOverrideIt) {
   EXPECT_DOUBLE_EQ(sketch.style.jitter, 2.0);
 }
 
+TEST_F(SceneJson, NormalSmoothingIsReadAndDefaultsToCalm) {
+  EXPECT_GT(parse(R"({"objects": [{"surface": {"type": "torus"}}]})").style.normalSmoothing, 0.0);
+  const Scene raw = parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"normal_smoothing": 0}})");
+  EXPECT_EQ(raw.style.normalSmoothing, 0.0);
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"normal_smoothing": 1.5}})");
+  EXPECT_DOUBLE_EQ(s.style.normalSmoothing, 1.5);
+}
+
 class SceneJsonErrors : public SceneJson, public ::testing::WithParamInterface<Bad> {};
 
 TEST_P(SceneJsonErrors, NameTheKey) {
@@ -167,6 +175,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"fov", R"({"objects": [{"surface": {"type": "torus"}}], "camera": {"fov": 200}})", "camera.fov"},
         Bad{"threshold", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"threshold": 2}})",
             "style.threshold"},
+        Bad{"smoothing", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"normal_smoothing": 11}})",
+            "style.normal_smoothing"},
         Bad{"placement", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"placement": "grid"}})",
             "style.placement"},
         Bad{"size", R"({"objects": [{"surface": {"type": "torus"}}], "output": {"width": 100000}})", "output.width"},
