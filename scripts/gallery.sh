@@ -88,6 +88,13 @@ for style in illustration technical sketch; do
   echo "$out/style-$style.png"
 done
 
+# Calm scanned meshes (docs/importance.md): the armadillo's importance
+# isoclines with its normals as scanned, then filtered (the default).
+for smooth in 0 3; do
+  render "calm-armadillo-smooth-$smooth" gallery/armadillo.json --kinds silhouette,boundary,isocline \
+    --isoclines 6000 --smooth-normals "$smooth"
+done
+
 # The newcomer's first picture: every shared file drawn by the bare command
 # at 512 px wide (the height follows), listed in docs/gallery/defaults.md.
 data=$here/../shared/data
