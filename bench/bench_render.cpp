@@ -9,7 +9,8 @@
 //   Render/...       in-process, from the loaded Scene (1 and 2 threads);
 //                    Render/SecondView draws another view with a kept
 //                    SceneRenderer (no importance, no fixed strokes again);
-//                    Render/ToneSeeds what seed counts that follow the tone add
+//                    Render/ToneSeeds what seed counts that follow the tone add;
+//                    Render/FrontView the default view's choice of side
 //   Load/...         loadScene (the STEP through the OCCT module)
 //   Process/...      `silimp render FILE -o OUT.svg --quiet` as a child process
 //   Occt/...         the baseline (silhouettes and sharp edges only)
@@ -38,6 +39,7 @@
 #include "bench_support.hpp"
 #include "core/parallel.hpp"
 #include "io/load.hpp"
+#include "render/front_view.hpp"
 #include "render/render_scene.hpp"
 #include "render/seed_density.hpp"
 #include "render/svg_writer.hpp"
@@ -124,6 +126,13 @@ void BM_Prepare(benchmark::State& state) {
   PrepareOptions po;
   po.importance = f.options.importance;
   for (auto _ : state) benchmark::DoNotOptimize(PreparedScene(f.scene, po).partCount());
+}
+
+// The default view's choice of side (render/front_view.hpp), which a view
+// with no direction set pays before framing: against Render/PrepareView.
+void BM_FrontView(benchmark::State& state) {
+  const Fixture& f = fixture();
+  for (auto _ : state) benchmark::DoNotOptimize(frontView(*f.prepared, Vec3::UnitZ(), defaultViewDirection()));
 }
 
 void BM_PrepareView(benchmark::State& state) {
@@ -309,6 +318,7 @@ void BM_OcctExactHlr(benchmark::State& state) {
 BENCHMARK(BM_RenderToSvg)->Name("Render/Full")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SecondView)->Name("Render/SecondView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Prepare)->Name("Render/Prepare")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrontView)->Name("Render/FrontView")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PrepareView)->Name("Render/PrepareView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ToneSeeds)->Name("Render/ToneSeeds")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Importance)->Name("Render/Importance")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -91,8 +91,9 @@ Vec3 defaultViewDirection();
 // are taken as +y up (the OBJ/PLY convention: bunny, armadillo, cow), the
 // rest as +z up (CAD); an unset view direction is then the 3/4 view from
 // above-front for that up axis. The front of a scan (scanFront) is the side
-// its scanner saw; other shapes face -y (z up) or +z (y up). Set fields are
-// kept.
+// its scanner saw; other shapes face -y (z up) or +z (y up), which a view
+// then turns to their most detailed side (viewSpecFor, render/front_view.hpp).
+// Set fields are kept.
 CameraSpec cameraSpecFor(const Scene& scene);
 // The same for another camera of the scene's (another view).
 CameraSpec cameraSpecFor(const Scene& scene, CameraSpec camera);

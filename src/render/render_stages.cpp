@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "render/front_view.hpp"
 #include "render/render_scene.hpp"
 
 namespace silimp {
@@ -93,7 +94,7 @@ SceneView prepareView(const PreparedScene& scene, const ViewRequest& request, co
   // The framing vertices lie on the surfaces, so the frame is right up to
   // their chord error; the fine pass corrects it. Each face is tessellated
   // for the pixel size at its nearest point.
-  const CameraSpec spec = cameraSpecFor(scene.scene(), request.camera);
+  const CameraSpec spec = viewSpecFor(scene, request.camera);
   const std::vector<std::span<const Vec3>> framing = framingVertices(scene);
   const auto [width, height] = Camera::fittedSize(spec, framing, request.width, request.height);
   const Camera coarse = Camera::frame(spec, framing, width, height);

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <regex>
 
 #include "io/load.hpp"
+#include "mesh/mesh_fixtures.hpp"
+#include "render/front_view.hpp"
 #include "render/render_scene.hpp"
 #include "support/test_support.hpp"
 
@@ -91,6 +94,65 @@ TEST(DefaultView, AScanIsSeenFromTheSideItsScannerSaw) {
   Scene ball;
   ball.objects.push_back(sphereMesh(false));
   EXPECT_FALSE(scanFront(ball, Vec3::UnitY()));
+}
+
+// A closed shape is seen from its detailed side (render/front_view.hpp): a
+// sphere (meshes only, so y up) made rough around one horizontal direction,
+// where its importance gathers. The default eye is at +x, +z; the view turns
+// to the rough side when the default does not see it, and keeps the default
+// when it does or when nothing tells the sides apart.
+struct RoughSide {
+  std::string name;
+  Vec3 rough;  // horizontal centre of the rough cap; zero: smooth all over; (1, 1, 1): rough all over
+  bool turns;  // the default is expected to turn towards `rough`
+};
+
+class FrontView : public testing::TestWithParam<RoughSide> {};
+
+TEST_P(FrontView, ClosedShapesAreSeenFromTheirDetailedSide) {
+  const RoughSide& c = GetParam();
+  auto mesh = std::make_shared<TriMesh>(icosphere(4));
+  const bool everywhere = c.rough == Vec3(1, 1, 1);
+  for (int v = 0; v < mesh->vertexCount(); ++v)
+    if (c.rough.squaredNorm() > 0.0 && (everywhere || mesh->positions[v].dot(c.rough) > 0.5))
+      mesh->positions[v] *= v % 2 ? 1.04 : 0.96;
+  Scene scene;
+  scene.objects.emplace_back().mesh = mesh;
+  const PreparedScene prepared(scene);
+  const Vec3 base = *cameraSpecFor(scene).direction;
+  const Vec3 chosen = *viewSpecFor(prepared, scene.camera).direction;
+  EXPECT_DOUBLE_EQ(chosen.y(), base.y()) << "the height changed";
+  EXPECT_NEAR(chosen.norm(), 1.0, 1e-12);
+  if (!c.turns) {
+    EXPECT_EQ(chosen, base) << chosen.transpose();
+    return;
+  }
+  EXPECT_GT(base.dot(c.rough), 0.0) << "the fixture's rough side should be out of the default's sight";
+  EXPECT_LT(chosen.dot(c.rough), -0.3) << chosen.transpose();
+  EXPECT_GT(visibleImportance(prepared, chosen), 1.2 * visibleImportance(prepared, base));
+  // The camera of the view itself looks that way.
+  const Camera cam = prepareView(prepared, ViewRequest{scene.camera, 256, 256}, RenderOptions{}).camera;
+  EXPECT_LT((cam.forward() - chosen).norm(), 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sides, FrontView,
+                         testing::Values(RoughSide{"back", Vec3(0, 0, -1), true},
+                                         RoughSide{"left", Vec3(-1, 0, 0), true},
+                                         RoughSide{"seen", Vec3(0, 0, 1), false},
+                                         RoughSide{"smooth", Vec3::Zero(), false},
+                                         RoughSide{"everywhere", Vec3(1, 1, 1), false}),
+                         [](const testing::TestParamInfo<RoughSide>& i) { return i.param.name; });
+
+// A view set in the scene is kept, however plain the side it shows.
+TEST(FrontView, AGivenDirectionIsKept) {
+  auto mesh = std::make_shared<TriMesh>(icosphere(4));
+  for (int v = 0; v < mesh->vertexCount(); ++v)
+    if (mesh->positions[v].z() < -0.5) mesh->positions[v] *= v % 2 ? 1.04 : 0.96;
+  Scene scene;
+  scene.objects.emplace_back().mesh = mesh;
+  scene.camera.direction = Vec3(0, -1, -1).normalized();
+  const PreparedScene prepared(scene);
+  EXPECT_EQ(*viewSpecFor(prepared, scene.camera).direction, *scene.camera.direction);
 }
 
 }  // namespace
