@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 
@@ -261,6 +262,18 @@ FaceTessellation tessellateFace(const Face& face, const TessellationOptions& opt
       out.crossesTrim.push_back(cross ? 1 : 0);
     }
   return out;
+}
+
+std::optional<Vec3> flatNormal(const FaceTessellation& tess, double degrees) {
+  if (tess.normals.empty()) return std::nullopt;
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& n : tess.normals) mean += n;
+  if (!(mean.norm() > 0.0)) return std::nullopt;
+  mean.normalize();
+  const double c = std::cos(degrees * std::numbers::pi / 180.0);
+  for (const Vec3& n : tess.normals)
+    if (!(n.dot(mean) >= c)) return std::nullopt;
+  return mean;
 }
 
 }  // namespace silimp

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "nurbs/face.hpp"
@@ -42,5 +43,9 @@ struct FaceTessellation {
 // factor), stays under the tolerance. Throws InputError for a non-positive
 // tolerance or a face without a surface.
 FaceTessellation tessellateFace(const Face& face, const TessellationOptions& options);
+
+// The face's outward normal where every vertex normal of its tessellation
+// is within `degrees` of it (a planar face); none otherwise.
+std::optional<Vec3> flatNormal(const FaceTessellation& tessellation, double degrees = 0.5);
 
 }  // namespace silimp

@@ -89,6 +89,7 @@ void PreparedScene::build() {
       opt.maxCellsPerSide = kFramingCells;
       try {
         p.framing = std::make_shared<const FaceTessellation>(tessellateFace(*p.face, opt));
+        p.flat = flatNormal(*p.framing);
       } catch (const InputError& err) {
         throw InputError("object '" + scene_.objects[p.object].name + "' face " + std::to_string(p.faceIndex) + ": " +
                          err.what());
@@ -103,6 +104,7 @@ void PreparedScene::build() {
       m.data = prepareMesh(*obj.mesh, m.importance ? m.importance->topology : nullptr,
                            m.importance ? m.importance->faces : nullptr, curvatureLines && obj.importance,
                            importance_.options.normalSmoothing);
+      m.flat = flatRegions(m.data);
     }
   });
   edges_.resize(scene_.objects.size());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "importance/scene_importance.hpp"
+#include "mesh/flat_regions.hpp"
 #include "mesh/mesh_data.hpp"
 #include "mesh/mesh_reach.hpp"
 #include "nurbs/face_adjacency.hpp"
@@ -36,6 +37,9 @@ struct SurfacePart {
   // Coarse triangles on the surface (a 256th of the scene's diagonal): for
   // framing a camera and sizing each view's fine tessellation.
   std::shared_ptr<const FaceTessellation> framing;
+  // Its outward normal when it is planar (flatNormal of the framing
+  // triangles): N is constant there, so it is hatched, not traced.
+  std::optional<Vec3> flat;
   // The pieces of its edges that have a face across, as (index into its
   // object's edges, piece), filed within seamReach(): where a stroke that
   // leaves the face goes on. Filed only when the style traces strokes
@@ -52,6 +56,7 @@ struct MeshPart {
   MeshData data;                               // data.mesh: the object's mesh
   const MeshImportance* importance = nullptr;  // null: its object takes no importance
   MeshReach reach;                             // how far its own facets may cover its silhouettes
+  std::vector<FlatRegion> flat;                // where N is constant: hatched, not traced
 };
 
 class PreparedScene {

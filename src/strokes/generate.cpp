@@ -91,7 +91,6 @@ class Generator {
                         style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
-    if (seeded) flat_ = flatFaces();
   }
 
   FixedStrokes fixed(const ToneSeeds* tone) const {
@@ -209,45 +208,50 @@ class Generator {
   }
 
   // --- hatching ----------------------------------------------------------------
-  // Each surface part's outward normal when it is flat (one job per face):
-  // N is constant there, so no field that follows it can be traced.
-  std::vector<std::optional<Vec3>> flatFaces() const {
-    const auto surfaces = scene_.surfaces();
-    std::vector<std::optional<Vec3>> flat(surfaces.size());
-    parallelFor(surfaces.size(), 8, [&](std::size_t a, std::size_t b) {
-      for (std::size_t i = a; i < b; ++i)
-        if (surfaces[i].framing) flat[i] = flatNormal(*surfaces[i].framing);
-    });
-    return flat;
-  }
-  bool isFlat(PartId part) const {
-    return !flat_.empty() && flat_[&scene_.surface(part) - scene_.surfaces().data()].has_value();
-  }
+  bool isFlat(PartId part) const { return scene_.surface(part).flat.has_value(); }
 
   // Hatching lines on the flat faces of objects with importance, as shading
   // strokes (one job per face).
   void hatching(const ToneSeeds* tone, std::vector<Stroke>& built) const {
-    const auto surfaces = scene_.surfaces();
-    const std::vector<std::optional<Vec3>>& flat = flat_;
     const Light* light = mainLight(scene_.scene().lights);
-    if (!light || style_.orthoclines == 0 || flat.empty()) return;
+    if (!light || style_.orthoclines == 0) return;
     // Without a picture: ink the style's tone in a 1024 px picture of the scene.
     const double nominal = kHatchWidth * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
-    std::vector<std::vector<Stroke>> jobs(surfaces.size());
-    parallelFor(surfaces.size(), 4, [&](std::size_t a, std::size_t b) {
+    const auto optionsFor = [&](int object) -> std::optional<HatchOptions> {
+      if (!scene_.scene().objects[object].importance) return std::nullopt;
+      HatchOptions ho;
+      ho.spacing = tone ? tone->hatchSpacing[object] : nominal;
+      if (!std::isfinite(ho.spacing)) return std::nullopt;
+      ho.light = light->direction.normalized();
+      ho.up = Vec3::UnitZ();
+      return ho;
+    };
+    const auto toneOf = [&](const Vec3& normal) {
+      const float t = shadingTone(normal, scene_.scene().lights);
+      return style_.inverseShading ? 1.0f - t : t;
+    };
+    // One job per face, then one per mesh (each over its flat regions).
+    const auto surfaces = scene_.surfaces();
+    const auto meshes = scene_.meshes();
+    std::vector<std::vector<Stroke>> jobs(surfaces.size() + meshes.size());
+    parallelFor(jobs.size(), 4, [&](std::size_t a, std::size_t b) {
       for (std::size_t i = a; i < b; ++i) {
-        const SurfacePart& p = surfaces[i];
-        if (!flat[i] || !scene_.scene().objects[p.object].importance) continue;
-        HatchOptions ho;
-        ho.spacing = tone ? tone->hatchSpacing[p.object] : nominal;
-        if (!std::isfinite(ho.spacing)) continue;
-        ho.light = light->direction.normalized();
-        ho.up = Vec3::UnitZ();
-        const float t = shadingTone(*flat[i], scene_.scene().lights);
-        for (auto& line : hatchFace(*p.face, *p.framing, *flat[i], style_.inverseShading ? 1.0f - t : t, ho)) {
-          sampleImportance(p, line);
-          jobs[i].push_back({StrokeKind::Orthocline, p.id, std::move(line)});
+        if (i < surfaces.size()) {
+          const SurfacePart& p = surfaces[i];
+          const std::optional<HatchOptions> ho = p.flat ? optionsFor(p.object) : std::nullopt;
+          if (!ho) continue;
+          for (auto& line : hatchFace(*p.face, *p.framing, *p.flat, toneOf(*p.flat), *ho)) {
+            sampleImportance(p, line);
+            jobs[i].push_back({StrokeKind::Orthocline, p.id, std::move(line)});
+          }
+          continue;
         }
+        const MeshPart& m = meshes[i - surfaces.size()];
+        const std::optional<HatchOptions> ho = m.flat.empty() ? std::nullopt : optionsFor(m.object);
+        if (!ho) continue;
+        for (const FlatRegion& r : m.flat)
+          for (auto& line : hatchRegion(m.data, r, toneOf(r.normal), *ho, vertexImportance(m)))
+            jobs[i].push_back({StrokeKind::Orthocline, m.id, std::move(line)});
       }
     });
     for (auto& job : jobs)
@@ -585,7 +589,6 @@ class Generator {
   const PreparedScene& scene_;
   const Style& style_;
   double diag_ = 0.0, tol_ = 0.0, length_ = 0.0;
-  std::vector<std::optional<Vec3>> flat_;  // per surface part (none when nothing is traced)
 };
 
 }  // namespace

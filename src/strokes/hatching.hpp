@@ -7,21 +7,20 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <vector>
 
+#include "mesh/flat_regions.hpp"
+#include "mesh/mesh_data.hpp"
 #include "nurbs/face.hpp"
 #include "nurbs/tessellate.hpp"
 #include "strokes/stroke.hpp"
 
 namespace silimp {
 
-// The face's outward normal where every vertex normal of its tessellation
-// is within `degrees` of it (a planar face); none otherwise.
-std::optional<Vec3> flatNormal(const FaceTessellation& tessellation, double degrees = 0.5);
-
 struct HatchOptions {
-  double spacing = 1.0;     // between lines at full tone (3-D units); at tone t, spacing / t
-  double crossAbove = 0.6;  // tones above this add the crossing family (each family then at half the density)
+  double spacing = 1.0;        // between lines at full tone (3-D units); at tone t, spacing / t
+  double crossAbove = 0.6;     // tones above this add the crossing family (each family then at half the density)
   Vec3 light = Vec3::UnitZ();  // lines run along the light's direction in the face's plane
   Vec3 up = Vec3::UnitZ();     // ... or, with the light square to the face, along up x N
 };
@@ -32,5 +31,12 @@ struct HatchOptions {
 // Each vertex is on the surface at its (u, v), with the face's normal.
 std::vector<std::vector<StrokeVertex>> hatchFace(const Face& face, const FaceTessellation& tessellation,
                                                  const Vec3& normal, double tone, const HatchOptions& options);
+
+// The hatching of a flat mesh region, as hatchFace does a face's: the same
+// levels, fixed in the world, over the region's triangles. Each vertex is on
+// a region edge, with the region's normal.
+std::vector<std::vector<StrokeVertex>> hatchRegion(const MeshData& mesh, const FlatRegion& region, double tone,
+                                                   const HatchOptions& options,
+                                                   std::span<const float> vertexImportance);
 
 }  // namespace silimp

@@ -30,7 +30,7 @@ TEST(StylePreset, TechnicalDrawsOutlinesAndHatchingWithHiddenLinesDashed) {
     if (s.kind != StrokeKind::Orthocline) continue;
     ++hatching;
     const SurfacePart& p = renderer.prepared().surface(s.part);
-    EXPECT_TRUE(p.framing && flatNormal(*p.framing)) << "a shading stroke on curved face " << p.faceIndex;
+    EXPECT_TRUE(p.flat) << "a shading stroke on curved face " << p.faceIndex;
   }
   EXPECT_GT(hatching, 10);
   bool dashed = false;

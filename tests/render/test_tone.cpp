@@ -6,6 +6,7 @@
 // darkness over the pixels the depth buffer covers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -125,7 +126,7 @@ TEST_P(FlatFaces, AreHatchedByTheirTone) {
         length[s.part.index] += (s.points[i].p - s.points[i - 1].p).norm();
   int checked = 0;
   for (const SurfacePart& p : prepared.surfaces()) {
-    const std::optional<Vec3> n = p.framing ? flatNormal(*p.framing) : std::nullopt;
+    const std::optional<Vec3>& n = p.flat;
     if (!n) continue;
     const double t = shadingTone(*n, prepared.scene().lights), area = trimmedArea(*p.face);
     const double expected = area * t / tone.hatchSpacing[p.object];
@@ -142,6 +143,39 @@ INSTANTIATE_TEST_SUITE_P(SharedFiles, FlatFaces,
                          [](const testing::TestParamInfo<std::string>& i) {
                            return std::regex_replace(i.param, std::regex("[^A-Za-z0-9]"), "_");
                          });
+
+// The flat regions of a shared mesh (fandisk, a CAD part as triangles) are
+// hatched the same way: each region whose tone calls for five lines or more
+// carries hatching (the shading strokes with the region's normal on its
+// triangles) of 3-D length its area x tone / spacing, within 30 %.
+TEST(FlatMeshRegions, AreHatchedByTheirTone) {
+  SILIMP_NEED_SHARED_DATA();
+  const SceneRenderer renderer(loadScene(sharedData("mesh/fandisk.off")));
+  const PreparedScene& prepared = renderer.prepared();
+  const ViewRequest request{prepared.scene().camera, 700, 700};
+  const ToneSeeds tone = toneSeeds(prepared, prepareView(prepared, request, RenderOptions{}));
+  const RenderResult r = renderer.render(request);
+  ASSERT_EQ(prepared.meshes().size(), 1u);
+  const MeshPart& m = prepared.meshes()[0];
+  const std::vector<FlatRegion>& regions = m.flat;
+  ASSERT_GE(regions.size(), 5u);
+  int checked = 0;
+  for (const FlatRegion& region : regions) {
+    const double t = shadingTone(region.normal, prepared.scene().lights);
+    const double expected = region.area * t / tone.hatchSpacing[m.object];
+    if (!(expected >= 5.0 * std::sqrt(region.area))) continue;
+    double length = 0.0;
+    for (const Stroke& s : r.strokes) {
+      if (s.kind != StrokeKind::Orthocline || s.points.front().n != region.normal) continue;
+      if (!std::binary_search(region.triangles.begin(), region.triangles.end(), s.points.front().mesh.triangle))
+        continue;
+      for (std::size_t i = 1; i < s.points.size(); ++i) length += (s.points[i].p - s.points[i - 1].p).norm();
+    }
+    ++checked;
+    EXPECT_NEAR(length / expected, 1.0, 0.3) << "region of " << region.triangles.size() << " triangles, tone " << t;
+  }
+  EXPECT_GE(checked, 3);
+}
 
 class InkCoverage : public testing::TestWithParam<std::string> {
  protected:
