@@ -39,9 +39,7 @@ std::optional<Vec3> scanFront(const Scene& scene, const Vec3& up) {
 }
 
 CameraSpec cameraSpecFor(const Scene& scene, CameraSpec c) {
-  bool meshesOnly = !scene.objects.empty();
-  for (const SceneObject& o : scene.objects) meshesOnly = meshesOnly && o.faces.empty() && o.mesh;
-  if (!meshesOnly || c.up) return c;
+  if (!scene.meshesOnly() || c.up) return c;
   c.up = Vec3::UnitY();
   if (!c.direction && !c.eye) {
     c.direction = -Vec3(0.6, 0.75, 1.0).normalized();

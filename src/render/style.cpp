@@ -85,7 +85,7 @@ StrokeStyle strokeStyleFor(const Style& s) {
   set(StrokeKind::Boundary, {0.05, 0.05, 0.05}, std::max(L, 0.6 * S), 1.0, false, true);
   set(StrokeKind::Crease, {0.1, 0.1, 0.1}, L, 1.0, false, true);
   set(StrokeKind::Isocline, {0.08, 0.08, 0.1}, L, 0.25, true, false);
-  set(StrokeKind::Orthocline, {0.2, 0.2, 0.2}, 0.8 * L, 0.15, true, false);
+  set(StrokeKind::Orthocline, {0.2, 0.2, 0.2}, Style::kShadingWidthShare * L, 0.15, true, false);
   set(StrokeKind::Curvature, {0.12, 0.12, 0.12}, L, 0.25, true, false);
   set(StrokeKind::Isoparametric, {0.3, 0.3, 0.3}, 0.6 * L, 0.5, true, false);
   for (int k = 0; k < kStrokeKindCount; ++k)

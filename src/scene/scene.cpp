@@ -22,4 +22,16 @@ int Scene::faceCount() const {
   return n;
 }
 
+bool Scene::meshesOnly() const {
+  if (objects.empty()) return false;
+  for (const SceneObject& o : objects)
+    if (!o.faces.empty() || !o.mesh) return false;
+  return true;
+}
+
+Vec3 Scene::up() const {
+  if (camera.up) return camera.up->normalized();
+  return meshesOnly() ? Vec3::UnitY() : Vec3::UnitZ();
+}
+
 }  // namespace silimp

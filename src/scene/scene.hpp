@@ -84,6 +84,8 @@ struct Style {
   bool shadingIsoclines = false;  // shading strokes along isoclines instead of orthoclines
   HiddenStyle hidden = HiddenStyle::Drop;
   double lineWidth = 1.0;      // base stroke width in output pixels
+  // Shading strokes and hatching are drawn at this share of lineWidth.
+  static constexpr double kShadingWidthShare = 0.8;
   double silhouetteWidth = 2.0;
   std::uint64_t seed = 1;
   // Colours, RGB in [0, 1].
@@ -104,6 +106,11 @@ struct Scene {
   int width = 1024, height = 1024;
   Box3 bounds() const;
   int faceCount() const;
+  // Made of triangle meshes only (no smooth faces).
+  bool meshesOnly() const;
+  // The up axis: the camera's when set, else +y for scenes of meshes only
+  // (the OBJ/PLY convention: bunny, armadillo, cow), else +z (CAD).
+  Vec3 up() const;
 };
 
 }  // namespace silimp

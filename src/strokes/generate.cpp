@@ -25,9 +25,6 @@ namespace {
 // The many short seeded strokes stay within this fraction of the scene's
 // diagonal of the true curves (0.5 px in a 1024 px picture of the scene).
 constexpr double kStrokeChordFraction = 5e-4;
-// Hatching lines are drawn at this fraction of the line width (the
-// shading strokes' pen, render/style.cpp).
-constexpr double kHatchWidth = 0.8;
 // Texels per side of the shading seed grids (at most; fewer when the face's
 // importance map is coarser).
 constexpr int kShadingGrid = 48;
@@ -216,14 +213,14 @@ class Generator {
     const Light* light = mainLight(scene_.scene().lights);
     if (!light || style_.orthoclines == 0) return;
     // Without a picture: ink the style's tone in a 1024 px picture of the scene.
-    const double nominal = kHatchWidth * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
+    const double nominal = Style::kShadingWidthShare * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
     const auto optionsFor = [&](int object) -> std::optional<HatchOptions> {
       if (!scene_.scene().objects[object].importance) return std::nullopt;
       HatchOptions ho;
       ho.spacing = tone ? tone->hatchSpacing[object] : nominal;
       if (!std::isfinite(ho.spacing)) return std::nullopt;
       ho.light = light->direction.normalized();
-      ho.up = Vec3::UnitZ();
+      ho.up = scene_.scene().up();
       return ho;
     };
     const auto toneOf = [&](const Vec3& normal) {
