@@ -206,6 +206,7 @@ TEST_P(InkCoverage, StaysWithinAFifthOfItsValueAt1024AcrossPictureSizes) {
   ASSERT_GT(at1024.ink, 0.02) << "hardly any ink at 1024";
   for (int size : {256, 512, 4096}) {
     const Coverage c = coverageAt(renderer, size, dir + "/" + std::to_string(size) + ".png");
+    std::printf("%d px: %.3f of the ink at 1024\n", size, c.ink / at1024.ink);
     EXPECT_NEAR(c.ink / at1024.ink, 1.0, bound)
         << size << " px: " << c.ink << " against " << at1024.ink << " at 1024 (" << c.seeds << " against "
         << at1024.seeds << " seeds)";
