@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "core/parallel.hpp"
 #include "render/style.hpp"
+#include "render/visibility.hpp"
+#include "strokes/edges.hpp"
+#include "strokes/silhouette_mesh.hpp"
 
 namespace silimp {
 namespace {
@@ -59,6 +63,8 @@ void visibleAndOutline(const PreparedScene& scene, const SceneView& view, const 
   std::vector<int> objectOfPart(scene.partCount());
   for (int k = 0; k < scene.partCount(); ++k) objectOfPart[k] = scene.objectOf(PartId{k});
   auto object = [&](int prim) { return prim < 0 ? -1 : objectOfPart[buffer.partOf(prim)]; };
+  // Meshes' outlines are measured from their strokes (meshOutlineInk).
+  auto onMesh = [&](int prim) { return prim >= 0 && scene.kind(PartId{buffer.partOf(prim)}) == PartKind::Mesh; };
   const Style& style = scene.scene().style;
   const double creaseCos = std::cos(style.creaseAngleDegrees * std::numbers::pi / 180.0);
   const double outlineShare = style.silhouettes ? 1.0 : 0.0;
@@ -78,9 +84,9 @@ void visibleAndOutline(const PreparedScene& scene, const SceneView& view, const 
             const float d = o >= 0 ? buffer.depth(x, y) : DepthBuffer::kEmpty;
             const float dn = n >= 0 ? buffer.depth(nx, ny) : DepthBuffer::kEmpty;
             if (n != o) {
-              const int nearer = d <= dn ? o : n;
-              if (nearer >= 0) edge[band][nearer] += outlineShare;
-            } else if (o >= 0 && p != q) {
+              const bool near = d <= dn;
+              if ((near ? o : n) >= 0 && !onMesh(near ? p : q)) edge[band][near ? o : n] += outlineShare;
+            } else if (o >= 0 && p != q && !onMesh(p)) {
               if (std::abs(d - dn) > 4.0 * (buffer.depthSlope(p) + buffer.depthSlope(q)))
                 edge[band][o] += outlineShare;
               else if (buffer.partOf(p) != buffer.partOf(q) &&
@@ -101,6 +107,74 @@ void visibleAndOutline(const PreparedScene& scene, const SceneView& view, const 
     }
 }
 
+// Per object: the visible ink of its meshes' outlines, in output pixels,
+// from the lines the stroke stage draws: smooth silhouettes, boundaries and
+// creases, each segment seen or not at its middle. On a mesh the buffer's
+// depth jumps miss the silhouettes it has in front of itself, where its
+// surface grazes the view, and most of a scan's outline ink is there. The
+// lines are laid down in half-pixel steps, along and across, and each pixel
+// holds at most one pixel of ink, so that lines crowding into a pixel (a
+// bump's silhouette loop in a small picture) count once.
+std::vector<double> meshOutlineInk(const PreparedScene& scene, const SceneView& view, const StrokeStyle& drawn) {
+  const Style& style = scene.scene().style;
+  const ViewSpec spec = view.camera.view();
+  const int w = view.camera.width(), h = view.camera.height();
+  const auto meshes = scene.meshes();
+  std::vector<double> perMesh(meshes.size(), 0.0);
+  parallelFor(meshes.size(), 1, [&](std::size_t a, std::size_t b) {
+    for (std::size_t i = a; i < b; ++i) {
+      const MeshPart& m = meshes[i];
+      std::vector<std::pair<std::int64_t, float>> laid;  // (pixel, ink)
+      const auto add = [&](StrokeKind kind, const std::vector<std::vector<StrokeVertex>>& lines) {
+        const double width = drawn.of(kind).width;
+        for (const std::vector<StrokeVertex>& line : lines)
+          for (std::size_t k = 1; k < line.size(); ++k) {
+            const StrokeVertex &u = line[k - 1], &v = line[k];
+            StrokeSample sample;
+            sample.p = 0.5 * (u.p + v.p);
+            const Vec3 n = u.n + v.n;
+            sample.n = n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : u.n;
+            sample.kind = kind;
+            sample.part = m.id;
+            sample.partKind = PartKind::Mesh;
+            if (kind == StrokeKind::Silhouette)
+              sample.ownReach = std::max(m.reach.of(u.mesh.triangle), m.reach.of(v.mesh.triangle));
+            if (!sampleVisible(*view.buffer, sample)) continue;
+            const ScreenPoint pu = view.camera.project(u.p), pv = view.camera.project(v.p);
+            const double length = std::hypot(pv.x - pu.x, pv.y - pu.y);
+            if (!std::isfinite(length)) continue;
+            if (!(length > 0.0)) continue;
+            // Half-pixel steps along, and across a line wider than a pixel.
+            const int steps = static_cast<int>(std::ceil(2.0 * length));
+            const int across = static_cast<int>(std::ceil(2.0 * width));
+            const double nx = -(pv.y - pu.y) / length, ny = (pv.x - pu.x) / length;
+            const float share = static_cast<float>(width * length / (double(steps) * across));
+            for (int j = 0; j < steps; ++j)
+              for (int c = 0; c < across; ++c) {
+                const double t = (j + 0.5) / steps, o = ((c + 0.5) / across - 0.5) * width;
+                const double x = pu.x + t * (pv.x - pu.x) + o * nx, y = pu.y + t * (pv.y - pu.y) + o * ny;
+                if (!(x >= 0.0 && y >= 0.0 && x < w && y < h)) continue;
+                laid.emplace_back(std::int64_t(y) * w + std::int64_t(x), share);
+              }
+          }
+      };
+      if (style.silhouettes) add(StrokeKind::Silhouette, meshSmoothSilhouettes(m.data, spec, {}));
+      if (style.boundaries) add(StrokeKind::Boundary, meshBoundaries(m.data));
+      if (style.creases) add(StrokeKind::Crease, meshCreases(m.data, style.creaseAngleDegrees));
+      std::sort(laid.begin(), laid.end());
+      for (std::size_t j = 0; j < laid.size();) {
+        double pixel = 0.0;
+        const std::int64_t at = laid[j].first;
+        for (; j < laid.size() && laid[j].first == at; ++j) pixel += laid[j].second;
+        perMesh[i] += std::min(1.0, pixel);
+      }
+    }
+  });
+  std::vector<double> ink(scene.scene().objects.size(), 0.0);
+  for (std::size_t i = 0; i < meshes.size(); ++i) ink[meshes[i].object] += perMesh[i];
+  return ink;
+}
+
 }  // namespace
 
 ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
@@ -109,6 +183,7 @@ ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
   const Style& style = scene.scene().style;
   const StrokeStyle drawn = strokeStyleFor(scene, view.camera.width(), view.camera.height());
   visibleAndOutline(scene, view, drawn, visible, outline);
+  const std::vector<double> meshInk = meshOutlineInk(scene, view, drawn);
   const double lineWidth = std::max(drawn.of(StrokeKind::Isocline).width, 1e-3);
   const double outlineWidth = drawn.of(StrokeKind::Silhouette).width;
   const double scale = view.buffer->scale();
@@ -128,7 +203,8 @@ ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
   const double hatchWidth = drawn.of(StrokeKind::Orthocline).width;
   for (std::size_t o = 0; o < out.seeds.size(); ++o) {
     // Buffer pixels to output pixels: lengths by the scale, areas by its square.
-    const double inked = visible[o] > 0.0 ? outline[o] * scale * outlineWidth / visible[o] : 0.0;
+    const double inked =
+        visible[o] > 0.0 ? (outline[o] * scale * outlineWidth + meshInk[o] * scale * scale) / visible[o] : 0.0;
     // Half: both sides of a closed object project onto its outline.
     const double share = std::max(0.0, style.tone - inked);
     out.seeds[o] = share * 0.5 * objectReach[o] * perReach;

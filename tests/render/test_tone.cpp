@@ -183,17 +183,12 @@ class InkCoverage : public testing::TestWithParam<std::string> {
 };
 
 // Files where the tone is known to stray further, with the bound they must
-// still keep and why. At 256 px the outlines (at least 1 px wide) of these
-// ink a fifth of their area or more, and the depth buffer's estimate of that
-// ink (render/seed_density.hpp) misses part of it (silhouettes of a mesh in
-// front of itself, the rods' and the wings' edges), so too many seeds remain.
+// still keep and why.
 const std::map<std::string, std::pair<double, const char*>> kShortfalls = {
     {"cad/step/linkrods.step",
-     {0.4, "thin rods: at 256 px a few pixels wide, outlines under-estimated; at 4096 px 12 % of the same strokes' "
-           "length is found hidden near them"}},
-    {"cad/irit/ai_b58.step", {0.3, "at 256 px its outlines alone ink more than the tone"}},
-    {"mesh/cow.obj", {0.35, "at 256 px its silhouettes in front of itself are under-estimated"}},
-    {"mesh/armadillo.obj", {0.35, "at 256 px its silhouettes in front of itself are under-estimated"}},
+     {0.4, "thin rods: at 256 px a few pixels wide, a seeded stroke inks a third more of them than at 1024; at "
+           "4096 px 12 % of the same strokes' length is found hidden near them"}},
+    {"cad/irit/ai_b58.step", {0.3, "at 256 px its outlines alone ink about the tone"}},
 };
 
 TEST_P(InkCoverage, StaysWithinAFifthOfItsValueAt1024AcrossPictureSizes) {
