@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <vector>
 
 namespace silimp {
@@ -11,79 +10,70 @@ namespace {
 
 constexpr int kCandidates = 8;
 
-// Per object: whether it is open like a sheet or a scan, its area-weighted
-// normals not cancelling as a closed surface's do (by the share scanFront
-// uses). An open object is drawn from either side alike, so it is seen from
-// both.
-std::vector<std::uint8_t> openObjects(const PreparedScene& scene) {
-  const std::size_t n = scene.scene().objects.size();
-  std::vector<Vec3> sum(n, Vec3::Zero());
-  std::vector<double> area(n, 0.0);
+// Calls take(object, area, unit outward normal, normalised importance) for
+// every triangle of the scene with a normal: the faces' framing triangles
+// (importance sampled at each one's centre) and the meshes' own; importance
+// 0 on objects that take none.
+template <class Take>
+void eachTriangle(const PreparedScene& scene, Take&& take) {
   for (const SurfacePart& s : scene.surfaces()) {
     if (!s.framing) continue;
-    const FaceTessellation& t = *s.framing;
-    for (const Eigen::Vector3i& f : t.triangles) {
-      const Vec3 n3 = t.normals[f[0]] + t.normals[f[1]] + t.normals[f[2]];
-      const double a =
-          0.5 * (t.positions[f[1]] - t.positions[f[0]]).cross(t.positions[f[2]] - t.positions[f[0]]).norm();
-      if (!(n3.squaredNorm() > 0.0) || !std::isfinite(a)) continue;
-      sum[s.object] += a * n3.normalized();
-      area[s.object] += a;
-    }
-  }
-  for (const MeshPart& m : scene.meshes()) {
-    const FaceGeometry& g = *m.data.faces;
-    for (std::size_t t = 0; t < g.normals.size(); ++t) {
-      sum[m.object] += g.areas[t] * g.normals[t];
-      area[m.object] += g.areas[t];
-    }
-  }
-  std::vector<std::uint8_t> open(n);
-  for (std::size_t o = 0; o < n; ++o) open[o] = sum[o].norm() > kScanFrontShare * area[o];
-  return open;
-}
-
-// Calls take(weight, unit normal, both sides) for every triangle with
-// importance: area x normalised importance, its outward normal, and whether
-// its object is seen from both sides.
-template <class Take>
-void eachImportantTriangle(const PreparedScene& scene, Take&& take) {
-  const std::vector<std::uint8_t> open = openObjects(scene);
-  for (const SurfacePart& s : scene.surfaces()) {
-    if (!s.importance || !s.framing) continue;
     const FaceTessellation& t = *s.framing;
     for (const Eigen::Vector3i& f : t.triangles) {
       const Vec3 n = t.normals[f[0]] + t.normals[f[1]] + t.normals[f[2]];
       const double area =
           0.5 * (t.positions[f[1]] - t.positions[f[0]]).cross(t.positions[f[2]] - t.positions[f[0]]).norm();
+      if (!(n.squaredNorm() > 0.0) || !std::isfinite(area)) continue;
       const Vec2 uv = (t.uv[f[0]] + t.uv[f[1]] + t.uv[f[2]]) / 3.0;
-      const double w = area * s.importance->sample(uv.x(), uv.y());
-      if (w > 0.0 && n.squaredNorm() > 0.0) take(w, Vec3(n.normalized()), open[s.object] != 0);
+      take(s.object, area, Vec3(n.normalized()), s.importance ? s.importance->sample(uv.x(), uv.y()) : 0.0);
     }
   }
   for (const MeshPart& m : scene.meshes()) {
-    if (!m.importance) continue;
     const FaceGeometry& g = *m.data.faces;
-    for (std::size_t t = 0; t < g.normals.size(); ++t) {
-      const double w = g.areas[t] * m.importance->triangleNormalized[t];
-      if (w > 0.0 && g.normals[t].squaredNorm() > 0.0) take(w, g.normals[t], open[m.object] != 0);
-    }
+    for (std::size_t t = 0; t < g.normals.size(); ++t)
+      if (g.normals[t].squaredNorm() > 0.0)
+        take(m.object, g.areas[t], g.normals[t], m.importance ? double(m.importance->triangleNormalized[t]) : 0.0);
   }
 }
 
-// The share of a triangle's weight a view sees: cos(normal, towards the
-// viewer) when it faces the viewer (or either way when both sides count).
-double seenShare(const Vec3& n, const Vec3& forward, bool bothSides) {
-  const double c = -n.dot(forward);
-  return bothSides ? std::abs(c) : std::max(0.0, c);
+// The importance each view in `views` sees (visibleImportance), in one pass:
+// per object, both the front-facing sum and the two-sided one, and its
+// area-weighted normal sum, which says afterwards which of the two counts.
+// An object is open (a sheet, a scan) when that sum does not cancel as a
+// closed surface's does, by the share scanFront uses; it is drawn from
+// either side alike.
+template <std::size_t K>
+std::array<double, K> seenBy(const PreparedScene& scene, const std::array<Vec3, K>& views) {
+  struct Seen {
+    Vec3 normalSum = Vec3::Zero();
+    double area = 0.0;
+    std::array<double, K> front{}, both{};
+  };
+  std::vector<Seen> seen(scene.scene().objects.size());
+  eachTriangle(scene, [&](int object, double area, const Vec3& n, double importance) {
+    Seen& o = seen[object];
+    o.normalSum += area * n;
+    o.area += area;
+    const double w = area * importance;
+    if (!(w > 0.0)) return;
+    for (std::size_t k = 0; k < K; ++k) {
+      const double c = -n.dot(views[k]);  // cos(normal, towards the viewer)
+      o.front[k] += w * std::max(0.0, c);
+      o.both[k] += w * std::abs(c);
+    }
+  });
+  std::array<double, K> total{};
+  for (const Seen& o : seen) {
+    const bool open = o.normalSum.norm() > kScanFrontShare * o.area;
+    for (std::size_t k = 0; k < K; ++k) total[k] += open ? o.both[k] : o.front[k];
+  }
+  return total;
 }
 
 }  // namespace
 
 double visibleImportance(const PreparedScene& scene, const Vec3& forward) {
-  double sum = 0.0;
-  eachImportantTriangle(scene, [&](double w, const Vec3& n, bool both) { sum += w * seenShare(n, forward, both); });
-  return sum;
+  return seenBy<1>(scene, {forward})[0];
 }
 
 Vec3 frontView(const PreparedScene& scene, const Vec3& up, const Vec3& forward) {
@@ -100,10 +90,7 @@ Vec3 frontView(const PreparedScene& scene, const Vec3& up, const Vec3& forward) 
       {{x, y}, {-x, y}, {x, -y}, {-x, -y}, {y, x}, {-y, x}, {y, -x}, {-y, -x}}};
   std::array<Vec3, kCandidates> view;
   for (int k = 0; k < kCandidates; ++k) view[k] = level[k][0] * a + level[k][1] * b + z * u;
-  std::array<double, kCandidates> seen{};
-  eachImportantTriangle(scene, [&](double w, const Vec3& n, bool both) {
-    for (int k = 0; k < kCandidates; ++k) seen[k] += w * seenShare(n, view[k], both);
-  });
+  const std::array<double, kCandidates> seen = seenBy(scene, view);
   const double best = *std::max_element(seen.begin(), seen.end());
   if (!(best > 0.0)) return forward;
   int pick = 0;

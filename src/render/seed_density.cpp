@@ -130,20 +130,11 @@ std::vector<double> meshOutlineInk(const PreparedScene& scene, const SceneView& 
         for (const std::vector<StrokeVertex>& line : lines)
           for (std::size_t k = 1; k < line.size(); ++k) {
             const StrokeVertex &u = line[k - 1], &v = line[k];
-            StrokeSample sample;
-            sample.p = 0.5 * (u.p + v.p);
-            const Vec3 n = u.n + v.n;
-            sample.n = n.squaredNorm() > 0.0 ? Vec3(n.normalized()) : u.n;
-            sample.kind = kind;
-            sample.part = m.id;
-            sample.partKind = PartKind::Mesh;
-            if (kind == StrokeKind::Silhouette)
-              sample.ownReach = std::max(m.reach.of(u.mesh.triangle), m.reach.of(v.mesh.triangle));
-            if (!sampleVisible(*view.buffer, sample)) continue;
+            const MeshReach* reach = kind == StrokeKind::Silhouette ? &m.reach : nullptr;
+            if (!sampleVisible(*view.buffer, segmentSample(u, v, 0.5, kind, m.id, PartKind::Mesh, reach))) continue;
             const ScreenPoint pu = view.camera.project(u.p), pv = view.camera.project(v.p);
             const double length = std::hypot(pv.x - pu.x, pv.y - pu.y);
-            if (!std::isfinite(length)) continue;
-            if (!(length > 0.0)) continue;
+            if (!(length > 0.0 && std::isfinite(length))) continue;
             // Half-pixel steps along, and across a line wider than a pixel.
             const int steps = static_cast<int>(std::ceil(2.0 * length));
             const int across = static_cast<int>(std::ceil(2.0 * width));

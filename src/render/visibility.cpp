@@ -101,6 +101,13 @@ struct Probe {
   }
 };
 
+// Position and unit normal a fraction t in (0, 1) from a to b.
+void blend(const StrokeVertex& a, const StrokeVertex& b, double t, Vec3& p, Vec3& n) {
+  p = a.p + t * (b.p - a.p);
+  const Vec3 nn = a.n + t * (b.n - a.n);
+  n = nn.norm() > 1e-12 ? Vec3(nn.normalized()) : a.n;
+}
+
 }  // namespace
 
 bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
@@ -157,6 +164,22 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
         if ((dx || dy) && !probe.occluded(bx + dx, by + dy)) return true;
   }
   return false;
+}
+
+StrokeSample segmentSample(const StrokeVertex& a, const StrokeVertex& b, double t, StrokeKind kind, PartId part,
+                           PartKind partKind, const MeshReach* reach) {
+  StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), kind, part, partKind, 0.0};
+  if (reach) s.ownReach = std::max(reach->of(a.mesh.triangle), reach->of(b.mesh.triangle));
+  if (t <= 0.0) {
+    s.p = a.p;
+    s.n = a.n;
+  } else if (t >= 1.0) {
+    s.p = b.p;
+    s.n = b.n;
+  } else {
+    blend(a, b, t, s.p, s.n);
+  }
+  return s;
 }
 
 namespace {
@@ -241,31 +264,12 @@ class Splitter {
   // The visibility test needs only the position and normal: at()'s
   // (u,v), importance and tone are not interpolated for each sample.
   bool test(double g) const {
-    StrokeSample s{Vec3::Zero(), Vec3::UnitZ(), st_.kind, st_.part, kind_, 0.0};
     const auto& P = st_.points;
     const int last = static_cast<int>(P.size()) - 1;
     const StrokeParam q = paramAt(g, std::max(last, 1));
-    if (reach_) {  // the larger reach of the segment's two vertices' triangles
-      const int a = last <= 0 ? 0 : q.i, b = last <= 0 ? 0 : q.i + 1;
-      s.ownReach = std::max(reach_->of(P[a].mesh.triangle), reach_->of(P[b].mesh.triangle));
-    }
-    if (last <= 0 || q.t <= 0.0) {
-      s.p = P[last <= 0 ? 0 : q.i].p;
-      s.n = P[last <= 0 ? 0 : q.i].n;
-    } else if (q.t >= 1.0) {
-      s.p = P[q.i + 1].p;
-      s.n = P[q.i + 1].n;
-    } else {
-      blend(P[q.i], P[q.i + 1], q.t, s.p, s.n);
-    }
+    const StrokeSample s = last <= 0 ? segmentSample(P[0], P[0], 0.0, st_.kind, st_.part, kind_, reach_)
+                                     : segmentSample(P[q.i], P[q.i + 1], q.t, st_.kind, st_.part, kind_, reach_);
     return sampleVisible(buf_, s);
-  }
-
-  // Position and unit normal a fraction t in (0, 1) from a to b.
-  static void blend(const StrokeVertex& a, const StrokeVertex& b, double t, Vec3& p, Vec3& n) {
-    p = a.p + t * (b.p - a.p);
-    const Vec3 nn = a.n + t * (b.n - a.n);
-    n = nn.norm() > 1e-12 ? Vec3(nn.normalized()) : a.n;
   }
 
   // Interior runs shorter than minRunSamples take their neighbours' state.

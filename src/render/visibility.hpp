@@ -60,6 +60,13 @@ struct StrokeSample {
 // off the picture are visible (the writers clip).
 bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample);
 
+// The sample a fraction t in [0, 1] along a stroke's segment from a to b
+// (position and normal blended; a's or b's own at the ends), for a stroke of
+// `kind` on `part`. `reach`: a mesh silhouette's mesh reach, taken as the
+// larger of the two vertices' triangles'; null elsewhere.
+StrokeSample segmentSample(const StrokeVertex& a, const StrokeVertex& b, double t, StrokeKind kind, PartId part,
+                           PartKind partKind, const MeshReach* reach);
+
 // Splits every stroke into visible (and, with keepHidden, hidden) pieces.
 // Parallel over strokes; the order of the result (by stroke, then along it)
 // does not depend on the thread count. `scene` gives the parts: the faces'
