@@ -22,12 +22,20 @@ struct Segment {
   Vec2 a, b;
 };
 
+// A piece of kept ink with what every lookup of it needs.
+struct Kept {
+  Segment s;
+  Vec2 dir;     // its unit direction
+  Vec2 lo, hi;  // its box
+};
+
+Kept keptFrom(const Segment& s) { return {s, (s.b - s.a).normalized(), s.a.cwiseMin(s.b), s.a.cwiseMax(s.b)}; }
+
 // The u in [0, len] where p + u·dir (dir of unit length) lies within r of
 // segment ab. The capsule around ab is convex, so the line meets it in one
 // interval: the hull of where it meets the two end discs and the rectangle
 // between them. False when it misses [0, len].
-bool capsuleInterval(const Vec2& p, const Vec2& dir, double len, const Segment& s, double r, double& lo,
-                     double& hi) {
+bool capsuleInterval(const Vec2& p, const Vec2& dir, double len, const Segment& s, double r, double& lo, double& hi) {
   double l = kInf, h = -kInf;
   for (const Vec2* c : {&s.a, &s.b}) {
     const Vec2 w = *c - p;
@@ -80,6 +88,7 @@ class Remover {
         back_(3.0 * tolerance),
         eps_(1e-9 * tolerance),
         block_(kBlockCells * (step_ + 2.0 * radius_)),
+        longest_(kJoinCells * (step_ + 2.0 * radius_)),
         // Cells as wide as a step grown by the radius; memory linear in the ink.
         grid_(lo, hi, step_ + 2.0 * radius_, std::size_t(std::min(4.0 * totalLength / step_, 1e8)) + 4096) {
     // Every step is kept ink at most once, plus one piece per vertex; the
@@ -112,6 +121,7 @@ class Remover {
       loop_ = 0.0;
       walk();
     }
+    coalesce(keptBefore, gridBefore);
     if (cutsHere_ > 0) {
       double left = 0.0;
       for (std::size_t i = outBefore; i < out.size(); ++i) left += pathLength(out[i]);
@@ -123,8 +133,40 @@ class Remover {
  private:
   struct Step {
     Vec2 a, b;
-    double s0, s1;  // arc length along the path at a and b
+    double s0, s1;       // arc length along the path at a and b
+    std::uint32_t side;  // the path's segment it lies on
   };
+
+  // The path's ink was kept step by step, as the walk needs; for the paths
+  // after it, steps in a row along one of its segments are one segment (the
+  // same capsule), up to a few cells long: fewer, longer pieces to look up.
+  void coalesce(std::size_t keptBefore, std::size_t gridBefore) {
+    if (kept_.size() - keptBefore < 2) return;
+    grid_.rollback(gridBefore);
+    std::size_t to = keptBefore;
+    for (std::size_t i = keptBefore; i < kept_.size(); ++i) {
+      const std::size_t own = i - firstOwn_;
+      if (to > keptBefore) {
+        const std::size_t last = to - 1 - firstOwn_;
+        Segment& s = kept_[to - 1].s;
+        if (ownSide_[last] == ownSide_[own] && ownEnd_[last] == ownStart_[own] &&
+            (kept_[i].s.b - s.a).norm() <= longest_) {
+          s.b = kept_[i].s.b;
+          ownEnd_[last] = ownEnd_[own];
+          continue;
+        }
+      }
+      ownSide_[to - firstOwn_] = ownSide_[own];
+      ownStart_[to - firstOwn_] = ownStart_[own];
+      ownEnd_[to - firstOwn_] = ownEnd_[own];
+      kept_[to++] = kept_[i];
+    }
+    kept_.resize(to);
+    for (std::size_t i = keptBefore; i < to; ++i) {
+      kept_[i] = keptFrom(kept_[i].s);
+      grid_.insert(kept_[i].lo, kept_[i].hi, std::uint32_t(i));
+    }
+  }
 
   void walk() {
     inPiece_ = true;
@@ -136,6 +178,8 @@ class Remover {
     cutsHere_ = 0;
     firstOwn_ = std::uint32_t(kept_.size());
     ownEnd_.clear();
+    ownStart_.clear();
+    ownSide_.clear();
     blockEnd_ = 0;
     for (std::size_t k = 0; k < steps_.size(); ++k) {
       if (k == blockEnd_) startBlock(k);
@@ -183,7 +227,7 @@ class Remover {
       for (int j = 1; j <= m; ++j) {
         const Vec2 b = j == m ? p[i] : Vec2(p[i - 1] + (p[i] - p[i - 1]) * (double(j) / m));
         const double s1 = j == m ? arc_.back() : s + len * (double(j) / m);
-        steps_.push_back({a, b, s0, s1});
+        steps_.push_back({a, b, s0, s1, std::uint32_t(i)});
         a = b;
         s0 = s1;
       }
@@ -212,16 +256,14 @@ class Remover {
     near_.clear();
     lastHit_ = 0;
     grid_.queryOnce(
-        blockLo_, blockHi_, [&](std::uint32_t id) { return Vec2(kept_[id].a.cwiseMin(kept_[id].b)); },
-        [&](std::uint32_t id) { addNear(id); });
+        blockLo_, blockHi_, [&](std::uint32_t id) { return kept_[id].lo; }, [&](std::uint32_t id) { addNear(id); });
   }
 
   // Adds kept segment `id` to near_ if its box meets the block's.
   void addNear(std::uint32_t id) {
-    const Segment& s = kept_[id];
-    const Vec2 lo = s.a.cwiseMin(s.b), hi = s.a.cwiseMax(s.b);
-    if ((lo.array() > blockHi_.array()).any() || (hi.array() < blockLo_.array()).any()) return;
-    near_.push_back({s, (s.b - s.a).normalized(), lo, hi, id >= firstOwn_ ? ownEnd_[id - firstOwn_] : kInf});
+    const Kept& k = kept_[id];
+    if ((k.lo.array() > blockHi_.array()).any() || (k.hi.array() < blockLo_.array()).any()) return;
+    near_.push_back({k, id >= firstOwn_ ? ownEnd_[id - firstOwn_] : kInf});
   }
 
   // cover_ = the arc intervals of step k within the radius of kept ink,
@@ -244,11 +286,11 @@ class Remover {
       const std::size_t j = i == 0 ? lastHit_ : i == lastHit_ ? 0 : i;
       if (j >= near_.size()) continue;
       const Near& n = near_[j];
-      if (n.lo.x() > hi.x() || n.lo.y() > hi.y() || n.hi.x() < lo.x() || n.hi.y() < lo.y()) continue;
+      if (n.k.lo.x() > hi.x() || n.k.lo.y() > hi.y() || n.k.hi.x() < lo.x() || n.k.hi.y() < lo.y()) continue;
       if (n.ownEnd <= ownAfter) continue;
-      if (!(std::abs(dir.dot(n.dir)) >= kParallelCos)) continue;
+      if (!(std::abs(dir.dot(n.k.dir)) >= kParallelCos)) continue;
       double u0, u1;
-      if (!capsuleInterval(st.a, dir, len, n.s, radius_, u0, u1)) continue;
+      if (!capsuleInterval(st.a, dir, len, n.k.s, radius_, u0, u1)) continue;
       if (u0 <= from && u1 >= len) {
         lastHit_ = j;
         cover_.assign(1, {st.s0 + u0, st.s1});
@@ -321,7 +363,8 @@ class Remover {
       return;
     }
     if (end - start < tol_ && !keptEarly_) return;
-    for (; nextInsert_ < steps_.size() && steps_[nextInsert_].s0 < end; ++nextInsert_) keepStep(nextInsert_, start, end);
+    for (; nextInsert_ < steps_.size() && steps_[nextInsert_].s0 < end; ++nextInsert_)
+      keepStep(nextInsert_, start, end);
     // The piece: its two (interpolated) ends and the vertices between.
     const PlotPath& p = *path_;
     PlotPath piece;
@@ -350,23 +393,26 @@ class Remover {
     if (!(s1 > s0)) return;
     const Segment s{s0 > st.s0 ? stepPoint(st, s0) : st.a, s1 < st.s1 ? stepPoint(st, s1) : st.b};
     const auto id = std::uint32_t(kept_.size());
-    kept_.push_back(s);
+    kept_.push_back(keptFrom(s));
+    ownStart_.push_back(s0);
     ownEnd_.push_back(s1);
-    grid_.insert(s.a.cwiseMin(s.b), s.a.cwiseMax(s.b), id);
+    ownSide_.push_back(st.side);
+    grid_.insert(kept_.back().lo, kept_.back().hi, id);
     addNear(id);
   }
 
   struct Near {
-    Segment s;
-    Vec2 dir;       // its unit direction
-    Vec2 lo, hi;    // its box
+    Kept k;
     double ownEnd;  // this path's own ink: arc length at its end; else infinity
   };
-  // Block length, in cells: the block's lookup then spans at most 3 x 3.
-  static constexpr double kBlockCells = 1.0;
+  // Block length, in cells: one lookup for two cells of path, a list not
+  // much longer than one cell's (measured fastest of 0.5 to 4).
+  static constexpr double kBlockCells = 2.0;
+  // The longest coalesced piece, in cells.
+  static constexpr double kJoinCells = 4.0;
 
-  const double tol_, minCut_, radius_, step_, back_, eps_, block_;
-  std::vector<Segment> kept_;       // the kept ink, in the order it was kept
+  const double tol_, minCut_, radius_, step_, back_, eps_, block_, longest_;
+  std::vector<Kept> kept_;         // the kept ink, in the order it was kept
   PlaneGrid<std::uint32_t> grid_;  // of kept_
   DuplicateRemoval result_;
 
@@ -376,21 +422,22 @@ class Remover {
   std::vector<Step> steps_;
   std::vector<double> arc_;  // arc length at each vertex
   std::vector<std::pair<double, double>> cover_;
-  std::vector<Near> near_;   // kept ink near the current block
-  std::size_t lastHit_ = 0;  // the one of near_ that covered a whole step last
+  std::vector<Near> near_;    // kept ink near the current block
+  std::size_t lastHit_ = 0;   // the one of near_ that covered a whole step last
   std::size_t blockEnd_ = 0;  // first step after the current block
   Vec2 blockLo_, blockHi_;    // the block's box grown by the radius
-  bool inPiece_ = true;     // false between a cut's start and the end of its run
-  bool keptEarly_ = false;  // some of the current piece is kept ink already
-  bool inRun_ = false;      // following a run of covered arc [runStart_, runEnd_]
+  bool inPiece_ = true;       // false between a cut's start and the end of its run
+  bool keptEarly_ = false;    // some of the current piece is kept ink already
+  bool inRun_ = false;        // following a run of covered arc [runStart_, runEnd_]
   double runStart_ = 0.0, runEnd_ = 0.0;
-  double pieceStart_ = 0.0;  // arc length where the current piece began
-  double done_ = 0.0;        // coverage before this arc length is fed already
+  double pieceStart_ = 0.0;     // arc length where the current piece began
+  double done_ = 0.0;           // coverage before this arc length is fed already
   std::size_t nextInsert_ = 0;  // first step of the current piece not kept yet
   int cutsHere_ = 0;
-  double loop_ = 0.0;              // a closed path: its length around the loop; else 0
-  std::uint32_t firstOwn_ = 0;     // kept segments from here on are this path's
-  std::vector<double> ownEnd_;     // arc length at the end of each of them
+  double loop_ = 0.0;                      // a closed path: its length around the loop; else 0
+  std::uint32_t firstOwn_ = 0;             // kept segments from here on are this path's
+  std::vector<double> ownStart_, ownEnd_;  // arc length at the start and end of each of them
+  std::vector<std::uint32_t> ownSide_;     // the path's segment each lies on
 };
 
 }  // namespace
