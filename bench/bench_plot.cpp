@@ -9,7 +9,8 @@
 //
 //   Plot/Passes/...     strokes to pen passes on the page
 //   Plot/Optimise/...   simplify, duplicates, merge and order (1, 2 threads;
-//                       strict: --cut-length 0, every duplicate stretch cut)
+//                       cut8: --cut-length 8, duplicates in a path's middle
+//                       kept up to 8 mm, for fewer lifts)
 //   Plot/Step/...       each step alone on the 100,000-stroke plot
 // Counters: paths and pen-up travel before and after, their ratios, and the
 // duplicate ink a second removal still finds (mm).
@@ -93,7 +94,7 @@ void BM_Optimise(benchmark::State& state) {
     out = f.plot;
     state.ResumeTiming();
     PlotOptimisation opt;
-    if (state.range(2)) opt.minCutMm = 0.0;  // strict: every duplicate stretch cut
+    if (state.range(2)) opt.minCutMm = 8.0;  // the faster plot, some ink drawn twice
     optimisePlot(out, opt);
     benchmark::DoNotOptimize(out.layers.data());
   }
@@ -137,10 +138,16 @@ void BM_Step(benchmark::State& state) {
   state.counters["paths"] = totals(out).paths;
 }
 
-BENCHMARK(BM_Passes)->Name("Plot/Passes")->ArgName("dense")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Passes)
+    ->Name("Plot/Passes")
+    ->ArgName("dense")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_Optimise)
     ->Name("Plot/Optimise")
-    ->ArgNames({"dense", "threads", "strict"})
+    ->ArgNames({"dense", "threads", "cut8"})
     ->Args({0, 1, 0})
     ->Args({0, 2, 0})
     ->Args({0, 2, 1})

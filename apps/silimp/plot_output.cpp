@@ -59,13 +59,14 @@ void addPlotOptions(CLI::App& sub, PlotCliOptions& o) {
       ->check(numberIn(0.0, 10.0))
       ->capture_default_str()
       ->group(g);
-  sub.add_option("--duplicate-tolerance", o.duplicateMm, "Ink within this of ink already drawn is removed, mm (0: keep)")
+  sub.add_option("--duplicate-tolerance", o.duplicateMm,
+                 "Ink within this of ink already drawn is removed, mm (0: keep)")
       ->check(numberIn(0.0, 10.0))
       ->capture_default_str()
       ->group(g);
   sub.add_option("--cut-length", o.cutLengthMm,
-                 "Ink drawn twice in a path's middle is cut out only when longer than this, mm (0: always; "
-                 "default: what the pen draws in one lift time)")
+                 "Ink drawn twice in a path's middle is cut out only when longer than this, mm (default 0: "
+                 "always; the length the pen draws in one lift time, 8 mm at the defaults, plots faster)")
       ->check(numberIn(0.0, 1000.0))
       ->group(g);
   sub.add_option("--merge-tolerance", o.mergeMm,
@@ -73,12 +74,13 @@ void addPlotOptions(CLI::App& sub, PlotCliOptions& o) {
       ->check(numberIn(0.0, 10.0))
       ->group(g);
   sub.add_option("--min-length", o.minLengthMm,
-                 "Paths still shorter than this after merging are dropped, mm (0: none; default: half the pen's width)")
+                 "Paths still shorter than this after merging are dropped, mm (0: none; default: the pen's width)")
       ->check(numberIn(0.0, 10.0))
       ->group(g);
   sub.add_flag("--no-plot-optimise", o.noOptimise, "Keep the paths as drawn: no simplification, merging or ordering")
       ->group(g);
-  sub.add_flag("--plot-stats", o.stats, "Print paths, pen-down and pen-up length and plot time per pen, before and after")
+  sub.add_flag("--plot-stats", o.stats,
+               "Print paths, pen-down and pen-up length and plot time per pen, before and after")
       ->group(g);
   sub.add_option("--plot-stats-json", o.statsJson, "Write the same report as JSON")->group(g);
   sub.add_option("--plot-speed", o.downSpeed, "Plot time estimate: drawing speed, mm/s")
@@ -126,9 +128,8 @@ std::size_t writePlotOutput(const PlotCliOptions& o, const std::string& output, 
     opt.duplicateMm = o.duplicateMm;
     opt.mergeMm = o.mergeMm.value_or(-1.0);
     opt.minLengthMm = o.minLengthMm.value_or(-1.0);
-    // Cutting ink drawn twice out of a path's middle pays when drawing it
-    // takes longer than the pen lift the cut adds.
-    opt.minCutMm = o.cutLengthMm.value_or(o.liftSeconds * o.downSpeed);
+    // Every stretch drawn twice is cut by default (docs/plotting.md).
+    opt.minCutMm = o.cutLengthMm.value_or(0.0);
     report = optimisePlot(plot, opt);
   }
   const PlotStats after = plotStats(plot, speeds);

@@ -22,7 +22,7 @@ struct PlotCliOptions {
   double simplifyMm = 0.02, duplicateMm = 0.1;
   std::optional<double> mergeMm;      // unset: each pen's width
   std::optional<double> minLengthMm;  // unset: half each pen's width
-  std::optional<double> cutLengthMm;  // unset: lift time x drawing speed
+  std::optional<double> cutLengthMm;  // unset: 0, every duplicate stretch cut
   bool noOptimise = false;
   bool stats = false;
   std::string statsJson;

@@ -48,7 +48,7 @@ OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options) 
   }
   perLayer([&](PenLayer& layer, LayerReport& r) {
     // Specks: what is left alone after merging and shorter than the limit.
-    const double shortest = options.minLengthMm < 0.0 ? 0.5 * layer.pen.widthMm : options.minLengthMm;
+    const double shortest = options.minLengthMm < 0.0 ? layer.pen.widthMm : options.minLengthMm;
     std::erase_if(layer.paths, [&](const PlotPath& p) {
       const double len = pathLength(p);
       if (len >= shortest) return false;

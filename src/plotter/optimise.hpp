@@ -12,9 +12,9 @@ namespace silimp {
 struct PlotOptimisation {
   double simplifyMm = 0.02;   // Douglas-Peucker tolerance
   double duplicateMm = 0.1;   // ink within this of ink drawn before is drawn twice
-  double minCutMm = 8.0;      // such ink in a path's middle goes only when longer (a cut is a pen lift)
+  double minCutMm = 0.0;      // such ink in a path's middle goes only when longer (a cut is a pen lift)
   double mergeMm = -1.0;      // ends this close join; < 0: each pen's own width (the gap hides in its ink)
-  double minLengthMm = -1.0;  // shorter paths left after merging are dropped; < 0: half the pen's width
+  double minLengthMm = -1.0;  // shorter paths left after merging are dropped; < 0: the pen's width
   OrderOptions order;
 };
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <unordered_map>
 
 #include "plot_readers.hpp"
 #include "render/render_files.hpp"
@@ -47,13 +48,13 @@ class PlotOutput : public ::testing::Test {
       const RunResult r = runSilimp(args);
       EXPECT_EQ(r.status, 0) << r.err;
     };
-    render({"-o", d + "/d.svg", "--lines-json", d + "/lines.json", "--plot-stats-json", d + "/stats.json",
-            "--threads", "1"});
+    render({"-o", d + "/d.svg", "--lines-json", d + "/lines.json", "--plot-stats-json", d + "/stats.json", "--threads",
+            "1"});
     render({"-o", d + "/d2.svg", "--threads", "2"});
     render({"-o", d + "/d.hpgl"});
     render({"-o", d + "/raw.svg", "--no-plot-optimise"});
-    run_ = new PlotRun{readFile(d + "/d.svg"),   readFile(d + "/d.hpgl"),     readFile(d + "/raw.svg"),
-                   readFile(d + "/lines.json"), readFile(d + "/stats.json"), readFile(d + "/d2.svg")};
+    run_ = new PlotRun{readFile(d + "/d.svg"),      readFile(d + "/d.hpgl"),     readFile(d + "/raw.svg"),
+                       readFile(d + "/lines.json"), readFile(d + "/stats.json"), readFile(d + "/d2.svg")};
   }
   static void TearDownTestSuite() {
     delete run_;
@@ -113,8 +114,8 @@ TEST_F(PlotOutput, LayersArePensAndHoldTheirKindsLines) {
     linesOf[pen].push_back(p);
   }
   ASSERT_GE(svg.layers.size(), 3u);
-  const std::map<int, std::pair<std::string, double>> pens{{1, {"#000000", 0.5}}, {2, {"#000000", 0.3}},
-                                                           {3, {"#4d4d4d", 0.3}}};
+  const std::map<int, std::pair<std::string, double>> pens{
+      {1, {"#000000", 0.5}}, {2, {"#000000", 0.3}}, {3, {"#4d4d4d", 0.3}}};
   std::map<int, SegmentIndex> inkOf;  // per pen: its ink and that of every pen at least as wide
   for (const PlotLayer& l : svg.layers) {
     ASSERT_TRUE(pens.count(l.pen)) << "pen " << l.pen;
@@ -164,7 +165,7 @@ TEST_F(PlotOutput, OptimisationKeepsTheInkAndShortensTravel) {
   // Cut duplicates lie within their tolerance of kept ink (leftovers
   // shorter than it are dropped too: twice the tolerance), joins (ends
   // closer than the pen's width) within half the pen of the ends they join;
-  // specks (paths shorter than half the pen after merging) are dropped.
+  // specks (paths shorter than the pen is wide after merging) are dropped.
   const json stats = json::parse(run_->statsJson);
   const double simplify = 0.02, duplicate = 0.1, eps = 2e-3;
   double lostMm = 0, rawMm = 0;
@@ -216,6 +217,113 @@ TEST_F(PlotOutput, OptimisationKeepsTheInkAndShortensTravel) {
   EXPECT_LT(up * 5, rawUp) << "pen-up travel at least 5x shorter";
   EXPECT_LT(paths * 2, rawPaths) << "at least 2x fewer pen lifts";
   EXPECT_LE(down, rawDown + 1e-6) << "no ink added";
+}
+
+// The plot's ink drawn twice: runs of points along
+// a path each within `tol` of a segment running the same way (within 30°,
+// either direction) of another path, on any pen, or of its own path more
+// than 3 tol away along it. Symmetric in the two copies, so it does not
+// depend on which one the optimisation kept: it counts ink that is there
+// twice. Brute force over a grid of segments, independent of the plotter's.
+struct DrawnTwice {
+  double longest = 0;  // mm
+  int stretches = 0;   // longer than the tolerance
+  double mm = 0;       // their length in all
+};
+DrawnTwice inkDrawnTwice(const PlotFile& plot, double tol, double spacing) {
+  struct Seg {
+    Vec2 a, b, dir;
+    int path;
+    double s0, s1;                     // arc length along its path
+    bool first = false, last = false;  // starts or ends its path
+  };
+  std::vector<Seg> segs;
+  std::vector<const Polyline*> paths;
+  for (const PlotLayer& l : plot.layers)
+    for (const Polyline& p : l.paths) {
+      double s = 0;
+      const std::size_t from = segs.size();
+      for (std::size_t i = 1; i < p.size(); ++i) {
+        const double len = (p[i] - p[i - 1]).norm();
+        if (len > 0) segs.push_back({p[i - 1], p[i], (p[i] - p[i - 1]) / len, int(paths.size()), s, s + len});
+        s += len;
+      }
+      if (segs.size() > from) {
+        segs[from].first = true;
+        segs.back().last = true;
+      }
+      paths.push_back(&p);
+    }
+  const double cell = 4 * tol;
+  auto key = [&](long long i, long long j) { return i * 4000037LL + j; };
+  std::unordered_map<long long, std::vector<int>> grid;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    const Vec2 lo = segs[k].a.cwiseMin(segs[k].b).array() - tol, hi = segs[k].a.cwiseMax(segs[k].b).array() + tol;
+    for (long long i = std::llround(std::floor(lo.x() / cell)); i <= std::llround(std::floor(hi.x() / cell)); ++i)
+      for (long long j = std::llround(std::floor(lo.y() / cell)); j <= std::llround(std::floor(hi.y() / cell)); ++j)
+        grid[key(i, j)].push_back(int(k));
+  }
+  const double cos30 = std::cos(M_PI / 6);
+  DrawnTwice out;
+  double runStart = -1, lastS = 0;
+  for (std::size_t m = 0; m < segs.size(); ++m) {
+    const Seg& g = segs[m];
+    // A run goes on across a path's vertices (segments of no length left
+    // out), and ends with the path.
+    if (m > 0 && segs[m - 1].path != g.path) runStart = -1;
+    const int n = std::max(1, int(std::ceil((g.s1 - g.s0) / spacing)));
+    for (int k = 0; k <= n; ++k) {
+      const double t = double(k) / n, s = g.s0 + t * (g.s1 - g.s0);
+      const Vec2 q = g.a + t * (g.b - g.a);
+      bool covered = false;
+      const auto it = grid.find(key(std::llround(std::floor(q.x() / cell)), std::llround(std::floor(q.y() / cell))));
+      for (int id : it->second) {
+        const Seg& o = segs[std::size_t(id)];
+        if (std::abs(o.dir.dot(g.dir)) < cos30) continue;
+        const double v = (q - o.a).dot(o.dir), u = std::clamp(v, 0.0, o.s1 - o.s0);
+        // Beside the other line, not beyond its end: there the two share
+        // the round cap of its ink only, as long as the other line's piece.
+        if ((o.first && v < 0) || (o.last && v > o.s1 - o.s0)) continue;
+        if ((o.a + u * o.dir - q).norm() > tol) continue;
+        if (o.path == g.path && std::abs(o.s0 + u - s) <= 3 * tol) continue;
+        covered = true;
+        break;
+      }
+      if (!covered) {
+        if (runStart >= 0 && lastS - runStart > tol) {
+          ++out.stretches;
+          out.mm += lastS - runStart;
+        }
+        runStart = -1;
+        continue;
+      }
+      if (runStart < 0) runStart = s;
+      lastS = s;
+      out.longest = std::max(out.longest, s - runStart);
+    }
+  }
+  return out;
+}
+
+TEST_F(PlotOutput, InkDrawnTwiceIsRemoved) {
+  // Within 0.1 mm, the target; SVG coordinates are rounded to 0.001 mm.
+  const double tol = 0.1 - 0.002;
+  const PlotFile opt = readSvgPlot(run_->svg), raw = readSvgPlot(run_->svgRaw);
+  double ink = 0;
+  for (const PlotLayer& l : opt.layers)
+    for (const Polyline& p : l.paths) ink += polylineLength(p);
+  const DrawnTwice before = inkDrawnTwice(raw, tol, 0.005), after = inkDrawnTwice(opt, tol, 0.005);
+  // The check itself: the drawing as the renderer made it has metres.
+  EXPECT_GT(before.mm, 1000.0);
+  EXPECT_GT(before.longest, 2.0);
+  // Not zero, the target: what this symmetric measure still finds (0.5 %
+  // of the ink, none of it over 0.7 mm, on the dinner scene) are stretches
+  // the removal, walking one path against what came before, leaves: see
+  // docs/plotting.md. This bounds it.
+  EXPECT_LT(after.longest, 1.0);
+  EXPECT_LT(after.mm, 0.01 * ink);
+  std::printf("ink drawn twice: %d stretches, %.1f mm, longest %.2f mm (before: %d, %.1f mm); ink %.1f mm\n",
+              after.stretches, after.mm, after.longest, before.stretches, before.mm, ink);
 }
 
 TEST_F(PlotOutput, SameBytesOnOneAndTwoThreads) { EXPECT_EQ(run_->svg, run_->svg2); }
@@ -294,7 +402,8 @@ TEST(PlotCli, BadPlotOptionsAreOneLineAndWriteNothing) {
                         Case{{"--plot-stats-json", (d / "p.svg").string()}, "own file"}}) {
     std::vector<std::string> args{"render", scene, "--plot"};
     args.insert(args.end(), c.args.begin(), c.args.end());
-    if (std::find(args.begin(), args.end(), "-o") == args.end()) args.insert(args.end(), {"-o", (d / "p.svg").string()});
+    if (std::find(args.begin(), args.end(), "-o") == args.end())
+      args.insert(args.end(), {"-o", (d / "p.svg").string()});
     const RunResult r = runSilimp(args);
     EXPECT_EQ(r.status, 2) << c.says;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
