@@ -175,6 +175,7 @@ class Remover {
     pieceStart_ = 0.0;
     done_ = 0.0;
     nextInsert_ = 0;
+    keptTo_ = 0.0;
     cutsHere_ = 0;
     firstOwn_ = std::uint32_t(kept_.size());
     ownEnd_.clear();
@@ -183,14 +184,19 @@ class Remover {
     blockEnd_ = 0;
     for (std::size_t k = 0; k < steps_.size(); ++k) {
       if (k == blockEnd_) startBlock(k);
-      // The path's own ink counts once it is 3 tolerances back, measured
-      // from the step's end: up to a step generous, never stingy. Never into
+      // The path's own ink counts up to 3 tolerances back from the step's
+      // end, to the point (a step kept in part): for each point of the step,
+      // at most a step sooner than 3 tolerances back, never later. Never into
       // a run of cover still open (a cut may yet start there), so it is the
       // piece's for sure.
-      while (inPiece_ && nextInsert_ < k && steps_[nextInsert_].s1 <= steps_[k].s1 - back_ &&
-             !(inRun_ && steps_[nextInsert_].s1 > runStart_)) {
-        keepStep(nextInsert_++, pieceStart_, kInf);
+      const double ownTo = std::min(steps_[k].s1 - back_, inRun_ ? runStart_ : kInf);
+      while (inPiece_ && nextInsert_ < k && keptTo_ < ownTo) {
+        const double to = std::min(steps_[nextInsert_].s1, ownTo);
+        keepStep(nextInsert_, keptTo_, to);
+        keptTo_ = to;
         keptEarly_ = true;
+        if (to < steps_[nextInsert_].s1) break;
+        ++nextInsert_;
       }
       // Cutting makes the piece before the cut kept ink, which may cover
       // the rest of this step: look again.
@@ -209,7 +215,7 @@ class Remover {
 
   // Arc length up to which the current piece is kept ink already (its own
   // ink joins 3 tolerances behind the walk): a cut cannot start before it.
-  double keptTo() const { return nextInsert_ > 0 ? std::max(pieceStart_, steps_[nextInsert_ - 1].s1) : pieceStart_; }
+  double keptTo() const { return keptTo_; }
 
   // Splits every segment of nonzero length into steps of at most step_
   // (segments of no length are no ink: they cover nothing).
@@ -347,6 +353,7 @@ class Remover {
       inPiece_ = true;
       keptEarly_ = false;
       pieceStart_ = runEnd_;
+      keptTo_ = runEnd_;
       nextInsert_ = k;
     }
   }
@@ -358,21 +365,28 @@ class Remover {
   void finishPiece(double end, bool last) {
     const double start = pieceStart_;
     if (cutsHere_ == 0 && last) {
-      while (nextInsert_ < steps_.size()) keepStep(nextInsert_++, start, kInf);
+      for (; nextInsert_ < steps_.size(); ++nextInsert_) keepStep(nextInsert_, keptTo_, kInf);
       out_->push_back(std::move(*path_));
       return;
     }
     if (end - start < tol_ && !keptEarly_) return;
     for (; nextInsert_ < steps_.size() && steps_[nextInsert_].s0 < end; ++nextInsert_)
-      keepStep(nextInsert_, start, end);
-    // The piece: its two (interpolated) ends and the vertices between.
+      keepStep(nextInsert_, keptTo_, end);
+    // The piece: its two (interpolated) ends and the vertices between, with
+    // no segment of next to no length (an end that falls on a vertex): it
+    // would have no direction to speak of.
     const PlotPath& p = *path_;
     PlotPath piece;
     const auto first = std::upper_bound(arc_.begin(), arc_.end(), start) - arc_.begin();
     const auto past = std::lower_bound(arc_.begin(), arc_.end(), end) - arc_.begin();
-    piece.push_back(pointAt(start));
-    for (auto i = first; i < past; ++i) piece.push_back(p[std::size_t(i)]);
-    piece.push_back(pointAt(end));
+    auto add = [&](const Vec2& q) {
+      if (piece.empty() || (q - piece.back()).norm() > eps_) piece.push_back(q);
+    };
+    add(pointAt(start));
+    for (auto i = first; i < past; ++i) add(p[std::size_t(i)]);
+    const Vec2 tail = pointAt(end);
+    if (piece.size() >= 2 && (tail - piece.back()).norm() <= eps_) piece.pop_back();
+    piece.push_back(tail);
     out_->push_back(std::move(piece));
   }
 
@@ -432,7 +446,8 @@ class Remover {
   double runStart_ = 0.0, runEnd_ = 0.0;
   double pieceStart_ = 0.0;     // arc length where the current piece began
   double done_ = 0.0;           // coverage before this arc length is fed already
-  std::size_t nextInsert_ = 0;  // first step of the current piece not kept yet
+  std::size_t nextInsert_ = 0;  // first step of the current piece not kept whole yet
+  double keptTo_ = 0.0;         // the current piece is kept ink from its start up to here
   int cutsHere_ = 0;
   double loop_ = 0.0;                      // a closed path: its length around the loop; else 0
   std::uint32_t firstOwn_ = 0;             // kept segments from here on are this path's

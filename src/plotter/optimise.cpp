@@ -39,13 +39,16 @@ OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options) 
     merge(layer, r);
   });
   removeTwice();
-  // Cuts leave pieces that a wide merge tolerance joins again; removing
-  // duplicates once more cuts only the joins that draw a cut stretch again,
-  // and keeps the others (most of them: pieces of strokes that run on).
-  if (options.duplicateMm > 0.0) {
-    perLayer(merge);
-    removeTwice();
-  }
+  // Cuts leave pieces that a wide merge tolerance joins again, and the order
+  // reverses paths and changes which of two copies comes first. Removing
+  // duplicates once more, in the order the pen draws, cuts the joins that
+  // draw a cut stretch again and what the new order draws twice, and leaves
+  // the file with no stretch drawn over ink drawn before it.
+  perLayer([&](PenLayer& layer, LayerReport& r) {
+    if (options.duplicateMm > 0.0) merge(layer, r);
+    orderPaths(layer.paths, Vec2::Zero(), options.order);
+  });
+  removeTwice();
   perLayer([&](PenLayer& layer, LayerReport& r) {
     // Specks: what is left alone after merging and shorter than the limit.
     const double shortest = options.minLengthMm < 0.0 ? layer.pen.widthMm : options.minLengthMm;
@@ -56,7 +59,6 @@ OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options) 
       r.speckMm += len;
       return true;
     });
-    orderPaths(layer.paths, Vec2::Zero(), options.order);
   });
   for (const LayerReport& l : layers) {
     report.merges += l.merges;

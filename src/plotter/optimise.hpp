@@ -25,10 +25,11 @@ struct OptimisationReport {
   double speckMm = 0;    // their length
 };
 
-// In that order: simplification, duplicates (across pens, the wider pen
-// kept), then per pen merging, specks (paths still shorter than the minimum
-// length: a pen touching down draws a dot its own width anyway) and ordering
-// from the page's top left corner.
+// In that order: simplification and merging, duplicates (across pens, the
+// wider pen kept), merging again and ordering from the page's top left
+// corner, duplicates again in the order the pen draws, and specks (paths
+// still shorter than the minimum length: a pen touching down draws a dot its
+// own width anyway).
 OptimisationReport optimisePlot(PenPlot& plot, const PlotOptimisation& options);
 
 }  // namespace silimp

@@ -1,5 +1,7 @@
 #include "plotter/duplicates.hpp"
 
+#include "duplicate_reference.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,118 +12,10 @@
 namespace silimp {
 namespace {
 
-// ---- Brute force, independent of the grid and the exact intervals: dense
-// sample points against every segment.
-
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
-struct Sample {
-  Vec2 p;
-  double s;  // arc length
-  Vec2 dir;  // unit direction of the segment it lies on (at a vertex: the one before; zero: none)
-};
-
-Vec2 direction(const Vec2& a, const Vec2& b) {
-  const double len = (b - a).norm();
-  return len > 0.0 ? Vec2((b - a) / len) : Vec2(Vec2::Zero());
-}
-
-// The path's vertices and points between them at most `spacing` apart.
-std::vector<Sample> samples(const PlotPath& path, double spacing) {
-  std::vector<Sample> out;
-  double s = 0.0;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    Vec2 dir = path.size() >= 2 ? direction(path[0], path[1]) : Vec2(Vec2::Zero());
-    if (i > 0) {
-      const double len = (path[i] - path[i - 1]).norm();
-      dir = direction(path[i - 1], path[i]);
-      const int m = std::max(1, int(std::ceil(len / spacing)));
-      for (int j = 1; j < m; ++j)
-        out.push_back({path[i - 1] + (path[i] - path[i - 1]) * (double(j) / m), s + len * j / m, dir});
-      s += len;
-    }
-    out.push_back({path[i], s, dir});
-  }
-  return out;
-}
-
-// Ink covers only where it runs the same way, either direction, within 30°
-// (a crossing is not a duplicate).
-bool parallel(const Vec2& dir, const Vec2& a, const Vec2& b) {
-  return std::abs(dir.dot(direction(a, b))) >= std::cos(M_PI / 6);
-}
-
-std::vector<std::size_t> penOrder(const std::vector<PenLayer>& layers) {
-  std::vector<std::size_t> order(layers.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return layers[a].pen.widthMm > layers[b].pen.widthMm; });
-  return order;
-}
-
-// Whether p (at arc length s of `path`) is within tol of the path's own ink
-// more than 3 tol back along it: around the loop when the path is closed
-// (ends within tol), so a loop's end is not covered by its own start.
-bool ownCovered(const PlotPath& path, const Vec2& p, const Vec2& dir, double s, double tol) {
-  const double length = pathLength(path), gap = (path.back() - path.front()).norm();
-  const bool loop = gap <= tol;
-  const double from = loop ? s + 3 * tol - (length + gap) : -1.0, to = s - 3 * tol;
-  double t = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double len = (path[i] - path[i - 1]).norm();
-    const double t0 = std::max(t, from), t1 = std::min(t + len, to);
-    t += len;
-    if (!(t1 > t0) || len == 0.0 || !parallel(dir, path[i - 1], path[i])) continue;
-    const Vec2 d = (path[i] - path[i - 1]) / len;
-    if (segmentDistance(p, path[i - 1] + d * (t0 - (t - len)), path[i - 1] + d * (t1 - (t - len))) <= tol) return true;
-  }
-  return false;
-}
-
-// The longest stretch of output ink (arc length between the first and the
-// last sample of a run of covered samples) lying within tol of ink drawn
-// before it: earlier paths in pen order (wider pens first, then layer order),
-// and the path's own ink more than 3 tol back.
-double longestDuplicate(const std::vector<PenLayer>& layers, double tol) {
-  struct Before {
-    const PlotPath* path;
-    Vec2 lo, hi;  // its box grown by tol, to skip it quickly
-  };
-  std::vector<Before> before;
-  double longest = 0.0;
-  for (std::size_t l : penOrder(layers))
-    for (const PlotPath& path : layers[l].paths) {
-      double runStart = -1.0;
-      for (const Sample& x : samples(path, tol / 40)) {
-        bool covered = ownCovered(path, x.p, x.dir, x.s, tol);
-        for (std::size_t k = 0; k < before.size() && !covered; ++k) {
-          if ((x.p.array() < before[k].lo.array()).any() || (x.p.array() > before[k].hi.array()).any()) continue;
-          const PlotPath& q = *before[k].path;
-          for (std::size_t i = 1; i < q.size() && !covered; ++i)
-            covered = parallel(x.dir, q[i - 1], q[i]) && segmentDistance(x.p, q[i - 1], q[i]) <= tol;
-        }
-        if (!covered) {
-          runStart = -1.0;
-          continue;
-        }
-        if (runStart < 0.0) runStart = x.s;
-        longest = std::max(longest, x.s - runStart);
-      }
-      if (path.empty()) continue;
-      Vec2 lo = path[0], hi = path[0];
-      for (const Vec2& q : path) {
-        lo = lo.cwiseMin(q);
-        hi = hi.cwiseMax(q);
-      }
-      before.push_back({&path, lo - Vec2::Constant(2 * tol), hi + Vec2::Constant(2 * tol)});
-    }
-  return longest;
-}
+using test::longestDuplicate;
+using test::Sample;
+using test::samples;
+using test::segmentDistance;
 
 double distanceToInk(const Vec2& p, const std::vector<PenLayer>& layers) {
   double d = 1e300;
@@ -201,9 +95,15 @@ std::vector<PenLayer> randomDrawing(std::uint64_t seed, double tol) {
     const double a = 2 * M_PI * unit(rng);
     const Vec2 side(std::cos(a), std::sin(a));
     switch (rng() % 7) {
-      case 0: all.push_back(b); break;
-      case 1: all.push_back(reversed(b)); break;
-      case 2: all.push_back(shifted(b, 0.5 * tol * side)); break;
+      case 0:
+        all.push_back(b);
+        break;
+      case 1:
+        all.push_back(reversed(b));
+        break;
+      case 2:
+        all.push_back(shifted(b, 0.5 * tol * side));
+        break;
       case 3: {  // part of it, then off on its own
         const std::size_t from = rng() % (b.size() - 2), to = from + 2 + rng() % (b.size() - from - 2);
         PlotPath p(b.begin() + std::ptrdiff_t(from), b.begin() + std::ptrdiff_t(to) + 1);
@@ -247,11 +147,11 @@ class DuplicatesRandom : public ::testing::TestWithParam<std::uint64_t> {};
 TEST_P(DuplicatesRandom, NoDuplicateLeftUnionKept) {
   const double tol = 0.2;
   const std::vector<PenLayer> in = randomDrawing(GetParam(), tol);
-  ASSERT_GT(longestDuplicate(in, tol), 3 * tol);  // there is something to remove
+  ASSERT_GT(longestDuplicate(in, tol, tol / 40), 3 * tol);  // there is something to remove
   std::vector<PenLayer> out = in;
   const DuplicateRemoval r = removeDuplicates(out, tol);
   EXPECT_GT(r.cuts, 0);
-  EXPECT_LE(longestDuplicate(out, tol), tol);
+  EXPECT_LE(longestDuplicate(out, tol, tol / 40), tol);
   EXPECT_LT(longestLost(in, out, tol), tol);
   EXPECT_NEAR(r.removedMm, inkLength(in) - inkLength(out), 1e-6 * inkLength(in));
   for (const PenLayer& l : out)
@@ -293,7 +193,8 @@ TEST(Duplicates, ParallelLinesTwoTolerancesApartStay) {
   for (int k = 0; k < 20; ++k) lines.push_back({{0, 2 * tol * k}, {3, 2 * tol * k + 0.001}, {20, 2 * tol * k}});
   // And smooth curves, a circle among them: their own neighbourhood never counts.
   PlotPath circle;
-  for (int j = 0; j <= 64; ++j) circle.push_back(Vec2(10, -5) + 1.5 * tol * Vec2(std::cos(j * M_PI / 32), std::sin(j * M_PI / 32)));
+  for (int j = 0; j <= 64; ++j)
+    circle.push_back(Vec2(10, -5) + 1.5 * tol * Vec2(std::cos(j * M_PI / 32), std::sin(j * M_PI / 32)));
   lines.push_back(circle);
   std::vector<PenLayer> layers{layer(0.3, lines), layer(0.3, {shifted(lines[3], {0, 20})})};
   const auto before = layers;
@@ -318,7 +219,7 @@ TEST(Duplicates, CrossingsAreNotDuplicates) {
   EXPECT_EQ(r.removedMm, 0.0);
   EXPECT_EQ(layers[0].paths, across);
   EXPECT_EQ(layers[1].paths, down);
-  EXPECT_LE(longestDuplicate(layers, tol), tol);
+  EXPECT_LE(longestDuplicate(layers, tol, tol / 40), tol);
 }
 
 // A line crossing another at 20° (under the 30° of "the same way") runs
@@ -332,7 +233,7 @@ TEST(Duplicates, ShallowCrossingLosesItsSharedStretch) {
   EXPECT_EQ(r.cuts, 1);
   EXPECT_NEAR(r.removedMm, 2 * tol / std::sin(angle), 1e-6);
   ASSERT_EQ(layers[0].paths.size(), 3u);
-  EXPECT_LE(longestDuplicate(layers, tol), tol);
+  EXPECT_LE(longestDuplicate(layers, tol, tol / 40), tol);
 }
 
 // A line on a 0.3 mm pen drawn again on a 0.5 mm pen goes from the 0.3 mm
@@ -388,7 +289,7 @@ TEST(Duplicates, SelfRetracingPathLosesTheWayBack) {
   EXPECT_GT(kept, 10.0);
   EXPECT_LT(kept, 10.0 + 2 * tol);
   EXPECT_EQ(r.cuts, 1);
-  EXPECT_LE(longestDuplicate(layers, tol), tol);
+  EXPECT_LE(longestDuplicate(layers, tol, tol / 40), tol);
 }
 
 // A closed loop is not a duplicate of itself where its end meets its start;
@@ -413,7 +314,7 @@ TEST(Duplicates, CutLoopIsOpen) {
   const DuplicateRemoval r = removeDuplicates(layers, tol);
   EXPECT_EQ(layers[0].paths.size(), 3u);
   EXPECT_EQ(r.cuts, 1);
-  EXPECT_LE(longestDuplicate(layers, tol), tol);
+  EXPECT_LE(longestDuplicate(layers, tol, tol / 40), tol);
 }
 
 // With a minimum cut, a stretch drawn twice in a path's middle stays unless

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unordered_map>
 
+#include "duplicate_reference.hpp"
 #include "plot_readers.hpp"
 #include "render/render_files.hpp"
 
@@ -219,111 +219,29 @@ TEST_F(PlotOutput, OptimisationKeepsTheInkAndShortensTravel) {
   EXPECT_LE(down, rawDown + 1e-6) << "no ink added";
 }
 
-// The plot's ink drawn twice: runs of points along
-// a path each within `tol` of a segment running the same way (within 30°,
-// either direction) of another path, on any pen, or of its own path more
-// than 3 tol away along it. Symmetric in the two copies, so it does not
-// depend on which one the optimisation kept: it counts ink that is there
-// twice. Brute force over a grid of segments, independent of the plotter's.
-struct DrawnTwice {
-  double longest = 0;  // mm
-  int stretches = 0;   // longer than the tolerance
-  double mm = 0;       // their length in all
-};
-DrawnTwice inkDrawnTwice(const PlotFile& plot, double tol, double spacing) {
-  struct Seg {
-    Vec2 a, b, dir;
-    int path;
-    double s0, s1;                     // arc length along its path
-    bool first = false, last = false;  // starts or ends its path
-  };
-  std::vector<Seg> segs;
-  std::vector<const Polyline*> paths;
-  for (const PlotLayer& l : plot.layers)
-    for (const Polyline& p : l.paths) {
-      double s = 0;
-      const std::size_t from = segs.size();
-      for (std::size_t i = 1; i < p.size(); ++i) {
-        const double len = (p[i] - p[i - 1]).norm();
-        if (len > 0) segs.push_back({p[i - 1], p[i], (p[i] - p[i - 1]) / len, int(paths.size()), s, s + len});
-        s += len;
-      }
-      if (segs.size() > from) {
-        segs[from].first = true;
-        segs.back().last = true;
-      }
-      paths.push_back(&p);
-    }
-  const double cell = 4 * tol;
-  auto key = [&](long long i, long long j) { return i * 4000037LL + j; };
-  std::unordered_map<long long, std::vector<int>> grid;
-  for (std::size_t k = 0; k < segs.size(); ++k) {
-    const Vec2 lo = segs[k].a.cwiseMin(segs[k].b).array() - tol, hi = segs[k].a.cwiseMax(segs[k].b).array() + tol;
-    for (long long i = std::llround(std::floor(lo.x() / cell)); i <= std::llround(std::floor(hi.x() / cell)); ++i)
-      for (long long j = std::llround(std::floor(lo.y() / cell)); j <= std::llround(std::floor(hi.y() / cell)); ++j)
-        grid[key(i, j)].push_back(int(k));
+// The file as the pen draws it: its layers as pens of their width.
+std::vector<PenLayer> asPens(const PlotFile& f) {
+  std::vector<PenLayer> pens;
+  for (const PlotLayer& l : f.layers) {
+    PenLayer p;
+    p.pen.widthMm = l.strokeWidth;
+    p.paths.assign(l.paths.begin(), l.paths.end());
+    pens.push_back(std::move(p));
   }
-  const double cos30 = std::cos(M_PI / 6);
-  DrawnTwice out;
-  double runStart = -1, lastS = 0;
-  for (std::size_t m = 0; m < segs.size(); ++m) {
-    const Seg& g = segs[m];
-    // A run goes on across a path's vertices (segments of no length left
-    // out), and ends with the path.
-    if (m > 0 && segs[m - 1].path != g.path) runStart = -1;
-    const int n = std::max(1, int(std::ceil((g.s1 - g.s0) / spacing)));
-    for (int k = 0; k <= n; ++k) {
-      const double t = double(k) / n, s = g.s0 + t * (g.s1 - g.s0);
-      const Vec2 q = g.a + t * (g.b - g.a);
-      bool covered = false;
-      const auto it = grid.find(key(std::llround(std::floor(q.x() / cell)), std::llround(std::floor(q.y() / cell))));
-      for (int id : it->second) {
-        const Seg& o = segs[std::size_t(id)];
-        if (std::abs(o.dir.dot(g.dir)) < cos30) continue;
-        const double v = (q - o.a).dot(o.dir), u = std::clamp(v, 0.0, o.s1 - o.s0);
-        // Beside the other line, not beyond its end: there the two share
-        // the round cap of its ink only, as long as the other line's piece.
-        if ((o.first && v < 0) || (o.last && v > o.s1 - o.s0)) continue;
-        if ((o.a + u * o.dir - q).norm() > tol) continue;
-        if (o.path == g.path && std::abs(o.s0 + u - s) <= 3 * tol) continue;
-        covered = true;
-        break;
-      }
-      if (!covered) {
-        if (runStart >= 0 && lastS - runStart > tol) {
-          ++out.stretches;
-          out.mm += lastS - runStart;
-        }
-        runStart = -1;
-        continue;
-      }
-      if (runStart < 0) runStart = s;
-      lastS = s;
-      out.longest = std::max(out.longest, s - runStart);
-    }
-  }
-  return out;
+  return pens;
 }
 
-TEST_F(PlotOutput, InkDrawnTwiceIsRemoved) {
-  // Within 0.1 mm, the target; SVG coordinates are rounded to 0.001 mm.
-  const double tol = 0.1 - 0.002;
-  const PlotFile opt = readSvgPlot(run_->svg), raw = readSvgPlot(run_->svgRaw);
-  double ink = 0;
-  for (const PlotLayer& l : opt.layers)
-    for (const Polyline& p : l.paths) ink += polylineLength(p);
-  const DrawnTwice before = inkDrawnTwice(raw, tol, 0.005), after = inkDrawnTwice(opt, tol, 0.005);
-  // The check itself: the drawing as the renderer made it has metres.
-  EXPECT_GT(before.mm, 1000.0);
-  EXPECT_GT(before.longest, 2.0);
-  // Not zero, the target: what this symmetric measure still finds (0.5 %
-  // of the ink, none of it over 0.7 mm, on the dinner scene) are stretches
-  // the removal, walking one path against what came before, leaves: see
-  // docs/plotting.md. This bounds it.
-  EXPECT_LT(after.longest, 1.0);
-  EXPECT_LT(after.mm, 0.01 * ink);
-  std::printf("ink drawn twice: %d stretches, %.1f mm, longest %.2f mm (before: %d, %.1f mm); ink %.1f mm\n",
-              after.stretches, after.mm, after.longest, before.stretches, before.mm, ink);
+TEST_F(PlotOutput, NoStretchIsDrawnOverInkDrawnBefore) {
+  // The target: no stretch longer than 0.1 mm within 0.1 mm of ink drawn
+  // before it running the same way (docs/plotting.md), in the file's own
+  // order. SVG coordinates are rounded to 0.001 mm, which moves a point by
+  // up to 0.0007 mm and turns a segment of 0.01 mm or more by up to 4°: a
+  // hair of slack in distance, a hair more length, 26° for 30° (a stretch
+  // at 30.0° to the ink beside it came out at 29.99° in the file).
+  const double tol = 0.1, slack = 0.002;
+  EXPECT_LE(test::longestDuplicate(asPens(readSvgPlot(run_->svg)), tol, tol / 20, 26.0, slack), tol + 0.005);
+  // The check itself: the drawing as the renderer made it has long ones.
+  EXPECT_GT(test::longestDuplicate(asPens(readSvgPlot(run_->svgRaw)), tol, tol / 20, 26.0, slack), 2.0);
 }
 
 TEST_F(PlotOutput, SameBytesOnOneAndTwoThreads) { EXPECT_EQ(run_->svg, run_->svg2); }
