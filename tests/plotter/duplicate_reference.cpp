@@ -21,14 +21,17 @@ bool parallel(const Vec2& dir, const Vec2& a, const Vec2& b, double cosAngle) {
 }
 
 // Whether p (at arc length s of `path`) is within tol - slack of the path's
-// own ink more than 3 tol back along it: around the loop when the path is
+// own ink more than 3 tol (+ 5 slack) back along it: around the loop when the path is
 // closed (ends within tol + slack), so a loop's end is not covered by its
 // own start.
 bool ownCovered(const PlotPath& path, const Vec2& p, const Vec2& dir, double s, double tol, double slack,
                 double cosAngle) {
   const double length = pathLength(path), gap = (path.back() - path.front()).norm();
   const bool loop = gap <= tol + slack;
-  const double from = loop ? s + 3 * tol - (length + gap) : -1.0, to = s - 3 * tol;
+  // Rounded coordinates move arc lengths too, by up to a thousandth of a
+  // millimetre per vertex: the window grows by 5 slacks.
+  const double back = 3 * tol + 5 * slack;
+  const double from = loop ? s + back - (length + gap) : -1.0, to = s - back;
   double t = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const double len = (path[i] - path[i - 1]).norm();
