@@ -87,6 +87,7 @@ class Remover {
         step_(tolerance),
         back_(3.0 * tolerance),
         eps_(1e-9 * tolerance),
+        bridge_(kBridge * tolerance),
         block_(kBlockCells * (step_ + 2.0 * radius_)),
         longest_(kJoinCells * (step_ + 2.0 * radius_)),
         // Cells as wide as a step grown by the radius; memory linear in the ink.
@@ -205,7 +206,7 @@ class Remover {
         if (!advance(k)) break;
       }
     }
-    if (inPiece_ && inRun_ && runEnd_ >= arc_.back() - eps_ && runEnd_ - runStart_ > tol_) {
+    if (inPiece_ && inRun_ && runEnd_ >= arc_.back() - bridge_ && runEnd_ - runStart_ > tol_) {
       ++cutsHere_;  // a duplicate at the path's end, too short to cut in the middle: trimmed
       finishPiece(std::max(runStart_, keptTo()), false);
     } else if (inPiece_) {
@@ -307,7 +308,7 @@ class Remover {
     std::sort(cover_.begin(), cover_.end());
     std::size_t m = 0;
     for (const auto& c : cover_) {
-      if (m > 0 && c.first <= cover_[m - 1].second + eps_)
+      if (m > 0 && c.first <= cover_[m - 1].second + bridge_)
         cover_[m - 1].second = std::max(cover_[m - 1].second, c.second);
       else
         cover_[m++] = c;
@@ -321,7 +322,7 @@ class Remover {
     for (auto [lo, hi] : cover_) {
       if (hi <= done_) continue;
       lo = std::max(lo, done_);
-      if (inRun_ && lo <= runEnd_ + eps_) {
+      if (inRun_ && lo <= runEnd_ + bridge_) {
         runEnd_ = std::max(runEnd_, hi);
       } else {
         if (inRun_) endRun(k);
@@ -340,13 +341,14 @@ class Remover {
         return true;
       }
     }
-    if (inRun_ && runEnd_ < steps_[k].s1 - eps_) endRun(k);
+    if (inRun_ && runEnd_ < steps_[k].s1 - bridge_) endRun(k);
     done_ = steps_[k].s1;
     return false;
   }
 
-  // The run of covered arc stopped at runEnd_ (in step k, or at its start):
-  // after a cut, a new piece begins there.
+  // The run of covered arc stopped at runEnd_ (in step k, or within a
+  // bridge before it, in the step before): after a cut, a new piece begins
+  // there.
   void endRun(std::size_t k) {
     inRun_ = false;
     if (!inPiece_) {
@@ -354,7 +356,7 @@ class Remover {
       keptEarly_ = false;
       pieceStart_ = runEnd_;
       keptTo_ = runEnd_;
-      nextInsert_ = k;
+      nextInsert_ = k > 0 && runEnd_ < steps_[k].s0 ? k - 1 : k;
     }
   }
 
@@ -424,8 +426,13 @@ class Remover {
   static constexpr double kBlockCells = 2.0;
   // The longest coalesced piece, in cells.
   static constexpr double kJoinCells = 4.0;
+  // Cover runs on across gaps shorter than this, in tolerances: where the
+  // ink beside a path turns past 30 degrees its capsule leaves a notch of a
+  // few thousandths of a tolerance, which would break a run drawn twice
+  // into two runs too short to cut.
+  static constexpr double kBridge = 0.05;
 
-  const double tol_, minCut_, radius_, step_, back_, eps_, block_, longest_;
+  const double tol_, minCut_, radius_, step_, back_, eps_, bridge_, block_, longest_;
   std::vector<Kept> kept_;         // the kept ink, in the order it was kept
   PlaneGrid<std::uint32_t> grid_;  // of kept_
   DuplicateRemoval result_;
