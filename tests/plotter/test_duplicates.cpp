@@ -356,6 +356,26 @@ TEST(Duplicates, ShortLeftoverDropped) {
   EXPECT_EQ(r.cuts, 1);
 }
 
+// Two short pieces of ink just under the tolerance above a line, a
+// micrometre apart along it: each covers 0.068 mm of it, together 0.138 mm
+// but for the gap between their capsules. A gap that small is not ink drawn
+// once: the line loses the whole stretch (closed forms: the half chord of a
+// capsule at height h is sqrt(tol² - h²)).
+TEST(Duplicates, CoverRunsAcrossMicrometreGaps) {
+  const double tol = 0.1, h = 0.099, c = std::sqrt(tol * tol - h * h);
+  const PlotPath a1{{0.3, h}, {0.34, h}};
+  const double gap = 0.001, start = 0.34 + c + gap + c;  // a3's capsule begins `gap` after a1's ends
+  const PlotPath a3{{start, h}, {0.41, h}};
+  const PlotPath b{{-0.5, 0}, {1, 0}};
+  std::vector<PenLayer> layers{layer(0.3, {a1, a3, b})};
+  const DuplicateRemoval r = removeDuplicates(layers, tol);
+  ASSERT_EQ(layers[0].paths.size(), 4u);
+  EXPECT_NEAR(r.removedMm, (0.41 + c) - (0.3 - c), 1e-6);
+  EXPECT_NEAR(layers[0].paths[2].back().x(), 0.3 - c, 1e-6);
+  EXPECT_NEAR(layers[0].paths[3].front().x(), 0.41 + c, 1e-6);
+  EXPECT_LE(longestDuplicate(layers, tol, tol / 40), tol);
+}
+
 TEST(Duplicates, EmptyAndDegenerateInputs) {
   std::vector<PenLayer> none;
   EXPECT_EQ(removeDuplicates(none, 0.1).cuts, 0);
