@@ -13,12 +13,12 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "plot_output.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "io/cad_model.hpp"
 #include "io/load.hpp"
+#include "plot_output.hpp"
 #include "render/cairo_output.hpp"
 #include "render/lines_json.hpp"
 #include "render/render_scene.hpp"
@@ -67,8 +67,9 @@ Vec3 parseVec3(const std::string& text, const char* option) {
 constexpr int kDefaultCurvature = 2000, kDefaultIsoparametric = 400;
 
 void applyKinds(const std::string& list, Style& s) {
-  std::map<std::string, bool> on{{"silhouette", false}, {"boundary", false}, {"crease", false}, {"isocline", false},
-                                 {"orthocline", false}, {"curvature", false}, {"isoparametric", false}};
+  std::map<std::string, bool> on{{"silhouette", false},   {"boundary", false},   {"crease", false},
+                                 {"isocline", false},     {"orthocline", false}, {"curvature", false},
+                                 {"isoparametric", false}};
   std::istringstream in(list);
   std::string k;
   while (std::getline(in, k, ',')) {
@@ -189,8 +190,10 @@ class ProgressBar {
 int runRender(const RenderCliOptions& o) {
   // Fail on a bad extension or plot option before any work.
   const bool plot = isPlotOutput(o.plot, o.output);
-  if (plot) checkPlotOptions(o.plot, o.output);
-  else pictureFormatOf(o.output);
+  if (plot)
+    checkPlotOptions(o.plot, o.output);
+  else
+    pictureFormatOf(o.output);
   if (!o.linesJson.empty() && sameFile(o.output, o.linesJson))
     throw InputError(o.linesJson + ": --lines-json names the picture's own file (-o); give it another name");
   ThreadLimit threads(o.common.threads);
@@ -208,6 +211,7 @@ int runRender(const RenderCliOptions& o) {
   ProgressBar bar(!o.common.quiet && ::isatty(STDERR_FILENO));
   RenderOptions ro;
   ro.bufferScale = o.scale;
+  ro.drawing = !plot;  // the plot is made from the visible pieces
   ro.progress = [&bar](std::string_view stage, double f) { bar(stage, f); };
   const SceneRenderer renderer(std::move(scene), ro);
   RenderResult r = renderer.render();
@@ -216,8 +220,10 @@ int runRender(const RenderCliOptions& o) {
   bar("writing", 1.0);
   std::size_t paths = r.drawing.pathCount();
   auto write = [&] {
-    if (plot) paths = writePlotOutput(o.plot, o.output, r, renderer.prepared().scene().style);
-    else writeDrawing(r.drawing, o.output);
+    if (plot)
+      paths = writePlotOutput(o.plot, o.output, r, renderer.prepared().scene().style);
+    else
+      writeDrawing(r.drawing, o.output);
   };
   if (o.linesJson.empty()) {
     write();
@@ -258,11 +264,17 @@ int runRender(const RenderCliOptions& o) {
 const CommandRegistration reg(
     30, "render", "Line drawing of a scene or geometry file as SVG, PDF or PNG (paper Fig. 12)", [](CLI::App& sub) {
       auto o = std::make_shared<RenderCliOptions>();
-      sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")->required();
-      sub.add_option("-o,--output", o->output, "Picture to write: .svg, .pdf or .png (by extension); with --plot .svg or .hpgl")
+      sub.add_option("INPUT", o->input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")
           ->required();
-      sub.add_option("--width", o->width, "Picture width in pixels (scene: output.width); alone, the height follows the framed scene")->check(numberIn(16, 16384));
-      sub.add_option("--height", o->height, "Picture height in pixels (scene: output.height); alone, the width follows the framed scene")->check(numberIn(16, 16384));
+      sub.add_option("-o,--output", o->output,
+                     "Picture to write: .svg, .pdf or .png (by extension); with --plot .svg or .hpgl")
+          ->required();
+      sub.add_option("--width", o->width,
+                     "Picture width in pixels (scene: output.width); alone, the height follows the framed scene")
+          ->check(numberIn(16, 16384));
+      sub.add_option("--height", o->height,
+                     "Picture height in pixels (scene: output.height); alone, the width follows the framed scene")
+          ->check(numberIn(16, 16384));
       // The scene JSON's words, and their short forms.
       sub.add_option("--camera", o->camera, "Projection: orthographic (ortho) or perspective (persp)")
           ->check(CLI::IsMember({"orthographic", "perspective", "ortho", "persp"}));
@@ -271,7 +283,8 @@ const CommandRegistration reg(
       sub.add_option("--target", o->target, "Point looked at x,y,z");
       sub.add_option("--up", o->up, "Up direction x,y,z");
       sub.add_option("--fov", o->fov, "Vertical field of view in degrees (perspective)")->check(numberIn(1.0, 170.0));
-      sub.add_option("--margin", o->margin, "Automatic framing: fraction of the frame left empty")->check(numberIn(0.0, 0.45));
+      sub.add_option("--margin", o->margin, "Automatic framing: fraction of the frame left empty")
+          ->check(numberIn(0.0, 0.45));
       sub.add_option("--light", o->light, "Direction towards the (first) light x,y,z");
       sub.add_option("--kinds", o->kinds,
                      "Stroke kinds to draw, comma-separated: silhouette, boundary, crease, isocline, orthocline, "
@@ -293,16 +306,17 @@ const CommandRegistration reg(
           ->check(numberIn(0.001, 1.0));
       sub.add_option("--curvature", o->curvature, "Strokes along lines of curvature (seed count)")
           ->check(numberIn(0, 10000000));
-      sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")->check(numberIn(0, 10000000));
+      sub.add_option("--isoparametric", o->isoparametric, "Iso-parametric strokes (count)")
+          ->check(numberIn(0, 10000000));
       sub.add_option("--length", o->length, "Stroke length: fraction of the scene's diagonal (or absolute, see below)")
           ->check(positiveNumber());
       sub.add_flag("--absolute-length", o->absoluteLength, "--length is in scene units");
       sub.add_option("--threshold", o->threshold, "Importance threshold in [0, 1] for importance strokes")
           ->check(numberIn(0.0, 1.0));
       sub.add_option("--line-width", o->lineWidth, "Base stroke width in pixels")->check(numberIn(0.0, 100.0));
-      sub.add_option("--silhouette-width", o->silhouetteWidth, "Silhouette width in pixels")->check(numberIn(0.0, 100.0));
-      sub.add_option("--seed", o->seed, "Random seed (same seed, same picture)")
-          ->check(seedNumber());
+      sub.add_option("--silhouette-width", o->silhouetteWidth, "Silhouette width in pixels")
+          ->check(numberIn(0.0, 100.0));
+      sub.add_option("--seed", o->seed, "Random seed (same seed, same picture)")->check(seedNumber());
       sub.add_option("--hidden", o->hidden, "Hidden lines: drop, or dashed (grey dashes)")
           ->check(CLI::IsMember({"drop", "dashed"}));
       sub.add_option("--style", o->style,
@@ -310,7 +324,8 @@ const CommandRegistration reg(
                      "technical (outlines, creases, hatched flat faces, hidden lines dashed) or sketch (looser, "
                      "wobbling lines) (scene: style.preset)")
           ->check(CLI::IsMember({"illustration", "technical", "sketch"}));
-      sub.add_option("--jitter", o->jitter, "Lines wobble across by up to this many pixels, keyed to each stroke "
+      sub.add_option("--jitter", o->jitter,
+                     "Lines wobble across by up to this many pixels, keyed to each stroke "
                      "(scene: style.jitter; the sketch style: 1.2)")
           ->check(numberIn(0.0, 100.0));
       sub.add_option("--smooth-normals", o->normalSmoothing,
@@ -318,12 +333,15 @@ const CommandRegistration reg(
                      "and strokes, so scan noise draws no small loops; 0: as they are (scene: style.normal_smoothing; "
                      "default 3)")
           ->check(numberIn(0.0, 10.0));
-      sub.add_option("--background", o->background, "Background colour #rrggbb, or none (transparent PNG; no background "
-                                                     "in SVG and PDF) (scene: style.background)");
-      sub.add_option("--color", o->kindColors, "KIND=#rrggbb: the colour of one kind of line (repeatable; scene: "
-                                               "style.colors)");
-      sub.add_option("--colors", o->colorSource, "Line colours: ink (each kind's), or file (the faces' colours from "
-                                                 "STEP/IGES and objects[].color, else ink) (scene: style.color_source)")
+      sub.add_option("--background", o->background,
+                     "Background colour #rrggbb, or none (transparent PNG; no background "
+                     "in SVG and PDF) (scene: style.background)");
+      sub.add_option("--color", o->kindColors,
+                     "KIND=#rrggbb: the colour of one kind of line (repeatable; scene: "
+                     "style.colors)");
+      sub.add_option("--colors", o->colorSource,
+                     "Line colours: ink (each kind's), or file (the faces' colours from "
+                     "STEP/IGES and objects[].color, else ink) (scene: style.color_source)")
           ->check(CLI::IsMember({"ink", "file"}));
       sub.add_option("--lines-json", o->linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
       sub.add_option("--buffer-scale", o->scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));

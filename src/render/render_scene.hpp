@@ -26,10 +26,11 @@ namespace silimp {
 using RenderProgress = std::function<void(std::string_view stage, double fraction)>;
 
 struct RenderOptions {
-  int bufferScale = 2;              // depth buffer resolution / output resolution
-  double tessellationPixels = 0.25; // chord tolerance of the faces, in output pixels (nearest depth)
-  double sampleSpacing = 0.5;       // visibility samples along strokes, in buffer pixels
-  bool opaque = false;              // transparent objects hide too (pictures of the model itself)
+  int bufferScale = 2;               // depth buffer resolution / output resolution
+  double tessellationPixels = 0.25;  // chord tolerance of the faces, in output pixels (nearest depth)
+  double sampleSpacing = 0.5;        // visibility samples along strokes, in buffer pixels
+  bool opaque = false;               // transparent objects hide too (pictures of the model itself)
+  bool drawing = true;               // style the picture (RenderResult::drawing); a plot needs only the pieces
   ImportanceOptions importance;
   RenderProgress progress;
 };
@@ -61,7 +62,7 @@ struct RenderResult {
   std::vector<StrokePiece> pieces;  // visible pieces (and hidden ones for the dashed style)
   Drawing drawing;
   RenderTimings ms;
-  int triangles = 0;  // rasterised by the depth buffer's tessellation
+  int triangles = 0;                           // rasterised by the depth buffer's tessellation
   int isoclineSeeds = 0, orthoclineSeeds = 0;  // seeds of the importance and shading strokes
   // Strokes that reached visibility with a non-finite vertex (an internal
   // error: debug builds stop; release cuts them there and says so).

@@ -37,7 +37,9 @@ std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
   return v;
 }
 
-bool finite(const StrokeVertex& v) { return v.p.allFinite() && v.n.allFinite() && v.uv.allFinite() && v.mesh.bary.allFinite(); }
+bool finite(const StrokeVertex& v) {
+  return v.p.allFinite() && v.n.allFinite() && v.uv.allFinite() && v.mesh.bary.allFinite();
+}
 
 // x - x is 0 for a finite x and NaN otherwise, so one sum over the whole
 // stroke says whether any coordinate is not finite (without a branch per value).
@@ -69,10 +71,14 @@ int cutAtNonFinite(std::vector<Stroke>& strokes) {
       std::size_t j = i;
       while (j < all.size() && finite(all[j])) ++j;
       if (j > i) {
-        Stroke piece{s.kind, s.part, {all.begin() + static_cast<std::ptrdiff_t>(i), all.begin() + static_cast<std::ptrdiff_t>(j)},
+        Stroke piece{s.kind,
+                     s.part,
+                     {all.begin() + static_cast<std::ptrdiff_t>(i), all.begin() + static_cast<std::ptrdiff_t>(j)},
                      s.level};
-        if (first) s = std::move(piece), first = false;
-        else extra.push_back(std::move(piece));
+        if (first)
+          s = std::move(piece), first = false;
+        else
+          extra.push_back(std::move(piece));
       }
       i = j + 1;
     }
@@ -126,11 +132,13 @@ RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, st
   vo.keepHidden = style.hidden == HiddenStyle::Dashed;
   r.pieces = splitByVisibility(strokes, scene, *view.buffer, vo);
   r.ms.visibility = msSince(t0);
-  if (options.progress) options.progress("style", 0.95);
-  t0 = std::chrono::steady_clock::now();
-  r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene, view.camera.width(), view.camera.height()),
-                          view.camera.width(), view.camera.height());
-  r.ms.style = msSince(t0);
+  if (options.drawing) {
+    if (options.progress) options.progress("style", 0.95);
+    t0 = std::chrono::steady_clock::now();
+    r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene, view.camera.width(), view.camera.height()),
+                            view.camera.width(), view.camera.height());
+    r.ms.style = msSince(t0);
+  }
   r.strokes = std::move(strokes);
   return r;
 }
