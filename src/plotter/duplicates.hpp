@@ -16,7 +16,8 @@ struct DuplicateRemoval {
 // Cuts out every stretch of a path longer than `tolerance` whose points all
 // lie within `tolerance` of ink kept before it that runs the same way
 // (within 30 degrees, either direction: lines that cross are not drawn
-// twice, though they share a pen's width of ink). Layers go by decreasing pen
+// twice, though they share a pen's width of ink), gaps in that cover
+// shorter than a twentieth of the tolerance aside. Layers go by decreasing pen
 // width (then in their order), paths in order: ink covers a later stretch of
 // its own layer, or of a layer whose pen is no wider. Pieces shorter than
 // `tolerance` left over are dropped. A stretch in the middle of a path is
