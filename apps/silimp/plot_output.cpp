@@ -129,7 +129,7 @@ std::size_t writePlotOutput(const PlotCliOptions& o, const std::string& output, 
     opt.mergeMm = o.mergeMm.value_or(-1.0);
     opt.minLengthMm = o.minLengthMm.value_or(-1.0);
     // Every stretch drawn twice is cut by default (docs/plotting.md).
-    opt.minCutMm = o.cutLengthMm.value_or(0.0);
+    opt.minCutMm = o.cutLengthMm;
     report = optimisePlot(plot, opt);
   }
   const PlotStats after = plotStats(plot, speeds);

@@ -21,8 +21,8 @@ struct PlotCliOptions {
   std::string penMap;
   double simplifyMm = 0.02, duplicateMm = 0.1;
   std::optional<double> mergeMm;      // unset: each pen's width
-  std::optional<double> minLengthMm;  // unset: half each pen's width
-  std::optional<double> cutLengthMm;  // unset: 0, every duplicate stretch cut
+  std::optional<double> minLengthMm;  // unset: each pen's width
+  double cutLengthMm = 0.0;           // 0: every duplicate stretch cut
   bool noOptimise = false;
   bool stats = false;
   std::string statsJson;

@@ -92,8 +92,8 @@ class Remover {
         longest_(kJoinCells * (step_ + 2.0 * radius_)),
         // Cells as wide as a step grown by the radius; memory linear in the ink.
         grid_(lo, hi, step_ + 2.0 * radius_, std::size_t(std::min(4.0 * totalLength / step_, 1e8)) + 4096) {
-    // Every step is kept ink at most once, plus one piece per vertex; the
-    // rest is what a cut leaves out.
+    // While a path is walked its ink is kept step by step (a step at most
+    // twice, in two parts), before coalescing shrinks it: this bounds it.
     const std::size_t items = std::size_t(std::min(totalLength / step_, 1e8)) + points;
     kept_.reserve(items);
     grid_.reserve(2 * items);
@@ -208,15 +208,11 @@ class Remover {
     }
     if (inPiece_ && inRun_ && runEnd_ >= arc_.back() - bridge_ && runEnd_ - runStart_ > tol_) {
       ++cutsHere_;  // a duplicate at the path's end, too short to cut in the middle: trimmed
-      finishPiece(std::max(runStart_, keptTo()), false);
+      finishPiece(std::max(runStart_, keptTo_), false);
     } else if (inPiece_) {
       finishPiece(arc_.back(), true);
     }
   }
-
-  // Arc length up to which the current piece is kept ink already (its own
-  // ink joins 3 tolerances behind the walk): a cut cannot start before it.
-  double keptTo() const { return keptTo_; }
 
   // Splits every segment of nonzero length into steps of at most step_
   // (segments of no length are no ink: they cover nothing).
@@ -336,7 +332,7 @@ class Remover {
       const bool atStart = runStart_ <= pieceStart_ + eps_;
       if (inPiece_ && runEnd_ - runStart_ > (atStart ? tol_ : minCut_)) {
         ++cutsHere_;
-        finishPiece(std::max(runStart_, keptTo()), false);
+        finishPiece(std::max(runStart_, keptTo_), false);
         inPiece_ = false;
         return true;
       }
@@ -454,7 +450,9 @@ class Remover {
   double pieceStart_ = 0.0;     // arc length where the current piece began
   double done_ = 0.0;           // coverage before this arc length is fed already
   std::size_t nextInsert_ = 0;  // first step of the current piece not kept whole yet
-  double keptTo_ = 0.0;         // the current piece is kept ink from its start up to here
+  // The current piece is kept ink from its start up to here (its own ink
+  // joins 3 tolerances behind the walk): a cut cannot start before it.
+  double keptTo_ = 0.0;
   int cutsHere_ = 0;
   double loop_ = 0.0;                      // a closed path: its length around the loop; else 0
   std::uint32_t firstOwn_ = 0;             // kept segments from here on are this path's
