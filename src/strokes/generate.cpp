@@ -29,9 +29,6 @@ constexpr double kStrokeChordFraction = 5e-4;
 // importance map is coarser).
 constexpr int kShadingGrid = 48;
 
-// Seed streams, one per stroke family.
-enum Purpose : std::uint64_t { kIsoclineSeeds = 1, kShadingSeeds = 2, kCurvatureSeeds = 3, kIsoparametricSeeds = 4 };
-
 // What a family's strokes follow: f = N.d for a direction d (the view's, or
 // the main light's), or a field that needs none.
 enum class Towards { Nothing, View, Light };
@@ -39,8 +36,9 @@ enum class Towards { Nothing, View, Light };
 // One family of seeded strokes: where its seeds go and how each is traced.
 struct Family {
   StrokeKind kind = StrokeKind::Isocline;
+  SeedStream stream = kIsoclineSeeds;
   std::vector<Seed> seeds;
-  bool importanceStroke = true;  // threshold stop and length by importance apply
+  bool importanceStroke = true;                                     // threshold stop and length by importance apply
   FieldKind even = FieldKind::Isocline, odd = FieldKind::Isocline;  // fields of even- and odd-numbered seeds
   Towards towards = Towards::Nothing;
   Vec3 light = Vec3::UnitZ();
@@ -84,8 +82,8 @@ class Generator {
       throw InputError("scene: the geometry has no extent (its bounding box is empty, flat to a point or not finite)");
     tol_ = kStrokeChordFraction * diag_;
     length_ = seededStrokeLength(scene);
-    const bool seeded = style_.isoclines != 0 || style_.orthoclines != 0 || style_.curvatureLines > 0 ||
-                        style_.isoparametric > 0;
+    const bool seeded =
+        style_.isoclines != 0 || style_.orthoclines != 0 || style_.curvatureLines > 0 || style_.isoparametric > 0;
     if (seeded && !(length_ > 0.0 && std::isfinite(length_)))
       throw InputError("style: strokeLength must be a positive number");
   }
@@ -99,10 +97,12 @@ class Generator {
       out.isoclines = seedCount(style_.isoclines, tone, false, targets);
       out.isoclineSeeds = placeSeeds(targets, out.isoclines, style_.placement, style_.seed, kIsoclineSeeds);
     }
-    for (const Family& f : fixedFamilies(tone)) {
-      if (f.towards == Towards::Light) out.orthoclines = static_cast<int>(f.seeds.size());
+    const std::vector<Family> families = fixedFamilies(tone);
+    for (const Family& f : families) {
+      if (f.stream == kShadingSeeds) out.orthoclines = static_cast<int>(f.seeds.size());
       traceFamily(f, nullptr, built);
     }
+    if (tone) out.tonedSeeds = tonedSeeds(out.isoclineSeeds, families);
     hatching(tone, built);
     out.strokes = finished(std::move(built), scene_.scene().lights);
     return out;
@@ -116,6 +116,7 @@ class Generator {
       if (style_.isoclines != 0) {
         Family f;
         f.kind = StrokeKind::Isocline;
+        f.stream = kIsoclineSeeds;
         f.seeds = fixed.isoclineSeeds;
         f.towards = Towards::View;
         traceFamily(f, &view, built);
@@ -213,7 +214,8 @@ class Generator {
     const Light* light = mainLight(scene_.scene().lights);
     if (!light || style_.orthoclines == 0) return;
     // Without a picture: ink the style's tone in a 1024 px picture of the scene.
-    const double nominal = Style::kShadingWidthShare * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
+    const double nominal =
+        Style::kShadingWidthShare * style_.lineWidth * (diag_ / 1024.0) / std::max(style_.tone, 1e-3);
     const auto optionsFor = [&](int object) -> std::optional<HatchOptions> {
       if (!scene_.scene().objects[object].importance) return std::nullopt;
       HatchOptions ho;
@@ -253,6 +255,19 @@ class Generator {
     });
     for (auto& job : jobs)
       for (Stroke& s : job) built.push_back(std::move(s));
+  }
+
+  // The object of each seed of the families whose count follows the tone.
+  std::array<std::vector<int>, 2> tonedSeeds(std::span<const Seed> isoclines, std::span<const Family> families) const {
+    std::array<std::vector<int>, 2> out;
+    auto objects = [&](std::span<const Seed> seeds, std::vector<int>& to) {
+      to.reserve(seeds.size());
+      for (const Seed& s : seeds) to.push_back(scene_.objectOf(s.part));
+    };
+    if (style_.isoclines == Style::kFollowTone) objects(isoclines, out[0]);
+    for (const Family& f : families)
+      if (f.stream == kShadingSeeds && style_.orthoclines == Style::kFollowTone) objects(f.seeds, out[1]);
+    return out;
   }
 
   // --- seed counts -------------------------------------------------------------
@@ -384,10 +399,11 @@ class Generator {
   // --- seeded strokes ----------------------------------------------------------
   std::vector<Family> fixedFamilies(const ToneSeeds* tone) const {
     std::vector<Family> families;
-    auto seeded = [&](StrokeKind kind, std::span<const SeedTarget> targets, int count, Purpose purpose) {
+    auto seeded = [&](StrokeKind kind, std::span<const SeedTarget> targets, int count, SeedStream stream) {
       Family f;
       f.kind = kind;
-      f.seeds = placeSeeds(targets, count, style_.placement, style_.seed, purpose);
+      f.stream = stream;
+      f.seeds = placeSeeds(targets, count, style_.placement, style_.seed, stream);
       return f;
     };
     std::vector<ShadingGrid> grids;
@@ -453,6 +469,7 @@ class Generator {
       built.push_back({f.kind, f.seeds[i].part, std::move(traced[i].points), c.level});
       for (Stroke& s : c.after) built.push_back(std::move(s));
       if (built.size() - first > 1) lineUp(std::span(built).subspan(first), next++);
+      for (std::size_t k = first; k < built.size(); ++k) built[k].seed = Stroke::SeedTag{f.stream, static_cast<int>(i)};
     }
   }
 
@@ -470,7 +487,8 @@ class Generator {
     const Seed& seed = f.seeds[i];
     const FieldKind kind = i % 2 ? f.odd : f.even;
     // Only traced strokes cross smooth joins (iso-parametric lines stay on their face).
-    const bool crosses = kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
+    const bool crosses =
+        kind != FieldKind::IsoU && kind != FieldKind::IsoV && scene_.kind(seed.part) == PartKind::Surface;
     if (crosses && t.points.size() >= 2 && (t.exitBefore || t.exitAfter)) {
       const DirectionField field{kind, directionFor(f, seed, view), diag_};
       continueLine(f, seed.part, t.exitBefore, field, out.before);
@@ -502,7 +520,8 @@ class Generator {
   void continueLine(const Family& f, PartId part, std::optional<TraceExit> exit, const DirectionField& field,
                     std::vector<Stroke>& out) const {
     for (int hop = 0; hop < kMaxCrossings && exit; ++hop) {
-      const std::optional<SeamEntry> entry = acrossSeam(scene_, scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
+      const std::optional<SeamEntry> entry =
+          acrossSeam(scene_, scene_.surface(part), exit->uv, style_.creaseAngleDegrees);
       if (!entry || isFlat(entry->part)) return;
       const SurfacePart& p = scene_.surface(entry->part);
       TraceOptions to = traceOptions(f, p);
@@ -521,7 +540,8 @@ class Generator {
   // An isocline on a surface part keeps N.d at its seed's value.
   std::optional<StrokeLevel> isoclineLevel(const Family& f, int i, const ViewSpec* view) const {
     const Seed& s = f.seeds[i];
-    if ((i % 2 ? f.odd : f.even) != FieldKind::Isocline || scene_.kind(s.part) != PartKind::Surface) return std::nullopt;
+    if ((i % 2 ? f.odd : f.even) != FieldKind::Isocline || scene_.kind(s.part) != PartKind::Surface)
+      return std::nullopt;
     StrokeLevel level;
     level.d = directionFor(f, s, view);
     level.f0 = scene_.surface(s.part).face->surface->evaluate(s.uv.x(), s.uv.y()).f.n.dot(level.d);
@@ -534,8 +554,10 @@ class Generator {
     switch (f.towards) {
       case Towards::View:
         return view->projection == Projection::Orthographic ? view->direction : Vec3(-view->toViewer(s.p));
-      case Towards::Light: return f.light;
-      case Towards::Nothing: break;
+      case Towards::Light:
+        return f.light;
+      case Towards::Nothing:
+        break;
     }
     return Vec3::UnitZ();  // unused by curvature and iso-parametric lines
   }

@@ -5,6 +5,8 @@
 // and shared by every view.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "prepared/prepared_scene.hpp"
@@ -19,10 +21,17 @@ namespace silimp {
 // iso-parametric lines, finished (tone set), sorted by (kind, part, seed);
 // and the seeds of the importance strokes, which follow isoclines of the
 // view direction and so are traced per view.
+// Seed streams, one per stroke family (Rng streams, and Stroke::SeedTag).
+enum SeedStream : std::uint32_t { kIsoclineSeeds = 1, kShadingSeeds = 2, kCurvatureSeeds = 3, kIsoparametricSeeds = 4 };
+
 struct FixedStrokes {
   std::vector<Stroke> strokes;
   std::vector<Seed> isoclineSeeds;
   int isoclines = 0, orthoclines = 0;  // seeds placed for the importance and the shading strokes
+  // Made for a ToneSeeds: the object of each seed placed for the families
+  // whose count follows the tone, [0] the importance and [1] the shading
+  // strokes' (empty for a family whose count is given).
+  std::array<std::vector<int>, 2> tonedSeeds;
 };
 
 // What the families whose count follows the tone (Style::kFollowTone) get,
@@ -35,6 +44,10 @@ struct ToneSeeds {
   // The 3-D spacing of hatching lines (strokes/hatching.hpp) that inks the
   // tone on its flat faces at full shade; infinite: none.
   std::vector<double> hatchSpacing;
+  // The ink, in output pixels, that the tone leaves its seeded strokes:
+  // the tone less its outlines' share, over its visible area
+  // (render/seed_density.hpp's thinToTone holds the strokes to it).
+  std::vector<double> ink;
 };
 
 // Without `tone`, counts that follow the tone are Style::kNominalSeeds, and

@@ -2,6 +2,7 @@
 // per-vertex surface data, and per stroke its kind (paper §3, Algorithm 1).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -22,12 +23,12 @@ struct MeshPoint {
 };
 
 struct StrokeVertex {
-  Vec3 p = Vec3::Zero();   // position in the scene
-  Vec3 n = Vec3::UnitZ();  // outward unit normal there
-  Vec2 uv = Vec2::Zero();  // on a surface part: (u, v) on its face
-  MeshPoint mesh;          // on a mesh part: where on the mesh
-  float importance = 0.0f; // normalised silhouette importance in [0, 1]
-  float tone = 0.0f;       // shading tone 1 - max(0, N.L) in [0, 1]
+  Vec3 p = Vec3::Zero();    // position in the scene
+  Vec3 n = Vec3::UnitZ();   // outward unit normal there
+  Vec2 uv = Vec2::Zero();   // on a surface part: (u, v) on its face
+  MeshPoint mesh;           // on a mesh part: where on the mesh
+  float importance = 0.0f;  // normalised silhouette importance in [0, 1]
+  float tone = 0.0f;        // shading tone 1 - max(0, N.L) in [0, 1]
 };
 
 // The equation a stroke's points satisfy, where it has one (paper §3):
@@ -53,6 +54,15 @@ struct Stroke {
   // the line's 3-D length, so that its width and taper run on unbroken.
   std::optional<int> line;
   double arcBegin = 0.0, arcEnd = 1.0;
+  // A seeded stroke's seed: its family's seed stream (strokes/generate.hpp's
+  // SeedStream) and its number there. The strokes that continue it across
+  // smooth joins share it; lines that grow from no seed (outlines, hatching)
+  // have none.
+  struct SeedTag {
+    std::uint32_t stream = 0;
+    std::int32_t index = -1;
+  };
+  std::optional<SeedTag> seed;
 };
 
 }  // namespace silimp
