@@ -14,9 +14,12 @@
 //   Load/...         loadScene (the STEP through the OCCT module)
 //   Process/...      `silimp render FILE -o OUT.svg --quiet` as a child process
 //   Occt/...         the baseline (silhouettes and sharp edges only)
+#include <benchmark/benchmark.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <BRepMesh_IncrementalMesh.hxx>
-#include <BRep_Tool.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
 #include <HLRAlgo_Projector.hxx>
 #include <HLRBRep_Algo.hxx>
 #include <HLRBRep_HLRToShape.hxx>
@@ -27,9 +30,6 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Shape.hxx>
-#include <benchmark/benchmark.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <cstring>
 #include <filesystem>
@@ -154,6 +154,36 @@ void BM_ToneSeeds(benchmark::State& state) {
   const Fixture& f = fixture();
   ThreadLimit limit(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(toneSeeds(*f.prepared, f.view).seeds.data());
+}
+
+// The thinning of the seeded strokes to the tone after visibility
+// (render/seed_density.hpp's thinToTone), on the view's own seeds with the
+// headroom a render gives them: against Render/PrepareView and
+// Render/ViewStrokes. Copying the strokes between runs is not timed. Needs a
+// scene whose counts follow the tone (--scene=FILE of a shared file).
+void BM_ThinToTone(benchmark::State& state) {
+  const Fixture& f = fixture();
+  if (!f.scene.style.followsTone()) {
+    state.SkipWithError("the scene's seed counts are given: pass --scene=FILE of one that follows the tone");
+    return;
+  }
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  const ToneSeeds tone = toneSeeds(*f.prepared, f.view, kToneHeadroom);
+  FixedStrokes own = fixedStrokes(*f.prepared, &tone);
+  const auto toned = own.tonedSeeds;
+  const std::vector<Stroke> strokes = generateStrokes(*f.prepared, std::move(own), f.view.camera.view());
+  VisibilityOptions vo;
+  vo.spacing = f.options.sampleSpacing;
+  const std::vector<StrokePiece> pieces = splitByVisibility(strokes, *f.prepared, *f.view.buffer, vo);
+  const StrokeStyle drawn = strokeStyleFor(*f.prepared, f.view.camera.width(), f.view.camera.height());
+  for (auto _ : state) {
+    state.PauseTiming();
+    std::vector<Stroke> s = strokes;
+    std::vector<StrokePiece> p = pieces;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(thinToTone(*f.prepared, tone, toned, drawn, s, p));
+  }
+  state.counters["strokes"] = double(strokes.size());
 }
 
 void BM_Importance(benchmark::State& state) {
@@ -321,6 +351,7 @@ BENCHMARK(BM_Prepare)->Name("Render/Prepare")->Arg(1)->Arg(2)->Unit(benchmark::k
 BENCHMARK(BM_FrontView)->Name("Render/FrontView")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PrepareView)->Name("Render/PrepareView")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ToneSeeds)->Name("Render/ToneSeeds")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ThinToTone)->Name("Render/ThinToTone")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Importance)->Name("Render/Importance")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Strokes)->Name("Render/Strokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ViewStrokes)->Name("Render/ViewStrokes")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -1,6 +1,8 @@
 #include "render/render_scene.hpp"
 
+#include <array>
 #include <chrono>
+#include <optional>
 
 #include "render/seed_density.hpp"
 
@@ -65,19 +67,33 @@ RenderResult SceneRenderer::render(const ViewRequest& request) const {
   report(options_, "strokes", kPrepared + 0.1);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Stroke> strokes;
-  int seeds[2] = {fixed_.isoclines, fixed_.orthoclines};
+  std::array<int, 2> seeds = {fixed_.isoclines, fixed_.orthoclines};
+  std::optional<ToneSeeds> tone;
+  std::array<std::vector<int>, 2> toned;
   if (kept_) {
     strokes = generateStrokes(*prepared_, fixed_, view.camera.view());
   } else {
-    const ToneSeeds tone = toneSeeds(*prepared_, view);
-    FixedStrokes own = silimp::fixedStrokes(*prepared_, &tone);
-    seeds[0] = own.isoclines;
-    seeds[1] = own.orthoclines;
+    // The view's own seeds, with headroom that thinToTone takes back.
+    tone = toneSeeds(*prepared_, view, kToneHeadroom);
+    FixedStrokes own = silimp::fixedStrokes(*prepared_, &*tone);
+    seeds = {own.isoclines, own.orthoclines};
+    toned = std::move(own.tonedSeeds);
     strokes = generateStrokes(*prepared_, std::move(own), view.camera.view());
   }
-  const double strokeMs = msSince(t0);
+  double strokeMs = msSince(t0);
   report(options_, "visibility", 0.8);
-  RenderResult r = renderStrokes(*prepared_, view, std::move(strokes), options_);
+  RenderResult r = splitStrokes(*prepared_, view, std::move(strokes), options_);
+  if (tone) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::array<int, 2> kept =
+        thinToTone(*prepared_, *tone, toned, strokeStyleFor(*prepared_, view.camera.width(), view.camera.height()),
+                   r.strokes, r.pieces);
+    // A family whose count was given keeps it.
+    for (int f = 0; f < 2; ++f)
+      if (!toned[f].empty()) seeds[f] = kept[f];
+    strokeMs += msSince(t1);
+  }
+  styleStrokes(*prepared_, view, r, options_);
   r.ms.strokes = strokeMs;
   r.isoclineSeeds = seeds[0];
   r.orthoclineSeeds = seeds[1];

@@ -79,6 +79,11 @@ SceneView prepareView(const PreparedScene& scene, const ViewRequest& view, const
 // visibility: non-finite vertices are caught here (RenderResult::strokesCut).
 RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
                            const RenderOptions& options);
+// Its two halves: hidden-line removal (strokes and pieces, no drawing), then
+// the drawing of the result's pieces (unless RenderOptions::drawing is off).
+RenderResult splitStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
+                          const RenderOptions& options);
+void styleStrokes(const PreparedScene& scene, const SceneView& view, RenderResult& r, const RenderOptions& options);
 
 // What a caller keeps to draw a scene from many views: the prepared scene
 // (importance, parts) and its view-independent strokes, made once. Each

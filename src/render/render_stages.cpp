@@ -74,7 +74,11 @@ int cutAtNonFinite(std::vector<Stroke>& strokes) {
         Stroke piece{s.kind,
                      s.part,
                      {all.begin() + static_cast<std::ptrdiff_t>(i), all.begin() + static_cast<std::ptrdiff_t>(j)},
-                     s.level};
+                     s.level,
+                     std::nullopt,
+                     0.0,
+                     1.0,
+                     s.seed};  // each piece its own line, of the same seed
         if (first)
           s = std::move(piece), first = false;
         else
@@ -117,8 +121,8 @@ SceneView prepareView(const PreparedScene& scene, const ViewRequest& request, co
   return v;
 }
 
-RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
-                           const RenderOptions& options) {
+RenderResult splitStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
+                          const RenderOptions& options) {
   const Style& style = scene.scene().style;
   RenderResult r;
   r.camera = view.camera;
@@ -126,20 +130,29 @@ RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, st
   r.ms.tessellate = view.msTessellate;
   r.ms.depth = view.msDepth;
   r.strokesCut = cutAtNonFinite(strokes);
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   VisibilityOptions vo;
   vo.spacing = options.sampleSpacing;
   vo.keepHidden = style.hidden == HiddenStyle::Dashed;
   r.pieces = splitByVisibility(strokes, scene, *view.buffer, vo);
   r.ms.visibility = msSince(t0);
-  if (options.drawing) {
-    if (options.progress) options.progress("style", 0.95);
-    t0 = std::chrono::steady_clock::now();
-    r.drawing = drawStrokes(r.pieces, strokes, strokeStyleFor(scene, view.camera.width(), view.camera.height()),
-                            view.camera.width(), view.camera.height());
-    r.ms.style = msSince(t0);
-  }
   r.strokes = std::move(strokes);
+  return r;
+}
+
+void styleStrokes(const PreparedScene& scene, const SceneView& view, RenderResult& r, const RenderOptions& options) {
+  if (!options.drawing) return;
+  if (options.progress) options.progress("style", 0.95);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.drawing = drawStrokes(r.pieces, r.strokes, strokeStyleFor(scene, view.camera.width(), view.camera.height()),
+                          view.camera.width(), view.camera.height());
+  r.ms.style = msSince(t0);
+}
+
+RenderResult renderStrokes(const PreparedScene& scene, const SceneView& view, std::vector<Stroke> strokes,
+                           const RenderOptions& options) {
+  RenderResult r = splitStrokes(scene, view, std::move(strokes), options);
+  styleStrokes(scene, view, r, options);
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/parallel.hpp"
+#include "core/rng.hpp"
 #include "render/style.hpp"
 #include "render/visibility.hpp"
 #include "strokes/edges.hpp"
@@ -168,7 +169,7 @@ std::vector<double> meshOutlineInk(const PreparedScene& scene, const SceneView& 
 
 }  // namespace
 
-ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
+ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view, double headroom) {
   std::vector<double> reach, area, pixelArea, visible, outline;
   reachAndArea(view, reach, area, pixelArea);
   const Style& style = scene.scene().style;
@@ -183,6 +184,7 @@ ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
   out.seeds.assign(scene.scene().objects.size(), 0.0);
   out.area.assign(out.seeds.size(), 0.0);
   out.hatchSpacing.assign(out.seeds.size(), HUGE_VAL);
+  out.ink.assign(out.seeds.size(), 0.0);
   std::vector<double> objectReach(out.seeds.size(), 0.0), objectPixelArea(out.seeds.size(), 0.0);
   for (std::size_t k = 0; k < reach.size(); ++k) {
     const TessellatedPart& part = view.tessellation.parts[k];
@@ -198,11 +200,65 @@ ToneSeeds toneSeeds(const PreparedScene& scene, const SceneView& view) {
         visible[o] > 0.0 ? (outline[o] * scale * outlineWidth + meshInk[o] * scale * scale) / visible[o] : 0.0;
     // Half: both sides of a closed object project onto its outline.
     const double share = std::max(0.0, style.tone - inked);
-    out.seeds[o] = share * 0.5 * objectReach[o] * perReach;
+    out.seeds[o] = headroom * share * 0.5 * objectReach[o] * perReach;
+    out.ink[o] = share * visible[o] / (scale * scale);
     // Lines w pixels wide, s pixels apart, ink w / s of a face seen square on.
     if (share > 0.0 && out.area[o] > 0.0) out.hatchSpacing[o] = hatchWidth * objectPixelArea[o] / out.area[o] / share;
   }
   return out;
+}
+
+std::array<int, 2> thinToTone(const PreparedScene& scene, const ToneSeeds& tone,
+                              const std::array<std::vector<int>, 2>& tonedSeeds, const StrokeStyle& drawn,
+                              std::vector<Stroke>& strokes, std::vector<StrokePiece>& pieces) {
+  const std::size_t objects = scene.scene().objects.size();
+  const std::uint64_t styleSeed = scene.scene().style.seed;
+  auto toned = [&](const Stroke& s) {
+    return s.seed && (s.seed->stream == kIsoclineSeeds || s.seed->stream == kShadingSeeds) &&
+           !tonedSeeds[s.seed->stream == kIsoclineSeeds ? 0 : 1].empty();
+  };
+  // A seed's draw: the same for all strokes of the seed, on any thread.
+  auto draw = [&](std::uint32_t stream, std::int32_t index) {
+    return Rng(styleSeed ^ 0x70AEull, (std::uint64_t(stream) << 32) | std::uint32_t(index)).uniform();
+  };
+  std::vector<double> laid(objects, 0.0);
+  std::vector<double> ink(pieces.size(), 0.0);
+  parallelFor(pieces.size(), 64, [&](std::size_t a, std::size_t b) {
+    for (std::size_t i = a; i < b; ++i) {
+      const StrokePiece& piece = pieces[i];
+      const Stroke& s = strokes[piece.stroke];
+      if (!piece.visible || !toned(s)) continue;
+      for (std::size_t k = 1; k < piece.points.size(); ++k) {
+        const double length =
+            std::hypot(piece.screen[k].x - piece.screen[k - 1].x, piece.screen[k].y - piece.screen[k - 1].y);
+        const double width = penWidth(drawn, s.kind, piece.points[k], 0.5 * (piece.arc[k] + piece.arc[k - 1]));
+        if (std::isfinite(length)) ink[i] += length * width;
+      }
+    }
+  });
+  for (std::size_t i = 0; i < pieces.size(); ++i) laid[scene.objectOf(strokes[pieces[i].stroke].part)] += ink[i];
+  std::vector<double> keep(objects, 1.0);
+  for (std::size_t o = 0; o < objects; ++o)
+    if (laid[o] > tone.ink[o]) keep[o] = tone.ink[o] / laid[o];
+  // Drop the strokes of the seeds drawn out, and their pieces.
+  std::vector<int> index(strokes.size(), -1);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const Stroke& s = strokes[i];
+    if (toned(s) && !(draw(s.seed->stream, s.seed->index) < keep[scene.objectOf(s.part)])) continue;
+    index[i] = static_cast<int>(kept);
+    if (kept != i) strokes[kept] = std::move(strokes[i]);
+    ++kept;
+  }
+  strokes.resize(kept);
+  std::erase_if(pieces, [&](const StrokePiece& p) { return index[p.stroke] < 0; });
+  for (StrokePiece& p : pieces) p.stroke = index[p.stroke];
+  std::array<int, 2> seeds{0, 0};
+  const SeedStream streams[2] = {kIsoclineSeeds, kShadingSeeds};
+  for (int f = 0; f < 2; ++f)
+    for (std::size_t i = 0; i < tonedSeeds[f].size(); ++i)
+      seeds[f] += draw(streams[f], static_cast<std::int32_t>(i)) < keep[tonedSeeds[f][i]];
+  return seeds;
 }
 
 }  // namespace silimp

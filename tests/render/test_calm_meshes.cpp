@@ -1,8 +1,8 @@
 // Calm drawings of scanned meshes (mesh/normal_filter.hpp): with the normals
 // filtered, the importance isoclines of shared meshes go round small loops
 // less often and wiggle less. Measured on the isoclines of the default view
-// at 512 px, as they are traced (before hidden-line removal), with the
-// normals as they are and filtered at the default scale:
+// at 512 px from 3,000 seeds, as they are traced (before hidden-line
+// removal), with the normals as they are and filtered at the default scale:
 //  - loops: a level set of a field linear on each triangle crosses a
 //    triangle once, so an isocline that meets a triangle again has gone
 //    round (all such, and those closing within 10 px);
@@ -32,10 +32,15 @@ struct Calm {
   double turning = 0.0;           // radians per pixel
 };
 
+constexpr int kSeeds = 3000;
+
 Calm measure(const std::string& file, double smoothing) {
   Scene scene = loadScene(sharedData(file));
   scene.style.normalSmoothing = smoothing;
   scene.style.orthoclines = 0;  // the importance strokes alone
+  // The same seeds both ways: counts that follow the tone are thinned by
+  // the ink each drawing lays down, which the filter changes.
+  scene.style.isoclines = kSeeds;
   const SceneRenderer renderer(std::move(scene));
   const RenderResult r = renderer.render(ViewRequest{renderer.prepared().scene().camera, 512, 0});
   Calm c;

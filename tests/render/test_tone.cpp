@@ -18,9 +18,9 @@
 #include "render/cairo_output.hpp"
 #include "render/render_scene.hpp"
 #include "render/seed_density.hpp"
+#include "render_files.hpp"
 #include "strokes/hatching.hpp"
 #include "strokes/shading.hpp"
-#include "render_files.hpp"
 #include "support/test_support.hpp"
 
 namespace silimp::test {
@@ -87,6 +87,67 @@ TEST(ToneSeeds, GivenCountsAreKeptAtEverySize) {
   // scaling, about twice as many at twice the size.
   const RenderResult middle = renderer.render(ViewRequest{{}, 1024, 1024});
   EXPECT_NEAR(double(large.orthoclineSeeds) / middle.orthoclineSeeds, 2.0, 0.3);
+}
+
+// thinToTone on strokes of known ink: 400 seeds with one stroke of 10 px
+// and 100 whose line runs over two strokes of 10 px, 6,000 px of ink, held
+// to 3,000. About half the seeds go, each whole; the kept ink is within
+// three standard deviations of 3,000 (a Bernoulli draw per seed); outlines,
+// and the strokes of a family whose count was given, stay; pieces follow
+// their strokes. With the tone above the ink, nothing goes.
+TEST(ThinToTone, DropsWholeSeedsUntilTheirInkIsTheTones) {
+  const PreparedScene prepared(parseScene(R"({"objects": [{"surface": {"type": "sphere"}}]})", "sphere.json"));
+  const PartId part = prepared.surfaces()[0].id;
+  StrokeStyle drawn;
+  for (KindStyle& k : drawn.kinds) k = KindStyle{};  // 1 px, fixed width
+  std::vector<Stroke> strokes;
+  std::vector<StrokePiece> pieces;
+  auto add = [&](StrokeKind kind, std::optional<Stroke::SeedTag> tag) {
+    Stroke s{kind, part, {StrokeVertex{}, StrokeVertex{}}};
+    s.seed = tag;
+    // The stroke's number, to follow it through the thinning.
+    s.points[0].p.x() = static_cast<double>(strokes.size());
+    strokes.push_back(s);
+    pieces.push_back({static_cast<int>(strokes.size()) - 1, true, s.points, {{0, 0, 0}, {10, 0, 0}}, {0.0, 1.0}});
+  };
+  for (int i = 0; i < 500; ++i) {
+    add(StrokeKind::Isocline, Stroke::SeedTag{kIsoclineSeeds, i});
+    if (i >= 400) add(StrokeKind::Isocline, Stroke::SeedTag{kIsoclineSeeds, i});
+  }
+  for (int i = 0; i < 50; ++i) add(StrokeKind::Silhouette, std::nullopt);
+  for (int i = 0; i < 50; ++i) add(StrokeKind::Orthocline, Stroke::SeedTag{kShadingSeeds, i});
+  const std::array<std::vector<int>, 2> toned{std::vector<int>(500, 0), std::vector<int>{}};
+  ToneSeeds tone;
+  tone.ink = {3000.0};
+
+  std::vector<Stroke> kept = strokes;
+  std::vector<StrokePiece> keptPieces = pieces;
+  const std::array<int, 2> seeds = thinToTone(prepared, tone, toned, drawn, kept, keptPieces);
+  std::map<int, int> strokesOfSeed;
+  double ink = 0.0;
+  int outlines = 0, shading = 0;
+  for (const Stroke& s : kept) {
+    if (s.kind == StrokeKind::Silhouette) ++outlines;
+    if (s.kind == StrokeKind::Orthocline) ++shading;
+    if (s.kind != StrokeKind::Isocline) continue;
+    ++strokesOfSeed[s.seed->index];
+    ink += 10.0;
+  }
+  EXPECT_EQ(outlines, 50);
+  EXPECT_EQ(shading, 50);
+  for (const auto& [seed, count] : strokesOfSeed) EXPECT_EQ(count, seed >= 400 ? 2 : 1) << "seed " << seed;
+  EXPECT_EQ(seeds[0], static_cast<int>(strokesOfSeed.size()));
+  const double sigma = std::sqrt(0.25 * (400 * 100.0 + 100 * 400.0));
+  EXPECT_NEAR(ink, 3000.0, 3.0 * sigma);
+  ASSERT_EQ(keptPieces.size(), kept.size());
+  for (const StrokePiece& p : keptPieces) EXPECT_EQ(p.points[0].p.x(), kept[p.stroke].points[0].p.x());
+
+  tone.ink = {7000.0};
+  std::vector<Stroke> all = strokes;
+  std::vector<StrokePiece> allPieces = pieces;
+  EXPECT_EQ(thinToTone(prepared, tone, toned, drawn, all, allPieces)[0], 500);
+  EXPECT_EQ(all.size(), strokes.size());
+  EXPECT_EQ(allPieces.size(), pieces.size());
 }
 
 // Flat faces of shared CAD parts are hatched by their tone: each flat face
@@ -182,19 +243,7 @@ class InkCoverage : public testing::TestWithParam<std::string> {
   void SetUp() override { SILIMP_NEED_SHARED_DATA(); }
 };
 
-// Files where the tone is known to stray further, with the bound they must
-// still keep and why.
-const std::map<std::string, std::pair<double, const char*>> kShortfalls = {
-    {"cad/step/linkrods.step",
-     {0.4, "thin rods: at 256 px a few pixels wide, a seeded stroke inks a third more of them than at 1024; at "
-           "4096 px 12 % of the same strokes' length is found hidden near them"}},
-    {"cad/irit/ai_b58.step", {0.3, "at 256 px its outlines alone ink about the tone"}},
-};
-
 TEST_P(InkCoverage, StaysWithinAFifthOfItsValueAt1024AcrossPictureSizes) {
-  const auto shortfall = kShortfalls.find(GetParam());
-  const double bound = shortfall == kShortfalls.end() ? 0.2 : shortfall->second.first;
-  if (shortfall != kShortfalls.end()) std::printf("known shortfall: %s\n", shortfall->second.second);
   const SceneRenderer renderer(loadScene(sharedData(GetParam())));
   const std::string dir = scratchDir("ink_" + std::regex_replace(GetParam(), std::regex("[^A-Za-z0-9]"), "_"));
   const Coverage at1024 = coverageAt(renderer, 1024, dir + "/1024.png");
@@ -202,9 +251,8 @@ TEST_P(InkCoverage, StaysWithinAFifthOfItsValueAt1024AcrossPictureSizes) {
   for (int size : {256, 512, 4096}) {
     const Coverage c = coverageAt(renderer, size, dir + "/" + std::to_string(size) + ".png");
     std::printf("%d px: %.3f of the ink at 1024\n", size, c.ink / at1024.ink);
-    EXPECT_NEAR(c.ink / at1024.ink, 1.0, bound)
-        << size << " px: " << c.ink << " against " << at1024.ink << " at 1024 (" << c.seeds << " against "
-        << at1024.seeds << " seeds)";
+    EXPECT_NEAR(c.ink / at1024.ink, 1.0, 0.2) << size << " px: " << c.ink << " against " << at1024.ink << " at 1024 ("
+                                              << c.seeds << " against " << at1024.seeds << " seeds)";
   }
 }
 
