@@ -9,10 +9,9 @@ namespace silimp {
 namespace {
 
 // Drawing order: hatching below, outlines on top.
-constexpr StrokeKind kOrder[kStrokeKindCount] = {StrokeKind::Orthocline, StrokeKind::Isoparametric,
-                                                 StrokeKind::Curvature,  StrokeKind::Isocline,
-                                                 StrokeKind::Crease,     StrokeKind::Boundary,
-                                                 StrokeKind::Silhouette};
+constexpr StrokeKind kOrder[kStrokeKindCount] = {
+    StrokeKind::Orthocline, StrokeKind::Isoparametric, StrokeKind::Curvature, StrokeKind::Isocline,
+    StrokeKind::Crease,     StrokeKind::Boundary,      StrokeKind::Silhouette};
 
 bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == StrokeKind::Curvature; }
 
@@ -103,7 +102,7 @@ StrokeStyle strokeStyleFor(const Style& s) {
 
 double pictureWidthScale(StrokeKind kind, int width, int height) {
   const bool outline = kind == StrokeKind::Silhouette || kind == StrokeKind::Boundary || kind == StrokeKind::Crease;
-  return std::clamp(std::sqrt(double(width) * double(height)) / 1024.0, outline ? 0.5 : 0.125, 1.0);
+  return std::clamp(std::sqrt(double(width) * double(height)) / 1024.0, outline ? 0.25 : 0.125, 1.0);
 }
 
 StrokeStyle strokeStyleFor(const PreparedScene& scene, int width, int height) {

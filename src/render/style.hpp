@@ -15,9 +15,9 @@ namespace silimp {
 
 struct KindStyle {
   Rgb color;
-  double width = 1.0;   // pen width in pixels at full importance / tone
-  double floor = 1.0;   // fraction of the width at zero importance / tone
-  bool variable = false;  // width follows importance or tone, ends tapered (drawn as filled outlines)
+  double width = 1.0;       // pen width in pixels at full importance / tone
+  double floor = 1.0;       // fraction of the width at zero importance / tone
+  bool variable = false;    // width follows importance or tone, ends tapered (drawn as filled outlines)
   bool dashHidden = false;  // with HiddenStyle::Dashed, its hidden parts are drawn dashed
   bool colorGiven = false;  // the style names this kind's colour: the faces' colours do not replace it
 };
@@ -28,11 +28,11 @@ struct StrokeStyle {
   Rgb hiddenColor{0.55, 0.55, 0.55};
   double hiddenWidth = 0.6;  // fraction of the kind's width
   std::vector<double> hiddenDash{4.0, 3.0};
-  double threshold = 0.0;      // importance strokes: parts below this normalised importance are not drawn
-  double taper = 0.2;          // fraction of a stroke's length over which each end tapers
-  double minWidth = 0.08;      // thinnest pen (pixels): tapered tips end at it
-  double simplify = 0.1;       // Douglas-Peucker tolerance in pixels
-  double jitter = 0.0;         // > 0: lines wobble across by up to this many pixels (stroke-keyed)
+  double threshold = 0.0;         // importance strokes: parts below this normalised importance are not drawn
+  double taper = 0.2;             // fraction of a stroke's length over which each end tapers
+  double minWidth = 0.08;         // thinnest pen (pixels): tapered tips end at it
+  double simplify = 0.1;          // Douglas-Peucker tolerance in pixels
+  double jitter = 0.0;            // > 0: lines wobble across by up to this many pixels (stroke-keyed)
   double jitterWavelength = 0.0;  // of the wobble, in 3-D units along the line
   Rgb background{1.0, 1.0, 1.0};
   bool clearBackground = false;
@@ -50,8 +50,9 @@ StrokeStyle strokeStyleFor(const Style& style);
 // Widths are for pictures of 1024 pixels or more (their geometric mean
 // side). A smaller picture is the 1024 one scaled down, its widths too, so
 // that lines do not swamp it and the tone stays: seeded strokes to an eighth
-// at most, outlines (silhouettes, boundaries, creases) to half, so that they
-// stay crisp.
+// at most, outlines (silhouettes, boundaries, creases) to a quarter (at 256
+// px, half a pixel: a thin part's outlines at 1 px would ink more than the
+// tone by themselves).
 double pictureWidthScale(StrokeKind kind, int width, int height);
 // The sketch style's wobble repeats every this fraction of the scene's diagonal.
 inline constexpr double kJitterWavelength = 0.03;

@@ -29,8 +29,8 @@ namespace {
 using nlohmann::json;
 
 constexpr int W = 240, H = 180;
-const std::vector<std::string> kKinds{"silhouette", "boundary",   "crease",       "isocline",
-                                      "orthocline", "curvature",  "isoparametric"};
+const std::vector<std::string> kKinds{"silhouette", "boundary",  "crease",       "isocline",
+                                      "orthocline", "curvature", "isoparametric"};
 
 // Surfaces (sphere, torus, a floor plane with four boundaries) and a box
 // mesh (creases), in separate files as a user would have them.
@@ -56,10 +56,15 @@ f 4 1 5 8
 const Vec3 kBoxLo(-2.6, -0.5, -1.2), kBoxHi(-1.6, 0.5, -0.2);
 
 std::string sceneText(bool perspective, bool dashed) {
-  json cam = perspective ? json{{"projection", "perspective"}, {"eye", {2.0, -9.0, 4.5}}, {"target", {0.2, 0.2, -0.4}},
-                                {"up", {0, 0, 1}}, {"fov", 30}}
+  json cam = perspective ? json{{"projection", "perspective"},
+                                {"eye", {2.0, -9.0, 4.5}},
+                                {"target", {0.2, 0.2, -0.4}},
+                                {"up", {0, 0, 1}},
+                                {"fov", 30}}
                          : json{{"projection", "orthographic"}, {"direction", {0.35, 1.0, -0.55}}, {"up", {0, 0, 1}}};
-  json style{{"isoclines", 150}, {"orthoclines", 150}, {"curvature", 40}, {"isoparametric", 6}, {"seed", 5}};
+  // Silhouettes 4 px at 1024, so 1 px in this small picture (style.hpp's pictureWidthScale).
+  json style{{"isoclines", 150},   {"orthoclines", 150}, {"curvature", 40},
+             {"isoparametric", 6}, {"seed", 5},          {"silhouette_width", 4}};
   if (dashed) style["hidden"] = "dashed";
   json j{{"objects", {{{"file", "shapes.json"}, {"name", "shapes"}}, {{"file", "box.obj"}, {"name", "box"}}}},
          {"camera", cam},
@@ -253,8 +258,8 @@ void expectShowsTheLines(const GrayImage& img, const std::vector<SvgGroup>& grou
   SCOPED_TRACE(what);
   ASSERT_EQ(img.width, W);
   ASSERT_EQ(img.height, H);
-  // Away from everything: pixels beyond 3 px of any drawn segment (the widest
-  // pen is 2 px) are background.
+  // Away from everything: pixels beyond 3 px of any drawn segment (no pen is
+  // over 2 px wide) are background.
   std::vector<char> near(static_cast<std::size_t>(W) * H, 0);
   auto mark = [&](const Vec2& q) {
     for (int y = int(std::floor(q.y() - 3)); y <= int(std::ceil(q.y() + 3)); ++y)
@@ -277,7 +282,7 @@ void expectShowsTheLines(const GrayImage& img, const std::vector<SvgGroup>& grou
       }
   EXPECT_GT(away, W * H / 4);
   EXPECT_LE(awayDark, away / 500) << "of " << away << " pixels away from every line";
-  // On the silhouettes (black, 2 px): the darkest pixel of the 3 x 3 block
+  // On the silhouettes (black, 1 px): the darkest pixel of the 3 x 3 block
   // around each drawn vertex inside the picture.
   int on = 0, onDark = 0;
   for (const SvgGroup& g : groups) {
@@ -418,8 +423,10 @@ TEST_P(RenderOutput, LinesJsonPointsProjectThroughTheView) {
   for (const Vec3& p : P) mean += p / n;
   auto row = [&](int i) {
     Eigen::Vector4d a;
-    if (persp) a << P[i] - e, 0.0;
-    else a << P[i] - mean, 1.0;
+    if (persp)
+      a << P[i] - e, 0.0;
+    else
+      a << P[i] - mean, 1.0;
     return a;
   };
   auto weight = [&](int i) { return persp ? (P[i] - e).dot(d) : 1.0; };
@@ -431,7 +438,7 @@ TEST_P(RenderOutput, LinesJsonPointsProjectThroughTheView) {
     N += a * a.transpose();
     rhs += a * (X[i].transpose() * weight(i));
   }
-  if (persp) N(3, 3) = 1.0;  // no constant term
+  if (persp) N(3, 3) = 1.0;                                    // no constant term
   const Eigen::Matrix<double, 4, 2> coef = N.inverse() * rhs;  // 4 x 4, well conditioned
   double worst = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -577,12 +584,12 @@ TEST(DrawingColours, ClearBackgroundAndPathColours) {
 TEST(SvgCheckers, RejectMalformedDocuments) {
   SILIMP_NEED_TOOL("rsvg-convert");
   const std::string head = R"(<?xml version="1.0"?><svg xmlns="http://www.w3.org/2000/svg" width="20" height="20">)";
-  const std::vector<std::string> bad{head + "<g id=\"a\"><path d=\"M0 0L5 5\"/></svg>",          // unclosed g
-                                     head + "<g id=a></g></svg>",                                 // unquoted
-                                     head + "<g id=\"a\" id=\"b\"></g></svg>",                    // repeated
-                                     head + "<path d=\"M0 0L5 5\"/></g></svg>",                   // stray end tag
-                                     head + "<g id=\"a & b\"></g></svg>",                         // bare &
-                                     head + "</svg><svg></svg>"};                                 // two roots
+  const std::vector<std::string> bad{head + "<g id=\"a\"><path d=\"M0 0L5 5\"/></svg>",  // unclosed g
+                                     head + "<g id=a></g></svg>",                        // unquoted
+                                     head + "<g id=\"a\" id=\"b\"></g></svg>",           // repeated
+                                     head + "<path d=\"M0 0L5 5\"/></g></svg>",          // stray end tag
+                                     head + "<g id=\"a & b\"></g></svg>",                // bare &
+                                     head + "</svg><svg></svg>"};                        // two roots
   TempDir t;
   for (std::size_t i = 0; i < bad.size(); ++i) {
     EXPECT_THROW(parseXml(bad[i]), std::runtime_error) << bad[i];
