@@ -27,8 +27,9 @@ struct CommandRegistration {
 
 // Options most commands share.
 struct CommonOptions {
-  int threads = 0;   // 0: all cores
+  int threads = 0;  // 0: all cores
   bool quiet = false;
+  bool operator==(const CommonOptions&) const = default;
 };
 void addThreadsOption(CLI::App& sub, CommonOptions& o);
 
@@ -54,7 +55,7 @@ CLI::Validator numberIn(T lo, T hi) {
           double real = 0.0;
           if (std::is_integral_v<T> && CLI::detail::lexical_cast(text, real))
             return real == static_cast<double>(static_cast<long long>(real)) ? text + " is not in the range " + bounds
-                                                                            : "\"" + text + "\" is not a whole number";
+                                                                             : "\"" + text + "\" is not a whole number";
           return "\"" + text + "\" is not a number";
         }
         const bool negative = std::is_unsigned_v<T> && text.find('-') != std::string::npos;  // no wrapping

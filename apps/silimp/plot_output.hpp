@@ -27,6 +27,7 @@ struct PlotCliOptions {
   bool stats = false;
   std::string statsJson;
   double downSpeed = 40.0, upSpeed = 120.0, liftSeconds = 0.2;
+  bool operator==(const PlotCliOptions&) const = default;
 };
 
 void addPlotOptions(CLI::App& sub, PlotCliOptions& o);
