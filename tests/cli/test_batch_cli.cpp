@@ -1,0 +1,147 @@
+// `silimp batch` as a user meets it: each job's files are byte for byte what
+// `silimp render` writes for the same options; a bad input fails its own jobs
+// only; a rerun skips what the journal has as complete and renders what is
+// missing or changed; a bad manifest is one line, status 2 and nothing written.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "support/test_support.hpp"
+
+namespace silimp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+const char* kSpheres = R"({"faces": [{"type": "sphere", "radius": 1},
+  {"type": "torus", "center": [2.5, 0, 0], "major": 0.8, "minor": 0.25}]})";
+
+struct Spec {
+  std::string input, output;
+  std::vector<std::string> args;
+};
+
+// Two inputs, three views of each, one with its lines JSON, one a PNG, one
+// with its own style (so a second preparation of its input).
+std::vector<Spec> specs(const TempDir& t) {
+  const std::string glass = sourcePath("scenes/wineglass/wineglass.json"), shapes = t.write("shapes.json", kSpheres);
+  return {{glass, "glass/a.svg", {"--dir", "0,1,-0.3"}},
+          {glass, "glass/b.png", {"--dir", "1,0,-0.2", "--height", "120"}},
+          {glass, "glass/c.svg", {"--camera", "persp", "--lines-json", "glass/c.json"}},
+          {shapes, "shapes/a.svg", {}},
+          {shapes, "shapes/b.svg", {"--dir", "0,0,-1", "--tone", "0.2"}},
+          {shapes, "shapes/c.pdf", {"--width", "200", "--seed", "3"}}};
+}
+
+std::string manifest(const TempDir& t, const std::vector<Spec>& jobs, const std::string& name = "m.json") {
+  json m{{"args", {"--width", "160"}}, {"jobs", json::array()}};
+  for (const Spec& s : jobs) m["jobs"].push_back({{"input", s.input}, {"output", s.output}, {"args", s.args}});
+  return t.write(name, m.dump());
+}
+
+TEST(BatchCli, EachJobWritesWhatRenderWritesForItsOptions) {
+  TempDir t;
+  const std::vector<Spec> jobs = specs(t);
+  const RunResult b = runSilimp({"batch", manifest(t, jobs), "--out-dir", t.file("out"), "--threads", "2"});
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.err.find("6 written, 0 failed, 0 already complete"), std::string::npos) << b.err;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const Spec& s = jobs[i];
+    const std::string mine = t.file(std::to_string(i) + "_render" + fs::path(s.output).extension().string());
+    // The manifest's --width, unless the job gives its own.
+    std::vector<std::string> args{"render", s.input, "-o", mine};
+    if (std::find(s.args.begin(), s.args.end(), "--width") == s.args.end()) args.insert(args.end(), {"--width", "160"});
+    args.insert(args.end(), s.args.begin(), s.args.end());
+    for (std::string& a : args)
+      if (a == "glass/c.json") a = t.file("r_c.json");
+    args.push_back("--quiet");
+    const RunResult r = runSilimp(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string batch = slurp(t.file("out/" + s.output));
+    EXPECT_FALSE(batch.empty()) << s.output;
+    EXPECT_TRUE(batch == slurp(mine)) << s.output << " differs from silimp render's";
+  }
+  EXPECT_TRUE(slurp(t.file("out/glass/c.json")) == slurp(t.file("r_c.json")));
+}
+
+TEST(BatchCli, ABadInputFailsOnlyItsOwnJobs) {
+  TempDir t;
+  std::vector<Spec> jobs = specs(t);
+  const std::string bad = t.write("bad.step", "ISO-10303-21;\nHEADER;\nnot a STEP file");
+  jobs.push_back({bad, "bad/a.svg", {}});
+  jobs.push_back({bad, "bad/b.svg", {"--dir", "0,1,0"}});
+  const RunResult b = runSilimp({"batch", manifest(t, jobs), "--out-dir", t.file("out"), "--quiet"});
+  EXPECT_EQ(b.status, 1) << b.err;
+  // One line for each failed job, naming its output and the bad file.
+  EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 2) << b.err;
+  EXPECT_NE(b.err.find(bad), std::string::npos) << b.err;
+  for (const Spec& s : jobs) EXPECT_EQ(fs::exists(t.file("out/" + s.output)), s.input != bad) << s.output;
+  std::ifstream journal(t.file("out/silimp-batch.journal"));
+  int done = 0, failed = 0;
+  for (std::string line; std::getline(journal, line);) {
+    const json e = json::parse(line);
+    done += e["status"] == "done";
+    if (e["status"] == "failed") {
+      ++failed;
+      EXPECT_NE(e["error"].get<std::string>().find(bad), std::string::npos);
+    }
+  }
+  EXPECT_EQ(done, 6);
+  EXPECT_EQ(failed, 2);
+}
+
+TEST(BatchCli, ARerunRendersOnlyWhatIsMissingOrChanged) {
+  TempDir t;
+  std::vector<Spec> jobs = specs(t);
+  const std::string m = manifest(t, jobs);
+  ASSERT_EQ(runSilimp({"batch", m, "--out-dir", t.file("out"), "--quiet"}).status, 0);
+  const std::string kept = slurp(t.file("out/glass/a.svg"));
+  fs::remove(t.file("out/shapes/b.svg"));
+  const RunResult again = runSilimp({"batch", m, "--out-dir", t.file("out")});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("1 written, 0 failed, 5 already complete"), std::string::npos) << again.err;
+  EXPECT_TRUE(fs::exists(t.file("out/shapes/b.svg")));
+  // A job whose options changed renders again, with its new options.
+  jobs[0].args = {"--dir", "0,-1,-0.3"};
+  const RunResult changed = runSilimp({"batch", manifest(t, jobs), "--out-dir", t.file("out")});
+  ASSERT_EQ(changed.status, 0) << changed.err;
+  EXPECT_NE(changed.err.find("1 written, 0 failed, 5 already complete"), std::string::npos) << changed.err;
+  EXPECT_FALSE(slurp(t.file("out/glass/a.svg")) == kept);
+}
+
+TEST(BatchCli, ABadManifestIsOneLineStatusTwoAndNothingWritten) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"not JSON", "not a batch manifest"},
+      {R"({"jobs": 3})", "not a batch manifest"},
+      {R"({"jobs": [{"input": "a.step"}]})", "job 1: needs \"input\" and \"output\""},
+      {R"({"jobs": [{"input": "a.step", "output": "a.svg", "args": ["--width", "abc"]}]})",
+       "job 1: --width: \"abc\" is not a number"},
+      {R"({"jobs": [{"input": "a.step", "output": "a.svg", "args": ["--no-such-option"]}]})", "job 1:"},
+      {R"({"jobs": [{"input": "a.step", "output": "a.txt"}]})", "unknown picture format"},
+      {R"({"jobs": [{"input": "a.step", "output": "a.svg"}, {"input": "b.step", "output": "a.svg"}]})",
+       "job 2: writes"},
+      {R"({"args": "--width", "jobs": []})", "\"args\" must be a list of strings"},
+  };
+  for (const auto& [text, message] : cases) {
+    TempDir t;
+    const RunResult r = runSilimp({"batch", t.write("m.json", text), "--out-dir", t.file("out")});
+    EXPECT_EQ(r.status, 2) << text;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << text << ": " << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << text << ": " << r.err;
+    EXPECT_NE(r.err.find("m.json"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(t.file("out"))) << text;
+  }
+}
+
+}  // namespace
+}  // namespace silimp::test
