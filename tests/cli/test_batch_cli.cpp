@@ -6,9 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "support/test_support.hpp"
 
@@ -117,6 +122,51 @@ TEST(BatchCli, ARerunRendersOnlyWhatIsMissingOrChanged) {
   ASSERT_EQ(changed.status, 0) << changed.err;
   EXPECT_NE(changed.err.find("1 written, 0 failed, 5 already complete"), std::string::npos) << changed.err;
   EXPECT_FALSE(slurp(t.file("out/glass/a.svg")) == kept);
+}
+
+// Stopped by SIGTERM once a few jobs are done, then run again: every output
+// is there once and whole (an SVG to its end), no temporary is left, and
+// the rerun renders only what the first run did not finish.
+TEST(BatchCli, AKilledBatchResumesWhereItStopped) {
+  TempDir t;
+  std::vector<Spec> jobs;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 0.26 * k;
+    jobs.push_back({sourcePath("scenes/wineglass/wineglass.json"),
+                    std::to_string(k) + "_view.svg",
+                    {"--dir", std::to_string(std::cos(a)) + "," + std::to_string(std::sin(a)) + ",-0.4", "--isoclines",
+                     "3000", "--orthoclines", "3000", "--width", "400"}});
+  }
+  const std::string m = manifest(t, jobs), out = t.file("out"), journal = out + "/silimp-batch.journal";
+  Spawned s = spawnSilimp({"batch", m, "--out-dir", out, "--threads", "2", "--quiet"}, t.file("err.txt"));
+  ASSERT_GT(s.pid, 0);
+  auto journalLines = [&] {
+    std::ifstream in(journal);
+    return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  };
+  while (stillRunning(s) && journalLines() < 3) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_FALSE(s.finishedEarly) << "the batch ended before it could be stopped: " << slurp(t.file("err.txt"));
+  signalAndWait(s, SIGTERM);
+  EXPECT_EQ(s.status, 128 + SIGTERM);
+  const int done = journalLines();
+  ASSERT_LT(done, 24);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+
+  const RunResult again = runSilimp({"batch", m, "--out-dir", out});
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(
+      again.err.find(std::to_string(24 - done) + " written, 0 failed, " + std::to_string(done) + " already complete"),
+      std::string::npos)
+      << again.err;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(out)) {
+    if (e.path().extension() != ".svg") continue;
+    ++files;
+    const std::string svg = slurp(e.path().string());
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << e.path() << " is cut short";
+  }
+  EXPECT_EQ(files, 24);
 }
 
 TEST(BatchCli, ABadManifestIsOneLineStatusTwoAndNothingWritten) {

@@ -53,9 +53,27 @@ std::vector<std::string> othersIn(const std::string& dir, const std::vector<std:
 
 // The small dinner render used for determinism (a few hundred strokes).
 std::vector<std::string> smallDinner(const std::string& out, const std::string& lines, int threads, int seed) {
-  return {"render", scenePath("dinner/dinner.json"), "-o", out, "--lines-json", lines,
-          "--width", "200", "--height", "160", "--isoclines", "250", "--orthoclines", "250",
-          "--curvature", "60", "--seed", std::to_string(seed), "--threads", std::to_string(threads), "--quiet"};
+  return {"render",
+          scenePath("dinner/dinner.json"),
+          "-o",
+          out,
+          "--lines-json",
+          lines,
+          "--width",
+          "200",
+          "--height",
+          "160",
+          "--isoclines",
+          "250",
+          "--orthoclines",
+          "250",
+          "--curvature",
+          "60",
+          "--seed",
+          std::to_string(seed),
+          "--threads",
+          std::to_string(threads),
+          "--quiet"};
 }
 
 TEST(RenderCli, EachFormatHasTheAskedSize) {
@@ -222,7 +240,8 @@ TEST(RenderCli, FileColoursComeFromTheStepFile) {
     ++paths;
     const std::string path = s.substr(at, s.find("/>", at) - at);
     for (const char* attr : {" fill=\"", " stroke=\""})
-      if (const std::size_t c = path.find(attr); c != std::string::npos) used.insert(path.substr(c + std::strlen(attr), 7));
+      if (const std::size_t c = path.find(attr); c != std::string::npos)
+        used.insert(path.substr(c + std::strlen(attr), 7));
   }
   ASSERT_GT(paths, 0);
   EXPECT_GE(used.size(), 2u);
@@ -236,9 +255,9 @@ TEST(RenderCli, OneSideAloneKeepsTheFramedProportions) {
   TempDir t;
   const double margin = 0.05;  // CameraSpec's default, which the scene keeps
   auto render = [&](const char* side, const char* pixels, const std::string& name) {
-    const RunResult r = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", t.file(name + ".svg"),
-                                   "--lines-json", t.file(name + ".json"), side, pixels, "--isoclines", "0",
-                                   "--orthoclines", "0", "--quiet"});
+    const RunResult r =
+        runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", t.file(name + ".svg"), "--lines-json",
+                   t.file(name + ".json"), side, pixels, "--isoclines", "0", "--orthoclines", "0", "--quiet"});
     EXPECT_EQ(r.status, 0) << r.err;
     return json::parse(slurp(t.file(name + ".json")));
   };
@@ -247,7 +266,7 @@ TEST(RenderCli, OneSideAloneKeepsTheFramedProportions) {
   const double w2 = byHeight["view"]["width"], h2 = byHeight["view"]["height"];
   EXPECT_EQ(w1, 300);
   EXPECT_EQ(h2, 300);
-  EXPECT_GT(h1, 1.2 * w1);  // a wine glass stands tall
+  EXPECT_GT(h1, 1.2 * w1);             // a wine glass stands tall
   EXPECT_NEAR(w2, h2 * w1 / h1, 1.5);  // each side rounded to a pixel
   for (const json* j : {&byWidth, &byHeight}) {
     const double w = (*j)["view"]["width"], h = (*j)["view"]["height"];
@@ -285,45 +304,6 @@ TEST(RenderCli, SameSeedSameBytesOnOneAndTwoThreads) {
   EXPECT_FALSE(jsA == slurp(t.file("c.json"))) << "--seed has no effect";
 }
 
-// A running render, signalled.
-struct Spawned {
-  pid_t pid = -1;
-  int status = -1;  // exit status, 128 + signal when killed by one
-  bool finishedEarly = false;
-};
-
-Spawned spawnSilimp(const std::vector<std::string>& args, const std::string& errFile) {
-  std::vector<std::string> argv{binaryPath("bin/silimp")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargv;
-  for (auto& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 2, errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  Spawned s;
-  if (posix_spawn(&s.pid, cargv[0], &fa, nullptr, cargv.data(), environ) != 0) s.pid = -1;
-  posix_spawn_file_actions_destroy(&fa);
-  return s;
-}
-
-bool stillRunning(Spawned& s) {
-  int raw = 0;
-  if (::waitpid(s.pid, &raw, WNOHANG) == s.pid) {
-    s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-    s.finishedEarly = true;
-    return false;
-  }
-  return true;
-}
-
-void signalAndWait(Spawned& s, int sig) {
-  ::kill(s.pid, sig);
-  int raw = 0;
-  ::waitpid(s.pid, &raw, 0);
-  s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-}
-
 enum class When { Computing, Writing };
 struct Kill {
   const char* name;
@@ -343,9 +323,9 @@ TEST_P(RenderKilled, LeavesNoOutputNorTemporary) {
   const bool writing = GetParam().when == When::Writing;
   if (writing) std::ofstream(pdf) << "older picture";
   const std::string err = t.file("err.txt");
-  Spawned s = spawnSilimp({"render", scenePath("dinner/dinner.json"), "-o", pdf, "--lines-json", js,
-                           "--isoclines", writing ? "30000" : "60000", "--orthoclines", writing ? "30000" : "60000",
-                           "--width", "512", "--height", "512", "--threads", "2", "--quiet"},
+  Spawned s = spawnSilimp({"render", scenePath("dinner/dinner.json"), "-o", pdf, "--lines-json", js, "--isoclines",
+                           writing ? "30000" : "60000", "--orthoclines", writing ? "30000" : "60000", "--width", "512",
+                           "--height", "512", "--threads", "2", "--quiet"},
                           err);
   ASSERT_GT(s.pid, 0);
   const auto start = std::chrono::steady_clock::now();
@@ -361,8 +341,8 @@ TEST_P(RenderKilled, LeavesNoOutputNorTemporary) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_FALSE(s.finishedEarly) << "the render ended (status " << s.status << ") before it could be interrupted: "
-                                << slurp(err);
+  ASSERT_FALSE(s.finishedEarly) << "the render ended (status " << s.status
+                                << ") before it could be interrupted: " << slurp(err);
   signalAndWait(s, GetParam().signal);
   EXPECT_EQ(s.status, 128 + GetParam().signal) << slurp(err);
   EXPECT_FALSE(fs::exists(js));
@@ -414,27 +394,27 @@ TEST_P(RenderBadInput, OneLineStatusTwoNothingWritten) {
 
 INSTANTIATE_TEST_SUITE_P(
     All, RenderBadInput,
-    ::testing::Values(BadRender{"missing", {"@nothing.json", "-o", "@a.svg"}, "nothing.json", "a.svg"},
-                      BadRender{"brokenjson", {"@broken.json", "-o", "@a.svg"}, "broken.json", "a.svg"},
-                      BadRender{"noobjects", {"@noobjects.json", "-o", "@a.png"}, "noobjects.json", "a.png"},
-                      BadRender{"camera", {"%scene", "-o", "@a.svg", "--camera", "foo"}, "--camera", "a.svg"},
-                      BadRender{"zerodir", {"%scene", "-o", "@a.svg", "--dir", "0,0,0"}, "--dir", "a.svg"},
-                      BadRender{"shortdir", {"%scene", "-o", "@a.svg", "--dir", "1,2"}, "--dir", "a.svg"},
-                      BadRender{"bmp", {"%scene", "-o", "@a.bmp"}, "a.bmp", "a.bmp"},
-                      BadRender{"kinds", {"%scene", "-o", "@a.svg", "--kinds", "silhouette,hatching"}, "hatching",
-                                "a.svg"},
-                      BadRender{"threads", {"%scene", "-o", "@a.svg", "--threads", "-1"}, "--threads", "a.svg"},
-                      BadRender{"samepath", {"%scene", "-o", "@a.svg", "--lines-json", "@a.svg"}, "picture's own file",
-                                "a.svg"},
-                      BadRender{"samepathdots", {"%scene", "-o", "@a.svg", "--lines-json", "@sub/../a.svg"},
-                                "picture's own file", "a.svg"},
-                      BadRender{"lengthword", {"%scene", "-o", "@a.svg", "--length", "abc"},
-                                "--length: \"abc\" is not a number", "a.svg"},
-                      BadRender{"seedminus", {"%scene", "-o", "@a.svg", "--seed", "-3"}, "--seed: -3 is not in the range",
-                                "a.svg"},
-                      // The picture could be written, the lines JSON cannot: neither is.
-                      BadRender{"linesdir", {"%scene", "-o", "@a.svg", "--lines-json", "/nonexistent/l.json"},
-                                "/nonexistent/l.json", "a.svg"}),
+    ::testing::Values(
+        BadRender{"missing", {"@nothing.json", "-o", "@a.svg"}, "nothing.json", "a.svg"},
+        BadRender{"brokenjson", {"@broken.json", "-o", "@a.svg"}, "broken.json", "a.svg"},
+        BadRender{"noobjects", {"@noobjects.json", "-o", "@a.png"}, "noobjects.json", "a.png"},
+        BadRender{"camera", {"%scene", "-o", "@a.svg", "--camera", "foo"}, "--camera", "a.svg"},
+        BadRender{"zerodir", {"%scene", "-o", "@a.svg", "--dir", "0,0,0"}, "--dir", "a.svg"},
+        BadRender{"shortdir", {"%scene", "-o", "@a.svg", "--dir", "1,2"}, "--dir", "a.svg"},
+        BadRender{"bmp", {"%scene", "-o", "@a.bmp"}, "a.bmp", "a.bmp"},
+        BadRender{"kinds", {"%scene", "-o", "@a.svg", "--kinds", "silhouette,hatching"}, "hatching", "a.svg"},
+        BadRender{"threads", {"%scene", "-o", "@a.svg", "--threads", "-1"}, "--threads", "a.svg"},
+        BadRender{"samepath", {"%scene", "-o", "@a.svg", "--lines-json", "@a.svg"}, "picture's own file", "a.svg"},
+        BadRender{
+            "samepathdots", {"%scene", "-o", "@a.svg", "--lines-json", "@sub/../a.svg"}, "picture's own file", "a.svg"},
+        BadRender{
+            "lengthword", {"%scene", "-o", "@a.svg", "--length", "abc"}, "--length: \"abc\" is not a number", "a.svg"},
+        BadRender{"seedminus", {"%scene", "-o", "@a.svg", "--seed", "-3"}, "--seed: -3 is not in the range", "a.svg"},
+        // The picture could be written, the lines JSON cannot: neither is.
+        BadRender{"linesdir",
+                  {"%scene", "-o", "@a.svg", "--lines-json", "/nonexistent/l.json"},
+                  "/nonexistent/l.json",
+                  "a.svg"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // A failed render leaves an existing picture (and lines JSON) untouched.
@@ -551,8 +531,8 @@ TEST(RenderCli, KilledRunsTemporaryIsRemovedByTheNextRun) {
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left[0].rfind(mine, 0), 0u) << left[0];
 
-  const RunResult again =
-      runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", pdf, "--width", "64", "--height", "64", "--quiet"});
+  const RunResult again = runSilimp(
+      {"render", scenePath("wineglass/wineglass.json"), "-o", pdf, "--width", "64", "--height", "64", "--quiet"});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(slurp(pdf).rfind("%PDF", 0), 0u);
   EXPECT_EQ(othersIn(t.path(), {"dinner.pdf", "err.txt", live}), std::vector<std::string>{});
@@ -563,9 +543,14 @@ TEST(RenderCli, KilledRunsTemporaryIsRemovedByTheNextRun) {
 TEST(RenderCli, ConcurrentRendersLeaveOneCompleteFile) {
   TempDir t;
   const auto args = [&](const std::string& out, int seed) {
-    return std::vector<std::string>{"render", scenePath("dinner/dinner.json"), "-o", out, "--width", "300",
-                                    "--height", "240", "--isoclines", "3000", "--seed", std::to_string(seed),
-                                    "--threads", "1", "--quiet"};
+    return std::vector<std::string>{"render",      scenePath("dinner/dinner.json"),
+                                    "-o",          out,
+                                    "--width",     "300",
+                                    "--height",    "240",
+                                    "--isoclines", "3000",
+                                    "--seed",      std::to_string(seed),
+                                    "--threads",   "1",
+                                    "--quiet"};
   };
   std::vector<std::string> alone;
   for (int seed : {1, 2}) {
@@ -598,19 +583,20 @@ TEST(RenderCli, RequestsOverTheMemoryBoundEndWithAnError) {
 #endif
   TempDir t;
   const std::string svg = t.file("a.svg");
-  const RunResult seeds = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--isoclines",
-                                     "10000000", "--orthoclines", "10000000", "--width", "256", "--height", "256",
-                                     "--max-memory", "1G", "--quiet"});
+  const RunResult seeds =
+      runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--isoclines", "10000000", "--orthoclines",
+                 "10000000", "--width", "256", "--height", "256", "--max-memory", "1G", "--quiet"});
   EXPECT_EQ(seeds.status, 2) << seeds.err;
   EXPECT_EQ(lines(seeds.err), 1) << seeds.err;
   EXPECT_NE(seeds.err.find("out of memory: this needs more than --max-memory allows (1.0 GiB)"), std::string::npos)
       << seeds.err;
-  const RunResult big = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--width", "16384",
-                                   "--height", "16384", "--quiet"});
+  const RunResult big = runSilimp(
+      {"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--width", "16384", "--height", "16384", "--quiet"});
   EXPECT_EQ(big.status, 2) << big.err;
   EXPECT_NE(big.err.find("lower --buffer-scale"), std::string::npos) << big.err;
   EXPECT_EQ(othersIn(t.path()), std::vector<std::string>{});
-  const RunResult word = runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--max-memory", "lots"});
+  const RunResult word =
+      runSilimp({"render", scenePath("wineglass/wineglass.json"), "-o", svg, "--max-memory", "lots"});
   EXPECT_EQ(word.status, 2);
   EXPECT_NE(word.err.find("\"lots\" is not a size"), std::string::npos) << word.err;
 }
@@ -627,10 +613,11 @@ TEST(RenderCli, ATrimOfTenMillionPointsStaysWithinTheMemoryBound) {
   {
     std::FILE* f = std::fopen(input.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs("{\"format\": \"silimp-surfaces\", \"version\": 1, \"faces\": [{\"degree\": [1, 1], "
-               "\"knots\": [[0, 0, 1, 1], [0, 0, 1, 1]], \"poles\": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]], "
-               "\"trim\": [{\"polygon\": [",
-               f);
+    std::fputs(
+        "{\"format\": \"silimp-surfaces\", \"version\": 1, \"faces\": [{\"degree\": [1, 1], "
+        "\"knots\": [[0, 0, 1, 1], [0, 0, 1, 1]], \"poles\": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]], "
+        "\"trim\": [{\"polygon\": [",
+        f);
     const int n = 10000000;
     for (int i = 0; i < n; ++i) {
       const double a = 2 * M_PI * i / n, r = 0.4 + 0.05 * std::sin(50 * a);

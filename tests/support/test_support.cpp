@@ -1,13 +1,19 @@
 #include "support/test_support.hpp"
 
-#include <cstdlib>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+extern char** environ;
 
 namespace silimp::test {
 
@@ -70,6 +76,38 @@ RunResult runSilimp(const std::vector<std::string>& args) {
   r.out = slurp(tmp.file("out"));
   r.err = slurp(tmp.file("err"));
   return r;
+}
+
+Spawned spawnSilimp(const std::vector<std::string>& args, const std::string& errFile) {
+  std::vector<std::string> argv{binaryPath("bin/silimp")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargv;
+  for (auto& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 2, errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  Spawned s;
+  if (posix_spawn(&s.pid, cargv[0], &fa, nullptr, cargv.data(), environ) != 0) s.pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return s;
+}
+
+bool stillRunning(Spawned& s) {
+  int raw = 0;
+  if (::waitpid(s.pid, &raw, WNOHANG) == s.pid) {
+    s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    s.finishedEarly = true;
+    return false;
+  }
+  return true;
+}
+
+void signalAndWait(Spawned& s, int sig) {
+  ::kill(s.pid, sig);
+  int raw = 0;
+  ::waitpid(s.pid, &raw, 0);
+  s.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
 }
 
 std::pair<int, int> pngSize(const std::string& path) {

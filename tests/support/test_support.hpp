@@ -28,6 +28,17 @@ struct RunResult {
 // Runs build/bin/silimp with the given arguments (each shell-quoted here).
 RunResult runSilimp(const std::vector<std::string>& args);
 
+// A running silimp, its stderr to errFile, to be signalled.
+struct Spawned {
+  int pid = -1;
+  int status = -1;  // exit status, 128 + signal when killed by one
+  bool finishedEarly = false;
+};
+Spawned spawnSilimp(const std::vector<std::string>& args, const std::string& errFile);
+// False once it has ended (then status and finishedEarly are set).
+bool stillRunning(Spawned& s);
+void signalAndWait(Spawned& s, int sig);
+
 // Width and height from a PNG's IHDR chunk ({-1, -1} if it is not a PNG).
 std::pair<int, int> pngSize(const std::string& path);
 
@@ -51,10 +62,10 @@ class TempDir {
 
 // Skips the test (or fails it under SILIMP_REQUIRE_SHARED=1) when the shared
 // data folder is missing. Use at the top of a test body.
-#define SILIMP_NEED_SHARED_DATA()                                                                    \
-  do {                                                                                               \
-    if (!::silimp::test::haveSharedData()) {                                                         \
-      if (::silimp::test::sharedDataRequired()) FAIL() << "../shared/data is required but absent";   \
-      GTEST_SKIP() << "needs ../shared/data (absent in this clone)";                                 \
-    }                                                                                                \
+#define SILIMP_NEED_SHARED_DATA()                                                                  \
+  do {                                                                                             \
+    if (!::silimp::test::haveSharedData()) {                                                       \
+      if (::silimp::test::sharedDataRequired()) FAIL() << "../shared/data is required but absent"; \
+      GTEST_SKIP() << "needs ../shared/data (absent in this clone)";                               \
+    }                                                                                              \
   } while (0)
