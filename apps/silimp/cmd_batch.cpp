@@ -225,7 +225,7 @@ int runBatch(const BatchOptions& b) {
     p->jobs.push_back(i);
   }
 
-  const std::size_t todo = jobs.size() - already;
+  const std::size_t pending = jobs.size() - already;
   std::mutex report;
   std::size_t finished = 0, failed = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -243,8 +243,8 @@ int runBatch(const BatchOptions& b) {
     }
     if (bar) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "\r[batch] %zu/%zu jobs, %zu failed, %.1f jobs/s, %s left\033[K", finished, todo, failed,
-                   finished / std::max(s, 1e-9), clock(s / double(finished) * double(todo - finished)).c_str());
+      std::fprintf(stderr, "\r[batch] %zu/%zu jobs, %zu failed, %.1f jobs/s, %s left\033[K", finished, pending, failed,
+                   finished / std::max(s, 1e-9), clock(s / double(finished) * double(pending - finished)).c_str());
       std::fflush(stderr);
     }
   };
