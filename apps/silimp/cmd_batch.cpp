@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "core/clock_text.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "io/load.hpp"
@@ -149,13 +150,6 @@ class Journal {
   std::mutex mutex_;
 };
 
-std::string clock(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  char b[32];
-  std::snprintf(b, sizeof b, "%ld:%02ld", s / 60, s % 60);
-  return b;
-}
-
 int runBatch(const BatchOptions& b) {
   const json manifest = json::parse(readTextFile(b.manifest), nullptr, false);
   if (!manifest.is_object() || !manifest.contains("jobs") || !manifest["jobs"].is_array())
@@ -244,7 +238,7 @@ int runBatch(const BatchOptions& b) {
     if (bar) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "\r[batch] %zu/%zu jobs, %zu failed, %.1f jobs/s, %s left\033[K", finished, pending, failed,
-                   finished / std::max(s, 1e-9), clock(s / double(finished) * double(pending - finished)).c_str());
+                   finished / std::max(s, 1e-9), clockText(s / double(finished) * double(pending - finished)).c_str());
       std::fflush(stderr);
     }
   };

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "core/clock_text.hpp"
+
 namespace silimp {
 namespace {
 
@@ -11,16 +13,9 @@ double seconds(const LayerStats& s, const PlotSpeeds& v) {
   return s.downMm / v.downMmPerS + s.upMm / v.upMmPerS + static_cast<double>(s.paths) * v.liftSeconds;
 }
 
-std::string clock(double s) {
-  char buf[32];
-  const long t = static_cast<long>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  return buf;
-}
-
 nlohmann::json row(const LayerStats& s) {
-  return {{"pen", s.pen},      {"pen_mm", s.penMm}, {"paths", s.paths},
-          {"down_mm", s.downMm}, {"up_mm", s.upMm}, {"seconds", s.seconds}};
+  return {{"pen", s.pen},        {"pen_mm", s.penMm}, {"paths", s.paths},
+          {"down_mm", s.downMm}, {"up_mm", s.upMm},   {"seconds", s.seconds}};
 }
 
 nlohmann::json stats(const PlotStats& p) {
@@ -56,13 +51,13 @@ PlotStats plotStats(const PenPlot& plot, const PlotSpeeds& speeds) {
 std::string formatPlotStats(const PlotStats& before, const PlotStats& after, const OptimisationReport& report) {
   std::string out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-9s %21s %21s %21s %19s\n", "pen", "paths (lifts)", "pen down (m)",
-                "pen up (m)", "time (h:mm:ss)");
+  std::snprintf(buf, sizeof buf, "%-9s %21s %21s %21s %19s\n", "pen", "paths (lifts)", "pen down (m)", "pen up (m)",
+                "time (h:mm:ss)");
   out += buf;
   auto line = [&](const std::string& name, const LayerStats& b, const LayerStats& a) {
     std::snprintf(buf, sizeof buf, "%-9s %9zu → %9zu %9.2f → %9.2f %9.2f → %9.2f %9s → %7s\n", name.c_str(), b.paths,
-                  a.paths, b.downMm / 1000, a.downMm / 1000, b.upMm / 1000, a.upMm / 1000, clock(b.seconds).c_str(),
-                  clock(a.seconds).c_str());
+                  a.paths, b.downMm / 1000, a.downMm / 1000, b.upMm / 1000, a.upMm / 1000, clockText(b.seconds).c_str(),
+                  clockText(a.seconds).c_str());
     out += buf;
   };
   for (std::size_t i = 0; i < after.layers.size(); ++i) {
@@ -83,18 +78,17 @@ std::string formatPlotStats(const PlotStats& before, const PlotStats& after, con
 
 std::string plotStatsJson(const PlotStats& before, const PlotStats& after, const PlotSpeeds& speeds,
                           const OptimisationReport& report) {
-  nlohmann::json j = {{"speeds",
-                       {{"down_mm_per_s", speeds.downMmPerS},
-                        {"up_mm_per_s", speeds.upMmPerS},
-                        {"lift_seconds", speeds.liftSeconds}}},
-                      {"before", stats(before)},
-                      {"after", stats(after)},
-                      {"optimisation",
-                       {{"duplicate_mm", report.removedMm},
-                        {"duplicate_cuts", report.duplicateCuts},
-                        {"merges", report.merges},
-                        {"specks", report.specks},
-                        {"speck_mm", report.speckMm}}}};
+  nlohmann::json j = {
+      {"speeds",
+       {{"down_mm_per_s", speeds.downMmPerS}, {"up_mm_per_s", speeds.upMmPerS}, {"lift_seconds", speeds.liftSeconds}}},
+      {"before", stats(before)},
+      {"after", stats(after)},
+      {"optimisation",
+       {{"duplicate_mm", report.removedMm},
+        {"duplicate_cuts", report.duplicateCuts},
+        {"merges", report.merges},
+        {"specks", report.specks},
+        {"speck_mm", report.speckMm}}}};
   return j.dump(2) + "\n";
 }
 
