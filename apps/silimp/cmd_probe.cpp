@@ -19,20 +19,6 @@ namespace {
 
 nlohmann::json vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
-// (u, v) in the surface's domain (to rounding), taken modulo the period in
-// periodic directions; NaN when outside.
-std::pair<double, double> inDomain(const ParametricSurface& s, double u, double v) {
-  const Domain d = s.domain();
-  const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
-  const auto fit = [slack](double x, double lo, double hi, bool periodic) {
-    if (periodic && (x < lo - slack || x > hi + slack)) x -= std::floor((x - lo) / (hi - lo)) * (hi - lo);
-    return x >= lo - slack && x <= hi + slack ? std::clamp(x, lo, hi) : std::nan("");
-  };
-  const double fu = fit(u, d.u0, d.u1, s.periodicU()), fv = fit(v, d.v0, d.v1, s.periodicV());
-  if (std::isnan(fu) || std::isnan(fv)) return {std::nan(""), std::nan("")};
-  return {fu, fv};
-}
-
 struct ProbeOptions {
   std::string file, points;
 };
@@ -56,11 +42,11 @@ int runProbe(const ProbeOptions& o) {
     const Face* hit = nullptr;
     double pu = u, pv = v;
     for (auto it = first; it != last && !(hit && hit->inside(pu, pv)); ++it) {
-      const auto [qu, qv] = inDomain(*it->second->surface, u, v);
-      if (!std::isnan(qu) && (!hit || it->second->inside(qu, qv))) {
+      const auto q = intoDomain(*it->second->surface, u, v);
+      if (q && (!hit || it->second->inside(q->x(), q->y()))) {
         hit = it->second;
-        pu = qu;
-        pv = qv;
+        pu = q->x();
+        pv = q->y();
       }
     }
     if (!hit) {

@@ -26,8 +26,18 @@ std::filesystem::path executableDir() {
 std::vector<std::filesystem::path> moduleDirs() {
   std::vector<std::filesystem::path> dirs;
   if (const char* env = std::getenv("SILIMP_MODULE_DIR")) dirs.emplace_back(env);
+  // Installed: the modules' own folder beside the library, or as seen from
+  // the program's folder. Built: ../lib from the program, or beside it.
+  const auto libDir = codeDirectory();
+  if (!libDir.empty()) {
+    dirs.push_back(libDir / "silimp");
+    dirs.push_back(libDir);
+  }
   const auto exeDir = executableDir();
   if (!exeDir.empty()) {
+#ifdef SILIMP_INSTALL_MODULE_DIR
+    dirs.push_back(exeDir / SILIMP_INSTALL_MODULE_DIR);
+#endif
     dirs.push_back(exeDir / ".." / "lib");
     dirs.push_back(exeDir);
   }
@@ -61,6 +71,14 @@ OpenModule openModule(const std::string& name) {
 }
 
 }  // namespace
+
+std::filesystem::path codeDirectory() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<const void*>(&codeDirectory), &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const auto file = std::filesystem::canonical(info.dli_fname, ec);
+  return ec ? std::filesystem::path() : file.parent_path();
+}
 
 void* moduleSymbol(const ModuleAbi& abi, const char* symbol) {
   static std::mutex mutex;

@@ -4,6 +4,7 @@
 // Plumbing.
 #pragma once
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -32,8 +33,13 @@ class ModuleError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Opens lib<name>.so from the module folder ($SILIMP_MODULE_DIR, else next
-// to the executable in ../lib or beside it, else the build tree) once,
+// The folder of the file this code was loaded from: the program, or
+// libsilimp.so when another program links the library. Empty if unknown.
+std::filesystem::path codeDirectory();
+
+// Opens lib<name>.so from the module folder ($SILIMP_MODULE_DIR, else the
+// installed lib/silimp/ beside libsilimp.so or the program, else next to the
+// executable in ../lib or beside it, else the build tree) once,
 // checks its exported ABI version against `abi.version` before anything else
 // of it is used, and returns the address of `symbol`. Throws ModuleError
 // naming the module file (and, on a mismatch, both versions).

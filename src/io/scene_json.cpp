@@ -357,6 +357,15 @@ Scene parseScene(const std::string& text, const std::string& path) {
   }
 }
 
+void applyStyleJson(const std::string& text, Style& style) {
+  const json j = parseJsonText(text, "style");
+  try {
+    parseStyle(j, style, "style");
+  } catch (const json::exception& e) {
+    throw InputError(std::string("style: ") + e.what());
+  }
+}
+
 Scene readSceneFile(const std::string& path) {
   return parseScene(readTextFile(path), path);
 }

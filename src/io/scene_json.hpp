@@ -13,6 +13,10 @@ namespace silimp {
 Scene readSceneFile(const std::string& path);
 Scene parseScene(const std::string& text, const std::string& path);
 
+// Lays the keys of a scene's "style" object, given as JSON text, over `style`.
+// Throws InputError "style: <problem>"; `style` is then partly changed.
+void applyStyleJson(const std::string& text, Style& style);
+
 // True for JSON whose top level has "objects" (a scene) rather than "faces".
 bool looksLikeSceneJson(const std::string& head);
 

@@ -1,9 +1,12 @@
 #include "nurbs/parametric.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace silimp {
 
-void ParametricSurface::derivsGrid(std::span<const double> us, std::span<const double> vs,
-                                   std::span<SurfaceDerivs> out, int order) const {
+void ParametricSurface::derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
+                                   int order) const {
   for (std::size_t b = 0; b < vs.size(); ++b)
     for (std::size_t a = 0; a < us.size(); ++a) out[b * us.size() + a] = derivs(us[a], vs[b], order);
 }
@@ -82,6 +85,19 @@ Curvature ParametricSurface::curvatureAt(double u, double v) const {
     return c1;
   }
   return Curvature{};
+}
+
+std::optional<Vec2> intoDomain(const ParametricSurface& s, double u, double v) {
+  const Domain d = s.domain();
+  const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
+  const auto fit = [slack](double& x, double lo, double hi, bool periodic) {
+    if (periodic && (x < lo - slack || x > hi + slack)) x -= std::floor((x - lo) / (hi - lo)) * (hi - lo);
+    if (!(x >= lo - slack && x <= hi + slack)) return false;
+    x = std::clamp(x, lo, hi);
+    return true;
+  };
+  if (!fit(u, d.u0, d.u1, s.periodicU()) || !fit(v, d.v0, d.v1, s.periodicV())) return std::nullopt;
+  return Vec2(u, v);
 }
 
 }  // namespace silimp

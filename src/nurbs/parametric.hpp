@@ -3,6 +3,7 @@
 // once for NURBS faces and subdivision limit patches alike.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -75,5 +76,9 @@ inline std::vector<double> spanEnds(const std::vector<double>& breaks, double lo
   out.push_back(hi);
   return out;
 }
+
+// (u, v) in the surface's domain (to rounding: then clamped into it),
+// taken modulo the period in periodic directions; none when outside.
+std::optional<Vec2> intoDomain(const ParametricSurface& s, double u, double v);
 
 }  // namespace silimp

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
@@ -25,8 +28,10 @@ void draw(cairo_t* cr, const Drawing& d) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   for (const DrawGroup& g : d.groups) {
-    if (g.dash.empty()) cairo_set_dash(cr, nullptr, 0, 0.0);
-    else cairo_set_dash(cr, g.dash.data(), static_cast<int>(g.dash.size()), 0.0);
+    if (g.dash.empty())
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    else
+      cairo_set_dash(cr, g.dash.data(), static_cast<int>(g.dash.size()), 0.0);
     for (const DrawPath& p : g.paths) {
       if (p.points.size() < 2) continue;
       const Rgb& c = p.color ? *p.color : g.color;
@@ -55,53 +60,108 @@ PictureFormat pictureFormatOf(const std::string& path) {
   throw InputError(path + ": unknown picture format (expected .svg, .pdf or .png)");
 }
 
-void writeCairoPicture(const std::string& path, PictureFormat format, int width, int height,
-                       const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options) {
+namespace {
+
+cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+cairo_status_t writeBytes(void* closure, const unsigned char* data, unsigned int length) {
+  return std::fwrite(data, 1, length, static_cast<std::FILE*>(closure)) == length ? CAIRO_STATUS_SUCCESS
+                                                                                  : CAIRO_STATUS_WRITE_ERROR;
+}
+
+// Draws on a surface of `format` whose bytes go to write(closure, ...) as
+// Cairo makes them (a file then grows while a large PDF is drawn).
+void paint(const std::string& name, PictureFormat format, int width, int height,
+           const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options, cairo_write_func_t write,
+           void* closure) {
   width = std::max(1, width);
   height = std::max(1, height);
+  cairo_surface_t* s = nullptr;
+  switch (format) {
+    case PictureFormat::Svg:
+      s = cairo_svg_surface_create_for_stream(write, closure, width, height);
+      break;
+    case PictureFormat::Pdf:
+      s = cairo_pdf_surface_create_for_stream(write, closure, width, height);
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
+      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+      break;
+    case PictureFormat::Png:
+      s = cairo_image_surface_create(options.opaque ? CAIRO_FORMAT_RGB24 : CAIRO_FORMAT_ARGB32, width, height);
+      break;
+  }
+  cairo_t* cr = cairo_create(s);
+  draw(cr);
+  if (format != PictureFormat::Png) cairo_show_page(cr);
+  cairo_status_t st = cairo_status(cr);
+  cairo_destroy(cr);
+  if (format == PictureFormat::Png && st == CAIRO_STATUS_SUCCESS)
+    st = cairo_surface_write_to_png_stream(s, write, closure);
+  cairo_surface_finish(s);  // the vector surfaces write their last bytes here
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw InputError(name + ": cannot write picture (" + cairo_status_to_string(st) + ")");
+}
+
+void drawDrawing(const Drawing& d, PictureFormat format, cairo_t* cr) {
+  if (format == PictureFormat::Png) cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+  draw(cr, d);
+}
+
+}  // namespace
+
+std::string cairoPicture(const std::string& name, PictureFormat format, int width, int height,
+                         const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options) {
+  std::string bytes;
+  paint(name, format, width, height, draw, options, appendBytes, &bytes);
+  return bytes;
+}
+
+void writeCairoPicture(const std::string& path, PictureFormat format, int width, int height,
+                       const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options) {
   writeAtomically(path, [&](const std::string& tmp) {
-    cairo_surface_t* s = nullptr;
-    switch (format) {
-      case PictureFormat::Svg: s = cairo_svg_surface_create(tmp.c_str(), width, height); break;
-      case PictureFormat::Pdf:
-        s = cairo_pdf_surface_create(tmp.c_str(), width, height);
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "silimp");
-        cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
-        break;
-      case PictureFormat::Png:
-        s = cairo_image_surface_create(options.opaque ? CAIRO_FORMAT_RGB24 : CAIRO_FORMAT_ARGB32, width, height);
-        break;
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw InputError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+    try {
+      paint(path, format, width, height, draw, options, writeBytes, f);
+    } catch (...) {
+      std::fclose(f);
+      throw;
     }
-    cairo_t* cr = cairo_create(s);
-    draw(cr);
-    if (format != PictureFormat::Png) cairo_show_page(cr);
-    cairo_status_t st = cairo_status(cr);
-    cairo_destroy(cr);
-    if (format == PictureFormat::Png && st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
-    cairo_surface_finish(s);
-    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS)
-      throw InputError(path + ": cannot write picture (" + cairo_status_to_string(st) + ")");
+    if (std::fclose(f) != 0) throw InputError(path + ": write failed (" + std::strerror(errno) + ")");
   });
+}
+
+std::string drawingBytes(const Drawing& d, PictureFormat format) {
+  if (format == PictureFormat::Svg) return svgDocument(d);
+  return cairoPicture("drawing", format, d.width, d.height, [&](cairo_t* cr) { drawDrawing(d, format, cr); });
 }
 
 void writePdf(const Drawing& d, const std::string& path) {
-  writeCairoPicture(path, PictureFormat::Pdf, d.width, d.height, [&](cairo_t* cr) { draw(cr, d); });
+  writeCairoPicture(path, PictureFormat::Pdf, d.width, d.height,
+                    [&](cairo_t* cr) { drawDrawing(d, PictureFormat::Pdf, cr); });
 }
 
 void writePng(const Drawing& d, const std::string& path) {
-  writeCairoPicture(path, PictureFormat::Png, d.width, d.height, [&](cairo_t* cr) {
-    cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
-    draw(cr, d);
-  });
+  writeCairoPicture(path, PictureFormat::Png, d.width, d.height,
+                    [&](cairo_t* cr) { drawDrawing(d, PictureFormat::Png, cr); });
 }
 
 void writeDrawing(const Drawing& d, const std::string& path) {
   switch (pictureFormatOf(path)) {
-    case PictureFormat::Svg: writeSvg(d, path); break;
-    case PictureFormat::Pdf: writePdf(d, path); break;
-    case PictureFormat::Png: writePng(d, path); break;
+    case PictureFormat::Svg:
+      writeSvg(d, path);
+      break;
+    case PictureFormat::Pdf:
+      writePdf(d, path);
+      break;
+    case PictureFormat::Png:
+      writePng(d, path);
+      break;
   }
 }
 

@@ -24,12 +24,20 @@ struct CairoPictureOptions {
 
 // Makes a width x height surface in `format` (one pixel is one PDF point;
 // PDFs carry a fixed creation date and creator, so equal drawings give equal
-// files), calls draw on it and writes `path` atomically (core/atomic_file.hpp).
-// InputError naming the file when Cairo fails.
+// files), calls draw on it and returns the file's bytes. InputError naming
+// `name` when Cairo fails.
+std::string cairoPicture(const std::string& name, PictureFormat format, int width, int height,
+                         const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options = {});
+// The same, streamed into a temporary beside `path` as Cairo makes it and
+// renamed when complete (core/atomic_file.hpp).
 void writeCairoPicture(const std::string& path, PictureFormat format, int width, int height,
                        const std::function<void(cairo_t*)>& draw, const CairoPictureOptions& options = {});
 
-// Through writeCairoPicture.
+// A drawing's file in memory: the SVG text (render/svg_writer.hpp), or a
+// PDF or anti-aliased PNG through cairoPicture.
+std::string drawingBytes(const Drawing& drawing, PictureFormat format);
+
+// The same files, through writeCairoPicture.
 void writePdf(const Drawing& drawing, const std::string& path);
 void writePng(const Drawing& drawing, const std::string& path);
 

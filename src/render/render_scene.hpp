@@ -101,6 +101,8 @@ class SceneRenderer {
   SceneRenderer(std::shared_ptr<const PreparedScene> prepared, const RenderOptions& options = {});
 
   const PreparedScene& prepared() const { return *prepared_; }
+  // The same, for results that outlive the renderer (its lines need it).
+  std::shared_ptr<const PreparedScene> sharedPrepared() const { return prepared_; }
   // The fixed strokes every view draws; none (and no seeds) while each view makes its own.
   const FixedStrokes& fixedStrokes() const { return fixed_; }
   bool keepsFixedStrokes() const { return kept_; }
