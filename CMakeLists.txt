@@ -15,6 +15,10 @@ endif()
 option(SILIMP_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 option(SILIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SILIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SILIMP_PYTHON "Build the Python module (pybind11; python/)" ON)
+# Debian's Python, whose numpy, pytest and Dask the module and its tests use
+# (another python3 may come first on PATH).
+set(SILIMP_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 option(SILIMP_FUZZ "Build the fuzz harnesses as libFuzzer programs (clang; scripts/fuzz.sh)" OFF)
 set(SILIMP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
     "Folder with the shared third-party data (tests skip what needs it when absent)")
@@ -24,12 +28,17 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(SilimpCompiler)
 include(SilimpDependencies)
 
 add_subdirectory(src)
 add_subdirectory(apps/silimp)
 add_subdirectory(tools)
+if(SILIMP_PYTHON)
+  add_subdirectory(python)
+endif()
+include(SilimpInstall)
 if(SILIMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -8,6 +8,7 @@ packages=(cmake g++ make pkg-config
   libocct-data-exchange-dev libosd-dev libeigen3-dev libopenimageio-dev libcairo2-dev
   libtbb-dev libcli11-dev nlohmann-json3-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
   librsvg2-bin poppler-utils)
 
 missing=()
@@ -24,3 +25,9 @@ fi
 
 cmake --preset release >/dev/null
 cmake --build build -j"$(nproc)"
+
+# `python3 -c "import silimp"` from the build tree: a .pth file in Debian's
+# Python's user site names build/python (remove it to undo; docs/python.md).
+site="$(/usr/bin/python3 -m site --user-site)"
+mkdir -p "$site"
+echo "$PWD/build/python" >"$site/silimp-build.pth"

@@ -15,7 +15,11 @@ function(silimp_library name dir)
 endfunction()
 
 silimp_library(silimp_core core Eigen3::Eigen TBB::tbb ${CMAKE_DL_LIBS})
-target_compile_definitions(silimp_core PRIVATE SILIMP_BUILD_MODULE_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+# Where the modules are: the build tree's lib/, and once installed
+# lib/silimp/ as seen from bin/ (cmake/SilimpInstall.cmake).
+file(RELATIVE_PATH _module_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/silimp)
+target_compile_definitions(silimp_core PRIVATE SILIMP_BUILD_MODULE_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+                                               SILIMP_INSTALL_MODULE_DIR="${_module_dir}")
 silimp_library(silimp_nurbs nurbs silimp_core)
 silimp_library(silimp_mesh mesh silimp_nurbs OpenSubdiv::osdCPU)
 silimp_library(silimp_scene scene silimp_mesh)
@@ -39,3 +43,19 @@ set_target_properties(silimp_cad_module PROPERTIES OUTPUT_NAME silimp_cad CXX_VI
 add_library(silimp_image_module MODULE io/image/image_module.cpp)
 target_link_libraries(silimp_image_module PRIVATE silimp_core PkgConfig::OIIO)
 set_target_properties(silimp_image_module PROPERTIES OUTPUT_NAME silimp_image CXX_VISIBILITY_PRESET hidden)
+
+# The public API (include/silimp/, docs/api.md): one shared library that
+# exports only it. The layers above are linked in privately, their symbols
+# kept out of the library's table, so users see neither Eigen nor OCCT.
+file(GLOB _api CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
+add_library(silimp_shared SHARED ${_api})
+add_library(silimp::silimp ALIAS silimp_shared)
+target_include_directories(silimp_shared PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(silimp_shared PUBLIC cxx_std_20)
+target_link_libraries(silimp_shared PRIVATE silimp_render silimp_io)
+target_link_options(silimp_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+file(RELATIVE_PATH _lib_to_bin ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_BINDIR})
+target_compile_definitions(silimp_shared PRIVATE SILIMP_VERSION="${PROJECT_VERSION}" SILIMP_LIB_TO_BIN="${_lib_to_bin}")
+set_target_properties(silimp_shared PROPERTIES OUTPUT_NAME silimp EXPORT_NAME silimp VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR} CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

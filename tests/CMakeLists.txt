@@ -54,3 +54,30 @@ if(TARGET test_plotter)
   target_sources(test_plotter PRIVATE render/xml_check.cpp render/render_files.cpp)
   add_dependencies(test_plotter silimp silimp_cad_module)
 endif()
+
+# The installed package, used from outside (tests/package/install_and_use.cmake).
+add_test(NAME Package.InstallAndUse COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+  -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/tests/package
+  "-DFLAGS=$<$<BOOL:${SILIMP_SANITIZE}>:-fsanitize=${SILIMP_SANITIZE}>"
+  "-DPYTHON=$<$<BOOL:${SILIMP_PYTHON}>:${SILIMP_PYTHON_EXECUTABLE}>"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_use.cmake)
+set_tests_properties(Package.InstallAndUse PROPERTIES TIMEOUT 900)
+silimp_test(test_api api silimp::silimp silimp_occt)
+if(TARGET test_api)
+  add_dependencies(test_api silimp silimp_cad_module)  # the program, and the module that reads STEP
+endif()
+
+# The Python module's tests (pytest), one test per file, against the build
+# tree's module; occt_probe is their OCCT reference for the evaluator.
+if(SILIMP_PYTHON)
+  add_executable(occt_probe python/occt_probe.cpp)
+  target_link_libraries(occt_probe PRIVATE silimp_options silimp_occt)
+  set_target_properties(occt_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  file(GLOB _pytests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(_t ${_pytests})
+    get_filename_component(_name ${_t} NAME_WE)
+    add_test(NAME Python.${_name} COMMAND ${SILIMP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t})
+    set_tests_properties(Python.${_name} PROPERTIES TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SILIMP_SOURCE_DIR=${CMAKE_SOURCE_DIR};SILIMP_BINARY_DIR=${CMAKE_BINARY_DIR};SILIMP_SHARED_DIR=${SILIMP_SHARED_DIR}")
+  endforeach()
+endif()
