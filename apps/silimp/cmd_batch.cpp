@@ -40,6 +40,7 @@ using nlohmann::json;
 struct BatchOptions {
   std::string manifest, outDir;
   bool strict = false;
+  bool plan = false;  // print the work as JSON instead of doing it
   CommonOptions common;
 };
 
@@ -196,7 +197,6 @@ int runBatch(const BatchOptions& b) {
     jobs.push_back(std::move(job));
   }
 
-  fs::create_directories(outDir);
   Journal journal((outDir / "silimp-batch.journal").string());
   std::size_t already = 0;
   for (Job& job : jobs) {
@@ -218,6 +218,22 @@ int runBatch(const BatchOptions& b) {
     if (p == preps.end()) p = preps.insert(preps.end(), Preparation{key, {}});
     p->jobs.push_back(i);
   }
+
+  if (b.plan) {
+    // What a distributed runner needs to hand out the same work (docs/distributed.md).
+    json plan{{"journal", journal.path()}, {"jobs", json::array()}, {"groups", json::array()}};
+    for (const Job& job : jobs)
+      plan["jobs"].push_back({{"output", job.o.output}, {"fingerprint", job.fingerprint}, {"complete", job.complete}});
+    for (const InputJobs& g : groups) {
+      std::vector<std::size_t> ids;
+      for (const Preparation& p : g.preparations) ids.insert(ids.end(), p.jobs.begin(), p.jobs.end());
+      std::sort(ids.begin(), ids.end());
+      plan["groups"].push_back({{"input", g.input}, {"jobs", ids}});
+    }
+    std::printf("%s\n", plan.dump().c_str());
+    return kExitOk;
+  }
+  fs::create_directories(outDir);
 
   const std::size_t pending = jobs.size() - already;
   std::mutex report;
@@ -320,6 +336,9 @@ const CommandRegistration reg(
       addThreadsOption(sub, o->common);
       addStrictOption(sub, o->strict);
       sub.add_flag("--quiet", o->common.quiet, "No progress bar or summary on stderr (job failures still)");
+      sub.add_flag("--plan", o->plan,
+                   "Check the manifest and print the work as JSON (the journal, each job's output, fingerprint "
+                   "and completeness, the jobs still to do grouped by input) without rendering");
       sub.footer(
           "Exit status: 0 every job written, 1 some failed (each named on stderr and in the journal),\n"
           "2 a bad manifest (nothing is rendered). A rerun skips the jobs the journal has as done whose\n"

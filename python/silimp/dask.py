@@ -1,0 +1,199 @@
+"""Distributed rendering on Dask: `python3 -m silimp.dask MANIFEST.json [--out-dir DIR]
+[--scheduler tcp://HOST:8786] [--workers N]` (docs/distributed.md).
+
+The manifest is `silimp batch`'s. `silimp batch --plan` checks it and groups its jobs still to do
+by input; each group becomes one Dask task, which runs `silimp batch` on the group's jobs on a
+worker. So each scene is loaded and prepared once, every output is written atomically, and the
+journal beside the outputs is batch's own: a killed run, or a worker lost mid-task (Dask runs its
+task again), resumes where it stopped, with no job written twice.
+"""
+import argparse
+import ctypes
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+PR_SET_PDEATHSIG = 1
+
+
+def _die_with_parent():
+    # The batch dies with the worker that started it, so that a lost worker leaves no renderer behind.
+    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+
+
+def render_group(manifest_text, out_dir, threads, strict):
+    """One task: `silimp batch` over one input's jobs, on the worker's own silimp. Returns its status and stderr."""
+    from silimp import program
+
+    with tempfile.TemporaryDirectory(prefix="silimp-dask-") as tmp:
+        manifest = os.path.join(tmp, "group.json")
+        with open(manifest, "w") as f:
+            f.write(manifest_text)
+        cmd = [program(), "batch", manifest, "--out-dir", out_dir, "--threads", str(threads), "--quiet"]
+        if strict:
+            cmd.append("--strict")
+        t0 = time.monotonic()
+        done = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent)
+        seconds = time.monotonic() - t0
+    if done.returncode not in (0, 1):
+        raise RuntimeError(f"silimp batch exited with status {done.returncode}: {done.stderr.strip()}")
+    return {"status": done.returncode, "stderr": done.stderr, "seconds": seconds}
+
+
+class BadManifest(Exception):
+    pass
+
+
+def plan(manifest, out_dir, strict=False):
+    """`silimp batch --plan`: the jobs, their journal entries to be, and the groups still to do."""
+    from silimp import program
+
+    cmd = [program(), "batch", manifest, "--out-dir", out_dir, "--plan"] + (["--strict"] if strict else [])
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise BadManifest(done.stderr.strip() or f"silimp batch --plan exited with status {done.returncode}")
+    return json.loads(done.stdout)
+
+
+def group_manifests(manifest, work):
+    """One manifest per group: the group's jobs with the input as batch resolved it (an absolute path)."""
+    with open(manifest) as f:
+        full = json.load(f)
+    out = []
+    for g in work["groups"]:
+        jobs = []
+        for i in g["jobs"]:
+            job = dict(full["jobs"][i])
+            job["input"] = g["input"]
+            jobs.append(job)
+        out.append((g, json.dumps({"args": full.get("args", []), "jobs": jobs})))
+    return out
+
+
+def journal_entries(path, offset):
+    """The journal's complete lines from byte `offset` on (a line cut short by a kill is skipped)."""
+    entries = []
+    try:
+        with open(path, "rb") as f:
+            f.seek(offset)
+            for line in f.read().split(b"\n"):
+                try:
+                    entries.append(json.loads(line))
+                except ValueError:
+                    pass
+    except FileNotFoundError:
+        pass
+    return entries
+
+
+def run(manifest, out_dir=None, client=None, threads=1, strict=False, progress=None):
+    """Renders the manifest on `client`'s cluster. Returns (written, failed, already, errors) where
+    errors are one line per failed job. Raises BadManifest before any work."""
+    from distributed import as_completed
+
+    manifest = os.path.abspath(manifest)
+    out_dir = os.path.abspath(out_dir or os.path.dirname(manifest))
+    work = plan(manifest, out_dir, strict)
+    pending = {j["output"]: j["fingerprint"] for j in work["jobs"] if not j["complete"]}
+    already = len(work["jobs"]) - len(pending)
+    os.makedirs(out_dir, exist_ok=True)
+    start = os.path.getsize(work["journal"]) if os.path.exists(work["journal"]) else 0
+    # One task per input. Largest first, so that no large input is left to run alone at the end: a
+    # group's cost is taken as its input's size times its job count (higher priorities run first).
+    def cost(g):
+        try:
+            return os.path.getsize(g["input"]) * len(g["jobs"])
+        except OSError:
+            return 0
+
+    futures = {client.submit(render_group, text, out_dir, threads, strict, pure=False, retries=2,
+                             priority=cost(g)): g["jobs"]
+               for g, text in group_manifests(manifest, work)}
+    lost, t0, jobs_done = {}, time.monotonic(), 0
+    for future in as_completed(futures):
+        ids = futures[future]
+        try:
+            future.result()
+        except Exception as e:  # the task itself failed (a worker lost too often, no silimp there...)
+            lost.update({work["jobs"][i]["output"]: f"{type(e).__name__}: {e}" for i in ids})
+        jobs_done += len(ids)
+        if progress:
+            progress(jobs_done, len(pending), time.monotonic() - t0)
+    # What became of each job, from the journal (a task that failed may have written some first).
+    outcome = {}
+    for e in journal_entries(work["journal"], start):
+        if isinstance(e, dict) and pending.get(e.get("output")) == e.get("fingerprint"):
+            outcome[e["output"]] = e
+    written = sum(1 for e in outcome.values() if e.get("status") == "done")
+    errors = [f"{o}: {outcome[o].get('error', 'failed') if o in outcome else lost.get(o, 'not rendered')}"
+              for o in pending if outcome.get(o, {}).get("status") != "done"]
+    return written, len(errors), already, errors
+
+
+def _bar(done, total, seconds):
+    rate = done / max(seconds, 1e-9)
+    left = (total - done) / rate if rate > 0 else 0
+    sys.stderr.write(f"\r[dask] {done}/{total} jobs, {rate:.1f} jobs/s, "
+                     f"{int(left) // 3600}:{int(left) // 60 % 60:02d}:{int(left) % 60:02d} left\033[K")
+    sys.stderr.flush()
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m silimp.dask", description=__doc__.split("\n\n")[0])
+    p.add_argument("manifest")
+    p.add_argument("--out-dir", help="folder of the outputs and the journal (default: the manifest's)")
+    p.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:8786 (default: a LocalCluster)")
+    p.add_argument("--workers", type=int, default=0, help="LocalCluster worker processes (default: the cores)")
+    p.add_argument("--threads", type=int, default=1,
+                   help="threads of each task's silimp batch (default 1: a worker runs one task per thread)")
+    p.add_argument("--strict", action="store_true", help="as silimp batch --strict")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
+    a = p.parse_args(argv)
+    if a.workers < 0 or a.threads < 1:
+        print("silimp: dask: --workers and --threads must be positive", file=sys.stderr)
+        return 2
+
+    from distributed import Client, LocalCluster
+
+    t0 = time.monotonic()
+    cluster = None
+    bar = not a.quiet and sys.stderr.isatty()
+    try:
+        if a.scheduler:
+            client = Client(a.scheduler)
+        else:
+            workers = a.workers or os.cpu_count() or 1
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            client = Client(cluster)
+        written, failed, already, errors = run(a.manifest, a.out_dir, client, a.threads, a.strict,
+                                               _bar if bar else None)
+    except BadManifest as e:
+        print(e, file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("\nsilimp: dask: interrupted (the journal keeps what was written; run again to resume)",
+              file=sys.stderr)
+        return 130
+    finally:
+        if cluster is not None:
+            client.close()
+            cluster.close()
+    if bar:
+        sys.stderr.write("\r\033[K")
+    for e in errors:
+        print(f"silimp: dask: {e}", file=sys.stderr)
+    if not a.quiet:
+        print(f"silimp: dask {a.manifest}: {written} written, {failed} failed, {already} already complete; "
+              f"{time.monotonic() - t0:.1f} s", file=sys.stderr)
+    return 0 if failed == 0 else 1
+
+
+if __name__ == "__main__":
+    # Through the package, so that the tasks pickle as silimp.dask's functions, which workers import.
+    from silimp.dask import main as _main
+
+    sys.exit(_main())
