@@ -25,10 +25,17 @@ def _die_with_parent():
     ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
-def render_group(manifest_text, out_dir, threads, strict):
-    """One task: `silimp batch` over one input's jobs, on the worker's own silimp. Returns its status and stderr."""
+def render_group(manifest_text, out_dir, threads, strict, threads_on_host=None):
+    """One task: `silimp batch` over some inputs' jobs, on the worker's own silimp, with `threads`
+    threads (0: the host's cores shared among the worker threads the cluster has on it, from
+    `threads_on_host`). Returns its status and stderr."""
     from silimp import program
 
+    if threads == 0:
+        from distributed import get_worker
+
+        host = get_worker().address.rsplit(":", 1)[0]
+        threads = max(1, (os.cpu_count() or 1) // max(1, (threads_on_host or {}).get(host, 1)))
     with tempfile.TemporaryDirectory(prefix="silimp-dask-") as tmp:
         manifest = os.path.join(tmp, "group.json")
         with open(manifest, "w") as f:
@@ -90,9 +97,24 @@ def journal_entries(path, offset):
     return entries
 
 
-def run(manifest, out_dir=None, client=None, threads=1, strict=False, progress=None):
-    """Renders the manifest on `client`'s cluster. Returns (written, failed, already, errors) where
-    errors are one line per failed job. Raises BadManifest before any work."""
+def pack(groups, bins, cost):
+    """The groups dealt into at most `bins` tasks, each group whole (its scene is prepared once), the
+    largest onto the lightest task so far. Returns (job ids, cost, manifest text) per task."""
+    loads = [[0, [], []] for _ in range(max(1, min(bins, len(groups))))]
+    for g, text in sorted(groups, key=lambda item: cost(item[0]), reverse=True):
+        lightest = min(loads, key=lambda b: b[0])
+        lightest[0] += cost(g)
+        lightest[1].extend(g["jobs"])
+        lightest[2].append(json.loads(text))
+    return [(ids, c, json.dumps({"args": ms[0]["args"], "jobs": [j for m in ms for j in m["jobs"]]}))
+            for c, ids, ms in loads if ids]
+
+
+def run(manifest, out_dir=None, client=None, threads=0, strict=False, progress=None, tasks_per_thread=3):
+    """Renders the manifest on `client`'s cluster: the groups dealt into tasks_per_thread tasks per
+    worker thread, each task one `silimp batch` of `threads` threads (0: the host's cores shared out).
+    Returns (written, failed, already, errors) where errors are one line per failed job. Raises
+    BadManifest before any work."""
     from distributed import as_completed
 
     manifest = os.path.abspath(manifest)
@@ -102,17 +124,26 @@ def run(manifest, out_dir=None, client=None, threads=1, strict=False, progress=N
     already = len(work["jobs"]) - len(pending)
     os.makedirs(out_dir, exist_ok=True)
     start = os.path.getsize(work["journal"]) if os.path.exists(work["journal"]) else 0
-    # One task per input. Largest first, so that no large input is left to run alone at the end: a
-    # group's cost is taken as its input's size times its job count (higher priorities run first).
+    # A few tasks per worker thread: each starts one silimp (its start and its CAD module's loading),
+    # and several share out the load. Largest first, so that no large one is left to run alone at
+    # the end: a group's cost is taken as its input's size times its job count.
     def cost(g):
         try:
             return os.path.getsize(g["input"]) * len(g["jobs"])
         except OSError:
             return 0
 
-    futures = {client.submit(render_group, text, out_dir, threads, strict, pure=False, retries=2,
-                             priority=cost(g)): g["jobs"]
-               for g, text in group_manifests(manifest, work)}
+    workers = client.scheduler_info()["workers"]  # by address, protocol://host:port
+    threads_on_host = {}
+    for address, w in workers.items():
+        host = address.rsplit(":", 1)[0]
+        threads_on_host[host] = threads_on_host.get(host, 0) + w["nthreads"]
+    # (With one worker thread in all there is nothing to share out: one task, one batch.)
+    total = sum(threads_on_host.values())
+    bins = 1 if total <= 1 else tasks_per_thread * total
+    futures = {client.submit(render_group, text, out_dir, threads, strict, threads_on_host, pure=False, retries=2,
+                             priority=c): ids
+               for ids, c, text in pack(group_manifests(manifest, work), bins, cost)}
     lost, t0, jobs_done = {}, time.monotonic(), 0
     for future in as_completed(futures):
         ids = futures[future]
@@ -147,14 +178,18 @@ def main(argv=None):
     p.add_argument("manifest")
     p.add_argument("--out-dir", help="folder of the outputs and the journal (default: the manifest's)")
     p.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:8786 (default: a LocalCluster)")
-    p.add_argument("--workers", type=int, default=0, help="LocalCluster worker processes (default: the cores)")
-    p.add_argument("--threads", type=int, default=1,
-                   help="threads of each task's silimp batch (default 1: a worker runs one task per thread)")
+    p.add_argument("--workers", type=int, default=1,
+                   help="LocalCluster worker processes (default 1), each running one task at a time")
+    p.add_argument("--threads", type=int, default=0,
+                   help="threads of each task's silimp batch (default: the host's cores shared among its workers)")
+    p.add_argument("--tasks-per-thread", type=int, default=3,
+                   help="tasks the jobs are dealt into, per worker thread of the cluster (default 3)")
     p.add_argument("--strict", action="store_true", help="as silimp batch --strict")
     p.add_argument("--quiet", action="store_true", help="no progress bar or summary")
     a = p.parse_args(argv)
-    if a.workers < 0 or a.threads < 1:
-        print("silimp: dask: --workers and --threads must be positive", file=sys.stderr)
+    if a.workers < 1 or a.threads < 0 or a.tasks_per_thread < 1:
+        print("silimp: dask: --workers and --tasks-per-thread must be positive, --threads not negative",
+              file=sys.stderr)
         return 2
 
     from distributed import Client, LocalCluster
@@ -166,11 +201,10 @@ def main(argv=None):
         if a.scheduler:
             client = Client(a.scheduler)
         else:
-            workers = a.workers or os.cpu_count() or 1
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
             client = Client(cluster)
         written, failed, already, errors = run(a.manifest, a.out_dir, client, a.threads, a.strict,
-                                               _bar if bar else None)
+                                               _bar if bar else None, a.tasks_per_thread)
     except BadManifest as e:
         print(e, file=sys.stderr)
         return 2
