@@ -28,6 +28,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "io/load.hpp"
+#include "io/scene_json.hpp"
 #include "io/text_file.hpp"
 #include "render_options.hpp"
 
@@ -46,13 +47,25 @@ struct BatchOptions {
 
 struct Job {
   RenderCliOptions o;
+  // The scene file's keys the job sets (camera, lights, style, output): the
+  // manifest's "defaults" with the job's own merged over them.
+  json settings = json::object();
   std::string fingerprint;  // of the job and its input file: a changed one renders again
   bool complete = false;    // the journal has it and its files are there
 };
 
+// The settings' keys a prepared scene depends on, and those of the view.
+json settingsPart(const json& settings, std::initializer_list<const char*> keys) {
+  json part = json::object();
+  for (const char* k : keys)
+    if (settings.contains(k)) part[k] = settings[k];
+  return part;
+}
+
 // The jobs of one input that share a prepared scene.
 struct Preparation {
   RenderCliOptions options;
+  json look;  // settingsPart(settings, {"lights", "style"})
   std::vector<std::size_t> jobs;
 };
 struct InputJobs {
@@ -159,6 +172,11 @@ int runBatch(const BatchOptions& b) {
   const fs::path outDir = b.outDir.empty() ? base : fs::absolute(b.outDir);
   const std::vector<std::string> common =
       manifest.contains("args") ? stringsOf(manifest["args"], b.manifest + ": \"args\"") : std::vector<std::string>{};
+  const json defaults = manifest.contains("defaults") ? manifest["defaults"] : json::object();
+  if (!defaults.is_object()) throw InputError(b.manifest + ": \"defaults\" must be an object of scene file keys");
+  for (const auto& [key, value] : defaults.items())
+    if (key != "camera" && key != "lights" && key != "style" && key != "output")
+      throw InputError(b.manifest + ": defaults: unknown key \"" + key + "\" (expected camera, lights, style, output)");
 
   // Every job is read and checked before any work.
   std::vector<Job> jobs;
@@ -166,17 +184,32 @@ int runBatch(const BatchOptions& b) {
   for (std::size_t i = 0; i < manifest["jobs"].size(); ++i) {
     const json& j = manifest["jobs"][i];
     const std::string where = b.manifest + ": job " + std::to_string(i + 1);
-    if (!j.is_object() || !j.contains("input") || !j["input"].is_string() || !j.contains("output") ||
-        !j["output"].is_string())
-      throw InputError(where + ": needs \"input\" and \"output\" strings");
+    // The picture is "picture", or "output" when that is a file name (not a scene's output size).
+    const char* pictureKey = j.is_object() && j.contains("picture") ? "picture" : "output";
+    if (!j.is_object() || !j.contains("input") || !j["input"].is_string() || !j.contains(pictureKey) ||
+        !j[pictureKey].is_string())
+      throw InputError(where + ": needs \"input\" and \"picture\" (or \"output\") strings");
     std::vector<std::string> args = common;
     if (j.contains("args")) {
       const std::vector<std::string> own = stringsOf(j["args"], where + ": \"args\"");
       args.insert(args.end(), own.begin(), own.end());
     }
     const std::string input = resolved(base, j["input"].get<std::string>());
-    const std::string output = resolved(outDir, j["output"].get<std::string>());
-    Job job{parseJob(where, input, output, args), {}, false};
+    const std::string output = resolved(outDir, j[pictureKey].get<std::string>());
+    Job job{parseJob(where, input, output, args), defaults, {}, false};
+    for (const std::string k : {"camera", "lights", "style", "output"}) {
+      if (!j.contains(k) || (k == "output" && j[k].is_string())) continue;
+      if (job.settings.contains(k) && job.settings[k].is_object() && j[k].is_object())
+        job.settings[k].merge_patch(j[k]);  // a job's keys override the defaults' one by one
+      else
+        job.settings[k] = j[k];
+    }
+    try {
+      Scene scratch;
+      applySceneSettings(settingsPart(job.settings, {"camera", "lights", "style", "output"}), scratch);
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
     job.o.linesJson = resolved(outDir, job.o.linesJson);
     job.o.plot.statsJson = resolved(outDir, job.o.plot.statsJson);
     job.o.common = b.common;
@@ -193,6 +226,7 @@ int runBatch(const BatchOptions& b) {
     }
     std::vector<std::string> words{input, output};
     words.insert(words.end(), args.begin(), args.end());
+    if (!job.settings.empty()) words.push_back(job.settings.dump());
     job.fingerprint = fingerprintOf(input, words);
     jobs.push_back(std::move(job));
   }
@@ -214,8 +248,10 @@ int runBatch(const BatchOptions& b) {
     if (fresh) groups.push_back({jobs[i].o.input, {}});
     std::vector<Preparation>& preps = groups[it->second].preparations;
     const RenderCliOptions key = preparationOptions(jobs[i].o);
-    auto p = std::find_if(preps.begin(), preps.end(), [&](const Preparation& q) { return q.options == key; });
-    if (p == preps.end()) p = preps.insert(preps.end(), Preparation{key, {}});
+    const json look = settingsPart(jobs[i].settings, {"lights", "style"});
+    auto p = std::find_if(preps.begin(), preps.end(),
+                          [&](const Preparation& q) { return q.options == key && q.look == look; });
+    if (p == preps.end()) p = preps.insert(preps.end(), Preparation{key, look, {}});
     p->jobs.push_back(i);
   }
 
@@ -293,6 +329,7 @@ int runBatch(const BatchOptions& b) {
         std::optional<SceneRenderer> renderer;
         try {
           Scene scene = *loaded;
+          applySceneSettings(p.look, scene);  // the manifest's, then the job's options over them
           applyStyleOptions(p.options, scene);
           RenderOptions ro;
           ro.bufferScale = p.options.scale;
@@ -307,7 +344,12 @@ int runBatch(const BatchOptions& b) {
             attempt(job, [&] {
               for (const std::string& out : {job.o.output, job.o.linesJson})
                 if (!out.empty()) fs::create_directories(fs::path(out).parent_path());
-              writeRenderOutputs(job.o, *renderer, renderer->render(viewOf(job.o, *loaded)));
+              Scene framing;  // the view's part of a scene: its camera and size, then the job's
+              framing.camera = loaded->camera;
+              framing.width = loaded->width;
+              framing.height = loaded->height;
+              applySceneSettings(settingsPart(job.settings, {"camera", "output"}), framing);
+              writeRenderOutputs(job.o, *renderer, renderer->render(viewOf(job.o, framing)));
             });
           }
         });

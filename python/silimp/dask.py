@@ -77,7 +77,7 @@ def group_manifests(manifest, work):
             job = dict(full["jobs"][i])
             job["input"] = g["input"]
             jobs.append(job)
-        out.append((g, json.dumps({"args": full.get("args", []), "jobs": jobs})))
+        out.append((g, json.dumps({"args": full.get("args", []), "defaults": full.get("defaults", {}), "jobs": jobs})))
     return out
 
 
@@ -106,7 +106,8 @@ def pack(groups, bins, cost):
         lightest[0] += cost(g)
         lightest[1].extend(g["jobs"])
         lightest[2].append(json.loads(text))
-    return [(ids, c, json.dumps({"args": ms[0]["args"], "jobs": [j for m in ms for j in m["jobs"]]}))
+    return [(ids, c, json.dumps({"args": ms[0]["args"], "defaults": ms[0]["defaults"],
+                                 "jobs": [j for m in ms for j in m["jobs"]]}))
             for c, ids, ms in loads if ids]
 
 

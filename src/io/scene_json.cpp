@@ -11,9 +11,9 @@
 
 #include "core/error.hpp"
 #include "io/json_text.hpp"
-#include "io/text_file.hpp"
 #include "io/load.hpp"
 #include "io/surface_json.hpp"
+#include "io/text_file.hpp"
 #include "io/units.hpp"
 #include "scene/colour.hpp"
 #include "scene/transform.hpp"
@@ -134,11 +134,20 @@ std::vector<Face> selectFaces(const std::vector<Face>& faces, const json& sel, c
 
 void parseStyle(const json& j, Style& s, const std::string& where) {
   if (!j.is_object()) fail(where, "expected an object");
-  checkKeys(j, where,
-            {"silhouettes", "boundaries", "creases", "isoclines", "orthoclines", "curvature", "isoparametric", "length",
-             "length_absolute", "length_by_importance", "threshold", "crease_angle", "separation", "placement",
-             "inverse_shading", "shading_direction", "hidden", "line_width", "silhouette_width", "seed", "background",
-             "colors", "color_source", "tone", "preset", "curved_shading", "jitter", "normal_smoothing"});
+  checkKeys(j, where, {"silhouettes",      "boundaries",
+                       "creases",          "isoclines",
+                       "orthoclines",      "curvature",
+                       "isoparametric",    "length",
+                       "length_absolute",  "length_by_importance",
+                       "threshold",        "crease_angle",
+                       "separation",       "placement",
+                       "inverse_shading",  "shading_direction",
+                       "hidden",           "line_width",
+                       "silhouette_width", "seed",
+                       "background",       "colors",
+                       "color_source",     "tone",
+                       "preset",           "curved_shading",
+                       "jitter",           "normal_smoothing"});
   // A preset first: the other keys override it.
   if (j.contains("preset")) {
     const std::string name = string(j.at("preset"), where + ".preset");
@@ -148,8 +157,12 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
       fail(where + ".preset", "expected " + stylePresetNames() + ", got \"" + name + "\"");
     }
   }
-  auto b = [&](const char* k, bool& v) { if (j.contains(k)) v = boolean(j.at(k), where + "." + k); };
-  auto count = [&](const char* k, int& v) { if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000); };
+  auto b = [&](const char* k, bool& v) {
+    if (j.contains(k)) v = boolean(j.at(k), where + "." + k);
+  };
+  auto count = [&](const char* k, int& v) {
+    if (j.contains(k)) v = boundedInt(j.at(k), where + "." + k, 0, 10000000);
+  };
   // A seed count, or "auto": as many as give the tone in the picture.
   auto seeds = [&](const char* k, int& v) {
     if (j.contains(k) && j.at(k).is_string()) {
@@ -186,14 +199,19 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   real("silhouette_width", s.silhouetteWidth, 0.0, 1000.0);
   if (j.contains("placement")) {
     const std::string p = string(j.at("placement"), where + ".placement");
-    if (p == "random") s.placement = SeedPlacement::Random;
-    else if (p == "stratified") s.placement = SeedPlacement::Stratified;
-    else if (p == "blue-noise") s.placement = SeedPlacement::BlueNoise;
-    else fail(where + ".placement", "expected \"random\", \"stratified\" or \"blue-noise\"");
+    if (p == "random")
+      s.placement = SeedPlacement::Random;
+    else if (p == "stratified")
+      s.placement = SeedPlacement::Stratified;
+    else if (p == "blue-noise")
+      s.placement = SeedPlacement::BlueNoise;
+    else
+      fail(where + ".placement", "expected \"random\", \"stratified\" or \"blue-noise\"");
   }
   if (j.contains("shading_direction")) {
     const std::string d = string(j.at("shading_direction"), where + ".shading_direction");
-    if (d != "orthocline" && d != "isocline") fail(where + ".shading_direction", "expected \"orthocline\" or \"isocline\"");
+    if (d != "orthocline" && d != "isocline")
+      fail(where + ".shading_direction", "expected \"orthocline\" or \"isocline\"");
     s.shadingIsoclines = d == "isocline";
   }
   if (j.contains("hidden")) {
@@ -230,9 +248,12 @@ void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
   checkKeys(j, where, {"projection", "direction", "eye", "target", "up", "fov", "margin"});
   if (j.contains("projection")) {
     const std::string p = string(j.at("projection"), where + ".projection");
-    if (p == "orthographic") c.projection = Projection::Orthographic;
-    else if (p == "perspective") c.projection = Projection::Perspective;
-    else fail(where + ".projection", "expected \"orthographic\" or \"perspective\"");
+    if (p == "orthographic")
+      c.projection = Projection::Orthographic;
+    else if (p == "perspective")
+      c.projection = Projection::Perspective;
+    else
+      fail(where + ".projection", "expected \"orthographic\" or \"perspective\"");
   }
   if (j.contains("direction")) c.direction = direction(j.at("direction"), where + ".direction");
   if (j.contains("eye")) c.eye = vec3(j.at("eye"), where + ".eye");
@@ -264,9 +285,12 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
     LoadOptions opt;
     if (j.contains("subdivision")) {
       const std::string s = string(j.at("subdivision"), where + ".subdivision");
-      if (s == "catmull-clark") opt.subdivision = SubdivisionScheme::CatmullClark;
-      else if (s == "loop") opt.subdivision = SubdivisionScheme::Loop;
-      else if (s != "none") fail(where + ".subdivision", "expected \"catmull-clark\", \"loop\" or \"none\"");
+      if (s == "catmull-clark")
+        opt.subdivision = SubdivisionScheme::CatmullClark;
+      else if (s == "loop")
+        opt.subdivision = SubdivisionScheme::Loop;
+      else if (s != "none")
+        fail(where + ".subdivision", "expected \"catmull-clark\", \"loop\" or \"none\"");
     }
     const std::string key = path + "|" + (opt.subdivision ? std::to_string(int(*opt.subdivision)) : "none");
     auto it = cache.find(key);
@@ -298,6 +322,33 @@ SceneObject parseObject(const json& j, const std::string& where, const std::file
   return obj;
 }
 
+// The keys a scene shares with a batch job: camera, lights, style, output.
+void applySettings(const json& j, Scene& scene) {
+  if (j.contains("camera")) parseCamera(j.at("camera"), scene.camera, "camera");
+  if (j.contains("lights")) {
+    const json& L = j.at("lights");
+    if (!L.is_array() || L.size() > 8) fail("lights", "expected an array of at most 8 lights");
+    scene.lights.clear();
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      const std::string w = "lights[" + std::to_string(i) + "]";
+      if (!L[i].is_object()) fail(w, "expected an object");
+      checkKeys(L[i], w, {"direction", "intensity"});
+      Light light;
+      if (L[i].contains("direction")) light.direction = direction(L[i].at("direction"), w + ".direction");
+      if (L[i].contains("intensity")) light.intensity = number(L[i].at("intensity"), w + ".intensity");
+      scene.lights.push_back(light);
+    }
+  }
+  if (j.contains("style")) parseStyle(j.at("style"), scene.style, "style");
+  if (j.contains("output")) {
+    const json& o = j.at("output");
+    if (!o.is_object()) fail("output", "expected an object");
+    checkKeys(o, "output", {"width", "height"});
+    if (o.contains("width")) scene.width = boundedInt(o.at("width"), "output.width", 16, 16384);
+    if (o.contains("height")) scene.height = boundedInt(o.at("height"), "output.height", 16, 16384);
+  }
+}
+
 }  // namespace
 
 bool looksLikeSceneJson(const std::string& head) {
@@ -326,34 +377,22 @@ Scene parseScene(const std::string& text, const std::string& path) {
     for (std::size_t i = 0; i < objs.size(); ++i)
       scene.objects.push_back(
           parseObject(objs[i], "objects[" + std::to_string(i) + "]", base, cache, metersPerUnit(scene.unit)));
-    if (j.contains("camera")) parseCamera(j.at("camera"), scene.camera, "camera");
-    if (j.contains("lights")) {
-      const json& L = j.at("lights");
-      if (!L.is_array() || L.size() > 8) fail("lights", "expected an array of at most 8 lights");
-      scene.lights.clear();
-      for (std::size_t i = 0; i < L.size(); ++i) {
-        const std::string w = "lights[" + std::to_string(i) + "]";
-        if (!L[i].is_object()) fail(w, "expected an object");
-        checkKeys(L[i], w, {"direction", "intensity"});
-        Light light;
-        if (L[i].contains("direction")) light.direction = direction(L[i].at("direction"), w + ".direction");
-        if (L[i].contains("intensity")) light.intensity = number(L[i].at("intensity"), w + ".intensity");
-        scene.lights.push_back(light);
-      }
-    }
-    if (j.contains("style")) parseStyle(j.at("style"), scene.style, "style");
-    if (j.contains("output")) {
-      const json& o = j.at("output");
-      if (!o.is_object()) fail("output", "expected an object");
-      checkKeys(o, "output", {"width", "height"});
-      if (o.contains("width")) scene.width = boundedInt(o.at("width"), "output.width", 16, 16384);
-      if (o.contains("height")) scene.height = boundedInt(o.at("height"), "output.height", 16, 16384);
-    }
+    applySettings(j, scene);
     return scene;
   } catch (const InputError& e) {
     rethrowWithFile(path, e);
   } catch (const json::exception& e) {
     throw InputError(path + ": " + e.what());
+  }
+}
+
+void applySceneSettings(const nlohmann::json& settings, Scene& scene) {
+  try {
+    if (!settings.is_object()) fail("settings", "expected an object");
+    checkKeys(settings, "settings", {"camera", "lights", "style", "output"});
+    applySettings(settings, scene);
+  } catch (const json::exception& e) {
+    throw InputError(e.what());
   }
 }
 
@@ -366,8 +405,6 @@ void applyStyleJson(const std::string& text, Style& style) {
   }
 }
 
-Scene readSceneFile(const std::string& path) {
-  return parseScene(readTextFile(path), path);
-}
+Scene readSceneFile(const std::string& path) { return parseScene(readTextFile(path), path); }
 
 }  // namespace silimp

@@ -2,6 +2,8 @@
 // objects with transforms and options, camera, lights, style, output size.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 #include "scene/scene.hpp"
@@ -12,6 +14,11 @@ namespace silimp {
 // folder and loaded. Throws InputError "<path>: <problem>".
 Scene readSceneFile(const std::string& path);
 Scene parseScene(const std::string& text, const std::string& path);
+
+// Lays a scene file's "camera", "lights", "style" and "output" keys, given
+// as an object (no other key), over a loaded scene, checked as in a scene
+// file. Throws InputError "<key>: <problem>"; `scene` is then partly changed.
+void applySceneSettings(const nlohmann::json& settings, Scene& scene);
 
 // Lays the keys of a scene's "style" object, given as JSON text, over `style`.
 // Throws InputError "style: <problem>"; `style` is then partly changed.

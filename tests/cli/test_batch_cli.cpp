@@ -79,6 +79,41 @@ TEST(BatchCli, EachJobWritesWhatRenderWritesForItsOptions) {
   EXPECT_TRUE(slurp(t.file("out/glass/c.json")) == slurp(t.file("r_c.json")));
 }
 
+// The manifest of scene file keys: "defaults" with each job's own keys over
+// them (object by object), as a scene file would set them, then "args".
+TEST(BatchCli, SceneKeysAreLaidOverTheDefaultsAsInAScene) {
+  TempDir t;
+  const std::string glass = sourcePath("scenes/wineglass/wineglass.json");
+  const json m{
+      {"defaults", {{"style", {{"seed", 5}, {"preset", "technical"}}}, {"output", {{"width", 180}, {"height", 120}}}}},
+      {"jobs",
+       {{{"input", glass}, {"picture", "a.svg"}, {"camera", {{"direction", {-1, -0.5, -0.8}}}}},
+        {{"input", glass}, {"picture", "b.svg"}, {"style", {{"seed", 9}}}, {"output", {{"width", 150}}}},
+        {{"input", glass},
+         {"picture", "c.svg"},
+         {"lights", {{{"direction", {0, 1, 0}}}}},
+         {"args", {"--dir", "1,-1,-1"}}}}}};
+  const RunResult b = runSilimp({"batch", t.write("m.json", m.dump()), "--out-dir", t.file("out")});
+  ASSERT_EQ(b.status, 0) << b.err;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> same = {
+      {"a.svg", {"--seed", "5", "--style", "technical", "--width", "180", "--height", "120", "--dir", "-1,-0.5,-0.8"}},
+      {"b.svg", {"--seed", "9", "--style", "technical", "--width", "150", "--height", "120"}},
+      {"c.svg",
+       {"--seed", "5", "--style", "technical", "--width", "180", "--height", "120", "--light", "0,1,0", "--dir",
+        "1,-1,-1"}}};
+  for (const auto& [name, args] : same) {
+    std::vector<std::string> words{"render", glass, "-o", t.file(name), "--quiet"};
+    words.insert(words.end(), args.begin(), args.end());
+    const RunResult r = runSilimp(words);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(slurp(t.file("out/" + name)) == slurp(t.file(name))) << name << " differs from silimp render's";
+  }
+  // One input, so one group for a distributed runner, however many preparations it needs.
+  const RunResult plan = runSilimp({"batch", t.file("m.json"), "--out-dir", t.file("again"), "--plan"});
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_EQ(json::parse(plan.out)["groups"].size(), 1u);
+}
+
 TEST(BatchCli, ABadInputFailsOnlyItsOwnJobs) {
   TempDir t;
   std::vector<Spec> jobs = specs(t);
@@ -173,7 +208,13 @@ TEST(BatchCli, ABadManifestIsOneLineStatusTwoAndNothingWritten) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"not JSON", "not a batch manifest"},
       {R"({"jobs": 3})", "not a batch manifest"},
-      {R"({"jobs": [{"input": "a.step"}]})", "job 1: needs \"input\" and \"output\""},
+      {R"({"jobs": [{"input": "a.step"}]})", "job 1: needs \"input\" and \"picture\""},
+      {R"({"defaults": [], "jobs": []})", "\"defaults\" must be an object"},
+      {R"({"defaults": {"objects": []}, "jobs": []})", "defaults: unknown key \"objects\""},
+      {R"({"jobs": [{"input": "a.step", "picture": "a.svg", "camera": {"fov": 200}}]})",
+       "job 1: camera.fov: must lie in (0, 180) degrees"},
+      {R"({"defaults": {"style": {"tone": "dark"}}, "jobs": [{"input": "a.step", "picture": "a.svg"}]})",
+       "job 1: style.tone"},
       {R"({"jobs": [{"input": "a.step", "output": "a.svg", "args": ["--width", "abc"]}]})",
        "job 1: --width: \"abc\" is not a number"},
       {R"({"jobs": [{"input": "a.step", "output": "a.svg", "args": ["--no-such-option"]}]})", "job 1:"},

@@ -28,7 +28,7 @@ def manifest(folder, size=200, views=VIEWS, extra=()):
             for i in INPUTS for k, d in enumerate(views)]
     jobs.extend(extra)
     path = folder / "manifest.json"
-    path.write_text(json.dumps({"args": ["--width", str(size), "--height", str(size * 3 // 4)], "jobs": jobs}))
+    path.write_text(json.dumps({"defaults": {"output": {"width": size, "height": size * 3 // 4}}, "jobs": jobs}))
     return path, jobs
 
 
