@@ -25,6 +25,19 @@ def _die_with_parent():
     ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
+def _program_environment():
+    """The worker's environment without what Dask's nanny set for Python workers (its
+    pre-spawn-environ: MALLOC_TRIM_THRESHOLD_ makes glibc hand memory back so often that a render
+    slows by a tenth; the thread counts are for numpy's libraries). A value set otherwise stays."""
+    import dask.config
+
+    env = dict(os.environ)
+    for key, value in (dask.config.get("distributed.nanny.pre-spawn-environ", default={}) or {}).items():
+        if env.get(key) == str(value):
+            del env[key]
+    return env
+
+
 def render_group(manifest_text, out_dir, threads, strict, threads_on_host=None):
     """One task: `silimp batch` over some inputs' jobs, on the worker's own silimp, with `threads`
     threads (0: the host's cores shared among the worker threads the cluster has on it, from
@@ -44,7 +57,8 @@ def render_group(manifest_text, out_dir, threads, strict, threads_on_host=None):
         if strict:
             cmd.append("--strict")
         t0 = time.monotonic()
-        done = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent)
+        done = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent,
+                              env=_program_environment())
         seconds = time.monotonic() - t0
     if done.returncode not in (0, 1):
         raise RuntimeError(f"silimp batch exited with status {done.returncode}: {done.stderr.strip()}")
