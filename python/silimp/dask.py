@@ -2,10 +2,11 @@
 [--scheduler tcp://HOST:8786] [--workers N]` (docs/distributed.md).
 
 The manifest is `silimp batch`'s. `silimp batch --plan` checks it and groups its jobs still to do
-by input; each group becomes one Dask task, which runs `silimp batch` on the group's jobs on a
-worker. So each scene is loaded and prepared once, every output is written atomically, and the
-journal beside the outputs is batch's own: a killed run, or a worker lost mid-task (Dask runs its
-task again), resumes where it stopped, with no job written twice.
+by input; the groups are dealt, each whole, into a few Dask tasks per worker thread, and each task
+runs `silimp batch` on its jobs on a worker. So each scene is loaded and prepared once per task,
+every output is written atomically, and the journal beside the outputs is batch's own: a killed
+run, or a worker lost mid-task (Dask runs its task again), resumes where it stopped, with no job
+written twice.
 """
 import argparse
 import ctypes
@@ -38,7 +39,7 @@ def _program_environment():
     return env
 
 
-def render_group(manifest_text, out_dir, threads, strict, threads_on_host=None):
+def render_groups(manifest_text, out_dir, threads, strict, threads_on_host=None):
     """One task: `silimp batch` over some inputs' jobs, on the worker's own silimp, with `threads`
     threads (0: the host's cores shared among the worker threads the cluster has on it, from
     `threads_on_host`). Returns its status and stderr."""
@@ -156,7 +157,7 @@ def run(manifest, out_dir=None, client=None, threads=0, strict=False, progress=N
     # (With one worker thread in all there is nothing to share out: one task, one batch.)
     total = sum(threads_on_host.values())
     bins = 1 if total <= 1 else tasks_per_thread * total
-    futures = {client.submit(render_group, text, out_dir, threads, strict, threads_on_host, pure=False, retries=2,
+    futures = {client.submit(render_groups, text, out_dir, threads, strict, threads_on_host, pure=False, retries=2,
                              priority=c): ids
                for ids, c, text in pack(group_manifests(manifest, work), bins, cost)}
     lost, t0, jobs_done = {}, time.monotonic(), 0
