@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 import silimp
-from conftest import BINARY, SOURCE
+from conftest import SOURCE
 
 distributed = pytest.importorskip("distributed")
 

@@ -2,7 +2,6 @@
 # Theorem 1 against Monte Carlo, and the evaluator against OpenCASCADE's
 # own reading of the same files (occt_probe).
 import json
-import math
 import subprocess
 
 import numpy as np
