@@ -55,11 +55,20 @@ if(TARGET test_plotter)
   add_dependencies(test_plotter silimp silimp_cad_module)
 endif()
 
-# The installed package, used from outside (tests/package/install_and_use.cmake).
+# The installed package, used from outside (tests/package/install_and_use.cmake):
+# the example is built with the sanitizers the library has, and the Python
+# part runs when the module is built.
+set(_package_flags "")
+if(SILIMP_SANITIZE)
+  set(_package_flags "-fsanitize=${SILIMP_SANITIZE}")
+endif()
+set(_package_python "")
+if(SILIMP_PYTHON)
+  set(_package_python ${SILIMP_PYTHON_EXECUTABLE})
+endif()
 add_test(NAME Package.InstallAndUse COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
   -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_BINARY_DIR}/tests/package
-  "-DFLAGS=$<$<BOOL:${SILIMP_SANITIZE}>:-fsanitize=${SILIMP_SANITIZE}>"
-  "-DPYTHON=$<$<BOOL:${SILIMP_PYTHON}>:${SILIMP_PYTHON_EXECUTABLE}>"
+  "-DFLAGS=${_package_flags}" "-DPYTHON=${_package_python}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_use.cmake)
 set_tests_properties(Package.InstallAndUse PROPERTIES TIMEOUT 900)
 silimp_test(test_api api silimp::silimp silimp_occt)
