@@ -45,6 +45,15 @@ py::object optional(const std::optional<api::Vec3>& v) { return v ? py::object(v
 
 py::bytes bytes(const std::string& s) { return py::bytes(s); }
 
+// A line's or a stroke's entry: its kind, where it lies, and its points.
+py::dict placed(const std::string& kind, int object, int face) {
+  py::dict e;
+  e["kind"] = kind;
+  e["object"] = object;
+  e["face"] = face;
+  return e;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_silimp, m) {
@@ -161,10 +170,7 @@ PYBIND11_MODULE(_silimp, m) {
            [](const api::Drawing& d) {
              py::list out;
              for (api::Line& l : d.lines()) {
-               py::dict e;
-               e["kind"] = l.kind;
-               e["object"] = l.object;
-               e["face"] = l.face;
+               py::dict e = placed(l.kind, l.object, l.face);
                e["points"] = points(std::move(l.points));
                e["points3d"] = points(std::move(l.points3d));
                out.append(e);
@@ -228,10 +234,7 @@ PYBIND11_MODULE(_silimp, m) {
       .def("strokes", [](const api::Renderer& r) {
         py::list out;
         for (api::Stroke& s : r.strokes()) {
-          py::dict e;
-          e["kind"] = s.kind;
-          e["object"] = s.object;
-          e["face"] = s.face;
+          py::dict e = placed(s.kind, s.object, s.face);
           e["points"] = points(std::move(s.points));
           e["uv"] = points(std::move(s.uv));
           out.append(e);

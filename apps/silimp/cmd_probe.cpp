@@ -42,7 +42,7 @@ int runProbe(const ProbeOptions& o) {
     const Face* hit = nullptr;
     double pu = u, pv = v;
     for (auto it = first; it != last && !(hit && hit->inside(pu, pv)); ++it) {
-      const auto q = intoDomain(*it->second->surface, u, v);
+      const auto q = withinDomain(*it->second->surface, u, v);
       if (q && (!hit || it->second->inside(q->x(), q->y()))) {
         hit = it->second;
         pu = q->x();

@@ -57,13 +57,11 @@ def render_groups(manifest_text, out_dir, threads, strict, threads_on_host=None)
         cmd = [program(), "batch", manifest, "--out-dir", out_dir, "--threads", str(threads), "--quiet"]
         if strict:
             cmd.append("--strict")
-        t0 = time.monotonic()
         done = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=_die_with_parent,
                               env=_program_environment())
-        seconds = time.monotonic() - t0
     if done.returncode not in (0, 1):
         raise RuntimeError(f"silimp batch exited with status {done.returncode}: {done.stderr.strip()}")
-    return {"status": done.returncode, "stderr": done.stderr, "seconds": seconds}
+    return {"status": done.returncode, "stderr": done.stderr}
 
 
 class BadManifest(Exception):

@@ -27,7 +27,7 @@ std::array<double, 4> faceDomain(const Scene& scene, int object, int face) {
 SurfaceSample probe(const Scene& scene, int object, int face, double u, double v) {
   return guarded([&] {
     const ParametricSurface& s = *faceOf(scene, object, face).surface;
-    const auto q = intoDomain(s, u, v);
+    const auto q = withinDomain(s, u, v);
     if (!q) {
       const Domain d = s.domain();
       throw InputError(scene.path() + ": (" + std::to_string(u) + ", " + std::to_string(v) + ") outside face " +

@@ -87,7 +87,7 @@ Curvature ParametricSurface::curvatureAt(double u, double v) const {
   return Curvature{};
 }
 
-std::optional<Vec2> intoDomain(const ParametricSurface& s, double u, double v) {
+std::optional<Vec2> withinDomain(const ParametricSurface& s, double u, double v) {
   const Domain d = s.domain();
   const double slack = 1e-12 * std::max({1.0, std::abs(d.u1), std::abs(d.v1), std::abs(d.u0), std::abs(d.v0)});
   const auto fit = [slack](double& x, double lo, double hi, bool periodic) {

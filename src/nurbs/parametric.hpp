@@ -79,6 +79,6 @@ inline std::vector<double> spanEnds(const std::vector<double>& breaks, double lo
 
 // (u, v) in the surface's domain (to rounding: then clamped into it),
 // taken modulo the period in periodic directions; none when outside.
-std::optional<Vec2> intoDomain(const ParametricSurface& s, double u, double v);
+std::optional<Vec2> withinDomain(const ParametricSurface& s, double u, double v);
 
 }  // namespace silimp

@@ -257,7 +257,7 @@ occt::CadDocument document(const Case& c, const test::TempDir& dir) {
 
 // (u, v) of the converted OCCT face carried into a native face's domain:
 // the same parameters, less whole periods in periodic directions.
-Vec2 intoDomain(const Face& f, double u, double v) {
+Vec2 withinDomain(const Face& f, double u, double v) {
   const Domain d = f.surface->domain();
   const auto wrap = [](double x, double lo, double hi) {
     const double p = hi - lo, slack = 1e-12 * p;
@@ -317,7 +317,7 @@ TEST_P(CadFaces, NothingSkippedAndAgreesWithOcct) {
       for (int j = 0; j <= n; ++j) {
         // The box and a little around it.
         double u = u0 + (u1 - u0) * (-0.05 + 1.1 * i / n), v = v0 + (v1 - v0) * (-0.05 + 1.1 * j / n);
-        const Vec2 q = intoDomain(f, u, v);
+        const Vec2 q = withinDomain(f, u, v);
         const bool inDomain = d.contains(q.x(), q.y());
         // OCCT's state of the surface point: (u, v) or, in periodic
         // directions, the same point a period away.
