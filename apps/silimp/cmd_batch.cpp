@@ -333,7 +333,9 @@ int runBatch(const BatchOptions& b) {
           applyStyleOptions(p.options, scene);
           RenderOptions ro;
           ro.bufferScale = p.options.scale;
+          const ViewRequest own = viewOf(p.options, scene);
           renderer.emplace(std::move(scene), ro);
+          settleDensity(p.options, *renderer, own.width, own.height);
         } catch (...) {
           failAll(p.jobs, std::current_exception());
           continue;

@@ -58,7 +58,8 @@ int runRender(const RenderCliOptions& o) {
   ro.bufferScale = o.scale;
   ro.drawing = !plot;  // the plot is made from the visible pieces
   ro.progress = [&bar](std::string_view stage, double f) { bar(stage, f); };
-  const SceneRenderer renderer(std::move(scene), ro);
+  SceneRenderer renderer(std::move(scene), ro);
+  settleDensity(o, renderer, view.width, view.height);
   RenderResult r = renderer.render(view);
   r.ms.importance += renderer.preparation().importance;
   r.ms.strokes += renderer.preparation().strokes;

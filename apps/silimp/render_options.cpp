@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "io/scene_json.hpp"
 #include "render/cairo_output.hpp"
 #include "render/lines_json.hpp"
 #include "scene/colour.hpp"
@@ -66,6 +67,12 @@ void addRenderOptions(CLI::App& sub, RenderCliOptions& o) {
   sub.add_option("-o,--output", o.output,
                  "Picture to write: .svg, .pdf or .png (by extension); with --plot .svg or .hpgl")
       ->required();
+  addPictureOptions(sub, o);
+  sub.add_option("--lines-json", o.linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
+  addPlotOptions(sub, o.plot);
+}
+
+void addPictureOptions(CLI::App& sub, RenderCliOptions& o) {
   sub.add_option("--width", o.width,
                  "Picture width in pixels (scene: output.width); alone, the height follows the framed scene")
       ->check(numberIn(16, 16384));
@@ -82,6 +89,20 @@ void addRenderOptions(CLI::App& sub, RenderCliOptions& o) {
   sub.add_option("--fov", o.fov, "Vertical field of view in degrees (perspective)")->check(numberIn(1.0, 170.0));
   sub.add_option("--margin", o.margin, "Automatic framing: fraction of the frame left empty")
       ->check(numberIn(0.0, 0.45));
+  sub.add_option("--view-height", o.viewHeight,
+                 "Orthographic: the picture spans this height in scene units, instead of framing the scene "
+                 "(scene: camera.view_height)")
+      ->check(positiveNumber());
+  sub.add_option("--isocline-direction", o.isoclineDirection,
+                 "Importance strokes along isoclines of this fixed direction x,y,z (into the scene), made once "
+                 "for every view, instead of the view's own (scene: style.isocline_direction)");
+  sub.add_option("--density-camera", o.densityCamera,
+                 "A camera as a scene's JSON \"camera\" object, whose view of this picture's size sets the seed "
+                 "counts that follow the tone (silimp animate: its first frame)");
+  // A later one wins: a frame's options from `animate --cameras` follow the animation's own.
+  for (const char* name : {"--width", "--height", "--camera", "--dir", "--eye", "--target", "--up", "--fov", "--margin",
+                           "--view-height", "--isocline-direction", "--density-camera"})
+    sub.get_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub.add_option("--light", o.light, "Direction towards the (first) light x,y,z");
   sub.add_option("--kinds", o.kinds,
                  "Stroke kinds to draw, comma-separated: silhouette, boundary, crease, isocline, orthocline, "
@@ -138,9 +159,7 @@ void addRenderOptions(CLI::App& sub, RenderCliOptions& o) {
                  "Line colours: ink (each kind's), or file (the faces' colours from "
                  "STEP/IGES and objects[].color, else ink) (scene: style.color_source)")
       ->check(CLI::IsMember({"ink", "file"}));
-  sub.add_option("--lines-json", o.linesJson, "Also write the visible strokes as JSON (docs/rendering.md)");
   sub.add_option("--buffer-scale", o.scale, "Depth buffer resolution over the picture's")->check(numberIn(1, 4));
-  addPlotOptions(sub, o.plot);
 }
 
 ViewRequest viewOf(const RenderCliOptions& o, const Scene& scene) {
@@ -165,6 +184,7 @@ ViewRequest viewOf(const RenderCliOptions& o, const Scene& scene) {
   if (!o.up.empty()) c.up = parseVec3(o.up, "--up");
   if (o.fov) c.fovDegrees = *o.fov;
   if (o.margin) c.margin = *o.margin;
+  if (o.viewHeight) c.viewHeight = *o.viewHeight;
   return view;
 }
 
@@ -177,6 +197,11 @@ void applyStyleOptions(const RenderCliOptions& o, Scene& scene) {
   }
   Style& s = scene.style;
   if (!o.style.empty()) applyStylePreset(o.style, s);
+  if (!o.isoclineDirection.empty()) {
+    const Vec3 d = parseVec3(o.isoclineDirection, "--isocline-direction");
+    if (!(d.norm() > 0.0)) throw InputError("--isocline-direction: direction must not be zero");
+    s.isoclineDirection = d.normalized();
+  }
   if (o.isoclines) s.isoclines = *o.isoclines;
   if (o.orthoclines) s.orthoclines = *o.orthoclines;
   if (o.curvature) s.curvatureLines = *o.curvature;
@@ -233,10 +258,18 @@ RenderCliOptions preparationOptions(RenderCliOptions o) {
   o.up = none.up;
   o.fov = none.fov;
   o.margin = none.margin;
+  o.viewHeight = none.viewHeight;
   o.plot = none.plot;
   o.common = none.common;
   o.strict = none.strict;
   return o;
+}
+
+void settleDensity(const RenderCliOptions& o, SceneRenderer& renderer, int width, int height) {
+  if (o.densityCamera.empty() || renderer.keepsFixedStrokes()) return;
+  ViewRequest view{CameraSpec{}, width, height};
+  applyCameraJson(o.densityCamera, view.camera, "--density-camera");
+  renderer.keepDensityOf(view);
 }
 
 void checkOutputs(const RenderCliOptions& o) {

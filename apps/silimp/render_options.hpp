@@ -22,7 +22,9 @@ struct RenderCliOptions {
   std::optional<int> width, height;
   std::string camera;  // "", "orthographic" ("ortho"), "perspective" ("persp")
   std::string dir, eye, target, up, light;
-  std::optional<double> fov, margin;
+  std::optional<double> fov, margin, viewHeight;
+  std::string isoclineDirection;
+  std::string densityCamera;  // JSON camera object whose view settles the tone's seed counts
   std::string kinds;
   bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
@@ -41,14 +43,22 @@ struct RenderCliOptions {
 };
 
 // Declares INPUT, -o and the view, style and output options (not --threads,
-// --strict or --quiet, which the command adds).
+// --strict or --quiet, which the command adds)...
 void addRenderOptions(CLI::App& sub, RenderCliOptions& o);
+// ...of which these are the picture's own: size, view and style (the rest
+// are INPUT, -o, --lines-json and the plot's).
+void addPictureOptions(CLI::App& sub, RenderCliOptions& o);
 
 // The options over the scene's values: the picture's size and camera
 // (InputError unless the size is within 1 to 16384 pixels a side)...
 ViewRequest viewOf(const RenderCliOptions& o, const Scene& scene);
 // ...and the light and style, which a prepared scene depends on.
 void applyStyleOptions(const RenderCliOptions& o, Scene& scene);
+// With --density-camera, makes the renderer's fixed strokes with the seed
+// counts that give the tone in that camera's view of width x height (an
+// animation's first frame: SceneRenderer::keepDensityOf), unless the style
+// gives the counts.
+void settleDensity(const RenderCliOptions& o, SceneRenderer& renderer, int width, int height);
 // The options that applyStyleOptions and the preparation read: two pictures
 // whose options agree on these can share one prepared scene.
 RenderCliOptions preparationOptions(RenderCliOptions o);

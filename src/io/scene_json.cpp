@@ -147,7 +147,8 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
                        "background",       "colors",
                        "color_source",     "tone",
                        "preset",           "curved_shading",
-                       "jitter",           "normal_smoothing"});
+                       "jitter",           "normal_smoothing",
+                       "isocline_direction"});
   // A preset first: the other keys override it.
   if (j.contains("preset")) {
     const std::string name = string(j.at("preset"), where + ".preset");
@@ -214,6 +215,7 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
       fail(where + ".shading_direction", "expected \"orthocline\" or \"isocline\"");
     s.shadingIsoclines = d == "isocline";
   }
+  if (j.contains("isocline_direction")) s.isoclineDirection = direction(j.at("isocline_direction"), where + ".isocline_direction");
   if (j.contains("hidden")) {
     const std::string h = string(j.at("hidden"), where + ".hidden");
     if (h != "drop" && h != "dashed") fail(where + ".hidden", "expected \"drop\" or \"dashed\"");
@@ -245,7 +247,7 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
 
 void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
   if (!j.is_object()) fail(where, "expected an object");
-  checkKeys(j, where, {"projection", "direction", "eye", "target", "up", "fov", "margin"});
+  checkKeys(j, where, {"projection", "direction", "eye", "target", "up", "fov", "margin", "view_height"});
   if (j.contains("projection")) {
     const std::string p = string(j.at("projection"), where + ".projection");
     if (p == "orthographic")
@@ -266,6 +268,10 @@ void parseCamera(const json& j, CameraSpec& c, const std::string& where) {
   if (j.contains("margin")) {
     c.margin = number(j.at("margin"), where + ".margin");
     if (!(c.margin >= 0.0 && c.margin < 0.5)) fail(where + ".margin", "must lie in [0, 0.5)");
+  }
+  if (j.contains("view_height")) {
+    c.viewHeight = number(j.at("view_height"), where + ".view_height");
+    if (!(*c.viewHeight > 0.0 && std::isfinite(*c.viewHeight))) fail(where + ".view_height", "must be positive");
   }
   if (c.eye && c.target && (*c.eye - *c.target).norm() == 0.0) fail(where, "eye and target coincide");
 }
@@ -402,6 +408,18 @@ void applyStyleJson(const std::string& text, Style& style) {
     parseStyle(j, style, "style");
   } catch (const json::exception& e) {
     throw InputError(std::string("style: ") + e.what());
+  }
+}
+
+void applyCameraJson(const std::string& text, CameraSpec& camera, const std::string& where) {
+  applyCameraJson(parseJsonText(text, where), camera, where);
+}
+
+void applyCameraJson(const nlohmann::json& j, CameraSpec& camera, const std::string& where) {
+  try {
+    parseCamera(j, camera, where);
+  } catch (const json::exception& e) {
+    throw InputError(where + ": " + e.what());
   }
 }
 

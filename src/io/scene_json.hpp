@@ -24,6 +24,11 @@ void applySceneSettings(const nlohmann::json& settings, Scene& scene);
 // Throws InputError "style: <problem>"; `style` is then partly changed.
 void applyStyleJson(const std::string& text, Style& style);
 
+// Lays a scene's "camera" object, given as JSON text, over `camera`.
+// Throws InputError "<where>: <problem>".
+void applyCameraJson(const std::string& text, CameraSpec& camera, const std::string& where);
+void applyCameraJson(const nlohmann::json& camera, CameraSpec& spec, const std::string& where);
+
 // True for JSON whose top level has "objects" (a scene) rather than "faces".
 bool looksLikeSceneJson(const std::string& head);
 

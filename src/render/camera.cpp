@@ -130,6 +130,11 @@ Camera Camera::frame(const CameraSpec& spec, std::span<const std::span<const Vec
     c.oy_ = t.dot(c.up_) + 0.5 * (ylo + yhi);
     double s = std::max((xhi - xlo) / (width * m), (yhi - ylo) / (height * m));
     if (!(s > 0.0)) s = diag / std::max(width, height);
+    if (spec.viewHeight) {
+      if (!(*spec.viewHeight > 0.0 && std::isfinite(*spec.viewHeight)))
+        throw InputError("camera: view height must be a positive number");
+      s = *spec.viewHeight / height;
+    }
     c.orthoScale_ = s;
   } else {
     if (!(spec.fovDegrees > 0.0 && spec.fovDegrees < 179.0))

@@ -38,6 +38,9 @@ struct CameraSpec {
   std::optional<Vec3> eye, target, up;
   double fovDegrees = 35.0;       // perspective: vertical field of view
   double margin = 0.05;           // automatic framing: fraction of the frame left empty
+  // Orthographic: the world height the picture spans, fixed rather than
+  // framed (an animation keeps one scale over its frames).
+  std::optional<double> viewHeight;
 };
 
 struct Light {
@@ -82,6 +85,10 @@ struct Style {
   bool curvedShading = true;   // false: shading strokes only as hatching of flat faces (the technical style)
   double jitter = 0.0;         // > 0: lines wobble by up to this many pixels, keyed to each stroke (the sketch style)
   bool shadingIsoclines = false;  // shading strokes along isoclines instead of orthoclines
+  // Importance strokes along isoclines of this world direction (a view
+  // direction, into the scene) instead of each view's own: then they are
+  // made once and stay on the surface from view to view (animation).
+  std::optional<Vec3> isoclineDirection;
   HiddenStyle hidden = HiddenStyle::Drop;
   double lineWidth = 1.0;      // base stroke width in output pixels
   // Shading strokes and hatching are drawn at this share of lineWidth.

@@ -30,8 +30,9 @@ constexpr double kStrokeChordFraction = 5e-4;
 constexpr int kShadingGrid = 48;
 
 // What a family's strokes follow: f = N.d for a direction d (the view's, or
-// the main light's), or a field that needs none.
-enum class Towards { Nothing, View, Light };
+// a fixed one: the main light's, Style::isoclineDirection), or a field that
+// needs none.
+enum class Towards { Nothing, View, Fixed };
 
 // One family of seeded strokes: where its seeds go and how each is traced.
 struct Family {
@@ -41,7 +42,7 @@ struct Family {
   bool importanceStroke = true;                                     // threshold stop and length by importance apply
   FieldKind even = FieldKind::Isocline, odd = FieldKind::Isocline;  // fields of even- and odd-numbered seeds
   Towards towards = Towards::Nothing;
-  Vec3 light = Vec3::UnitZ();
+  Vec3 direction = Vec3::UnitZ();  // Towards::Fixed
 };
 
 bool byKindAndPart(const Stroke& a, const Stroke& b) {
@@ -97,6 +98,13 @@ class Generator {
       out.isoclines = seedCount(style_.isoclines, tone, false, targets);
       out.isoclineSeeds = placeSeeds(targets, out.isoclines, style_.placement, style_.seed, kIsoclineSeeds);
     }
+    if (style_.isoclines != 0 && style_.isoclineDirection) {
+      // Isoclines of a world direction: view-free, traced once here.
+      Family f = importanceIsoclines(out.isoclineSeeds);
+      f.towards = Towards::Fixed;
+      f.direction = *style_.isoclineDirection;  // into the scene, as a view's
+      traceFamily(f, nullptr, built);
+    }
     const std::vector<Family> families = fixedFamilies(tone);
     for (const Family& f : families) {
       if (f.stream == kShadingSeeds) out.orthoclines = static_cast<int>(f.seeds.size());
@@ -113,11 +121,8 @@ class Generator {
     std::vector<Stroke> built;
     if (!scene_.scene().objects.empty()) {
       built = silhouettes(view);
-      if (style_.isoclines != 0) {
-        Family f;
-        f.kind = StrokeKind::Isocline;
-        f.stream = kIsoclineSeeds;
-        f.seeds = fixed.isoclineSeeds;
+      if (style_.isoclines != 0 && !style_.isoclineDirection) {
+        Family f = importanceIsoclines(fixed.isoclineSeeds);
         f.towards = Towards::View;
         traceFamily(f, &view, built);
       }
@@ -126,6 +131,14 @@ class Generator {
   }
 
  private:
+  static Family importanceIsoclines(std::vector<Seed> seeds) {
+    Family f;
+    f.kind = StrokeKind::Isocline;
+    f.stream = kIsoclineSeeds;
+    f.seeds = std::move(seeds);
+    return f;
+  }
+
   std::span<const float> vertexImportance(const MeshPart& m) const {
     return m.importance ? std::span<const float>(m.importance->vertexNormalized) : std::span<const float>();
   }
@@ -416,8 +429,8 @@ class Generator {
       Family f = seeded(iso ? StrokeKind::Isocline : StrokeKind::Orthocline, targets, count, kShadingSeeds);
       f.importanceStroke = false;
       f.even = f.odd = iso ? FieldKind::Isocline : FieldKind::Orthocline;
-      f.towards = Towards::Light;
-      f.light = light->direction.normalized();
+      f.towards = Towards::Fixed;
+      f.direction = light->direction.normalized();
       families.push_back(std::move(f));
     }
     if (style_.curvatureLines > 0) {
@@ -554,8 +567,8 @@ class Generator {
     switch (f.towards) {
       case Towards::View:
         return view->projection == Projection::Orthographic ? view->direction : Vec3(-view->toViewer(s.p));
-      case Towards::Light:
-        return f.light;
+      case Towards::Fixed:
+        return f.direction;
       case Towards::Nothing:
         break;
     }

@@ -20,7 +20,8 @@ namespace silimp {
 // strokes (the lights are fixed in the scene), lines of curvature and
 // iso-parametric lines, finished (tone set), sorted by (kind, part, seed);
 // and the seeds of the importance strokes, which follow isoclines of the
-// view direction and so are traced per view.
+// view direction and so are traced per view (unless the style fixes their
+// direction, Style::isoclineDirection: then they are fixed strokes too).
 // Seed streams, one per stroke family (Rng streams, and Stroke::SeedTag).
 enum SeedStream : std::uint32_t { kIsoclineSeeds = 1, kShadingSeeds = 2, kCurvatureSeeds = 3, kIsoparametricSeeds = 4 };
 
