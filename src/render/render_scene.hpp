@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -68,6 +69,10 @@ struct RenderResult {
   // error: debug builds stop; release cuts them there and says so).
   int strokesCut = 0;
 };
+
+// Every part's framing vertices (SurfacePart::framing, a mesh's own), in
+// PartId order: what a camera is framed on before the view's tessellation.
+std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene);
 
 // Frames the camera on the parts' framing triangles, then tessellates each
 // face for the pixel size at its nearest point, and rasterises.

@@ -28,15 +28,6 @@ double finestPixel(const Camera& cam, std::span<const Vec3> pts) {
   return cam.pixelSize(std::isfinite(zmin) ? std::max(zmin, cam.nearDepth()) : cam.nearDepth());
 }
 
-// Every part's framing vertices, in PartId order.
-std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
-  std::vector<std::span<const Vec3>> v(scene.partCount());
-  for (const SurfacePart& p : scene.surfaces())
-    if (p.framing) v[p.id.index] = p.framing->positions;
-  for (const MeshPart& m : scene.meshes()) v[m.id.index] = m.data.mesh->positions;
-  return v;
-}
-
 bool finite(const StrokeVertex& v) {
   return v.p.allFinite() && v.n.allFinite() && v.uv.allFinite() && v.mesh.bary.allFinite();
 }
@@ -93,6 +84,14 @@ int cutAtNonFinite(std::vector<Stroke>& strokes) {
 }
 
 }  // namespace
+
+std::vector<std::span<const Vec3>> framingVertices(const PreparedScene& scene) {
+  std::vector<std::span<const Vec3>> v(scene.partCount());
+  for (const SurfacePart& p : scene.surfaces())
+    if (p.framing) v[p.id.index] = p.framing->positions;
+  for (const MeshPart& m : scene.meshes()) v[m.id.index] = m.data.mesh->positions;
+  return v;
+}
 
 SceneView prepareView(const PreparedScene& scene, const ViewRequest& request, const RenderOptions& options) {
   if (!(options.tessellationPixels > 0.0)) throw InputError("render: tessellation tolerance must be positive");
