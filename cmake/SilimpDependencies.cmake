@@ -11,6 +11,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf cairo
 
 # OpenImageIO: its CMake config needs openimageio-tools and Qt; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+# FFmpeg 5.1's libraries, for video out (a module: io/video/).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec>=59 libavformat>=59 libavutil libswscale)
 
 # OpenSubdiv: OpenSubdivConfig.cmake names static libraries Debian does not ship.
 find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)

@@ -5,7 +5,7 @@
 include(CMakePackageConfigHelpers)
 
 install(TARGETS silimp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS silimp_cad_module silimp_image_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/silimp)
+install(TARGETS silimp_cad_module silimp_image_module silimp_video_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/silimp)
 install(TARGETS silimp_shared EXPORT silimpTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

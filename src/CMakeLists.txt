@@ -44,6 +44,11 @@ add_library(silimp_image_module MODULE io/image/image_module.cpp)
 target_link_libraries(silimp_image_module PRIVATE silimp_core PkgConfig::OIIO)
 set_target_properties(silimp_image_module PROPERTIES OUTPUT_NAME silimp_image CXX_VISIBILITY_PRESET hidden)
 
+# FFmpeg's libraries (video files): a module, loaded only for a video.
+add_library(silimp_video_module MODULE io/video/video_module.cpp)
+target_link_libraries(silimp_video_module PRIVATE silimp_core PkgConfig::FFMPEG)
+set_target_properties(silimp_video_module PROPERTIES OUTPUT_NAME silimp_video CXX_VISIBILITY_PRESET hidden)
+
 # The public API (include/silimp/, docs/api.md): one shared library that
 # exports only it. The layers above are linked in privately, their symbols
 # kept out of the library's table, so users see neither Eigen nor OCCT.

@@ -32,12 +32,12 @@ silimp_test(test_prepared prepared silimp_prepared)
 silimp_test(test_strokes strokes silimp_strokes silimp_io)
 silimp_test(test_render render silimp_render silimp_io silimp_outline_check)
 silimp_test(test_plotter plotter silimp_plotter silimp_io)
-silimp_test(test_cli cli silimp_core)
+silimp_test(test_cli cli silimp_core PkgConfig::FFMPEG PkgConfig::CAIRO)
 if(TARGET test_io)
   add_dependencies(test_io silimp_cad_module)  # loadCad opens it
 endif()
 if(TARGET test_cli)
-  add_dependencies(test_cli silimp silimp_cad_module silimp_image_module)
+  add_dependencies(test_cli silimp silimp_cad_module silimp_image_module silimp_video_module)
   # Stand-ins for stale modules: built for the next ABI version, in a folder
   # that tests/cli/test_module.cpp hands the program as SILIMP_MODULE_DIR.
   foreach(_m cad image)

@@ -141,6 +141,37 @@ std::string drawingBytes(const Drawing& d, PictureFormat format) {
   return cairoPicture("drawing", format, d.width, d.height, [&](cairo_t* cr) { drawDrawing(d, format, cr); });
 }
 
+std::vector<std::uint8_t> drawingRgb(const Drawing& d) {
+  const int w = std::max(1, d.width), h = std::max(1, d.height);
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);  // a video has no transparency
+  cairo_paint(cr);
+  drawDrawing(d, PictureFormat::Png, cr);
+  cairo_status_t st = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(s);
+  if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+  std::vector<std::uint8_t> rgb;
+  if (st == CAIRO_STATUS_SUCCESS) {
+    rgb.resize(static_cast<std::size_t>(w) * h * 3);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    for (int y = 0; y < h; ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+      std::uint8_t* out = rgb.data() + static_cast<std::size_t>(y) * w * 3;
+      for (int x = 0; x < w; ++x) {  // RGB24: 0x00RRGGBB in a native-endian word
+        out[3 * x] = static_cast<std::uint8_t>(row[x] >> 16);
+        out[3 * x + 1] = static_cast<std::uint8_t>(row[x] >> 8);
+        out[3 * x + 2] = static_cast<std::uint8_t>(row[x]);
+      }
+    }
+  }
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS) throw InputError(std::string("drawing: cannot paint (") + cairo_status_to_string(st) + ")");
+  return rgb;
+}
+
 void writePdf(const Drawing& d, const std::string& path) {
   writeCairoPicture(path, PictureFormat::Pdf, d.width, d.height,
                     [&](cairo_t* cr) { drawDrawing(d, PictureFormat::Pdf, cr); });

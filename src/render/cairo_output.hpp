@@ -4,8 +4,10 @@
 // SVG). Plumbing (output of paper §4).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "render/drawing.hpp"
 
@@ -36,6 +38,10 @@ void writeCairoPicture(const std::string& path, PictureFormat format, int width,
 // A drawing's file in memory: the SVG text (render/svg_writer.hpp), or a
 // PDF or anti-aliased PNG through cairoPicture.
 std::string drawingBytes(const Drawing& drawing, PictureFormat format);
+
+// A drawing's pixels as its PNG paints them, on its background (white when
+// it has none): height rows of width packed 8-bit RGB (a video's frame).
+std::vector<std::uint8_t> drawingRgb(const Drawing& drawing);
 
 // The same files, through writeCairoPicture.
 void writePdf(const Drawing& drawing, const std::string& path);
