@@ -36,6 +36,8 @@ target_link_libraries(silimp_occt INTERFACE TKernel TKMath TKG2d TKG3d TKGeomBas
 
 if(SILIMP_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  # Animated WebP read back in the tests (FFmpeg 5.1 decodes no animated WebP).
+  pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 endif()
 if(SILIMP_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -95,6 +95,12 @@ for smooth in 0 3; do
     --isoclines 6000 --smooth-normals "$smooth"
 done
 
+# Orbits (docs/animation.md): 120 frames each, as animated WebP (about 1.3 MB).
+for s in dinner teapot; do
+  "$silimp" animate "$s/$s.json" -o "$out/orbit-$s.webp" --frames 120 --fps 24 --width 480 --height 480 --quiet
+  echo "$out/orbit-$s.webp"
+done
+
 # The newcomer's first picture: every shared file drawn by the bare command
 # at 512 px wide (the height follows), listed in docs/gallery/defaults.md.
 data=$here/../shared/data

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ make pkg-config
   libocct-data-exchange-dev libosd-dev libeigen3-dev libopenimageio-dev libcairo2-dev
   libtbb-dev libcli11-dev nlohmann-json3-dev libassimp-dev
-  libavcodec-dev libavformat-dev libswscale-dev ffmpeg
+  libavcodec-dev libavformat-dev libswscale-dev ffmpeg libwebp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
   librsvg2-bin poppler-utils)

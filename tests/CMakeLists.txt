@@ -32,7 +32,7 @@ silimp_test(test_prepared prepared silimp_prepared)
 silimp_test(test_strokes strokes silimp_strokes silimp_io)
 silimp_test(test_render render silimp_render silimp_io silimp_outline_check)
 silimp_test(test_plotter plotter silimp_plotter silimp_io)
-silimp_test(test_cli cli silimp_core PkgConfig::FFMPEG PkgConfig::CAIRO)
+silimp_test(test_cli cli silimp_core PkgConfig::FFMPEG PkgConfig::CAIRO PkgConfig::WEBPDEMUX)
 if(TARGET test_io)
   add_dependencies(test_io silimp_cad_module)  # loadCad opens it
 endif()

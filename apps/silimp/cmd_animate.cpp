@@ -170,7 +170,7 @@ int runAnimate(AnimateCliOptions& a) {
   if (!video) {
     if (!isFramePattern(o.output))
       throw InputError(o.output +
-                       ": expected a video (.mp4, .webm or .gif) or a frame pattern with one %d, such as "
+                       ": expected a video (.mp4, .webm, .gif or .webp) or a frame pattern with one %d, such as "
                        "frames/f%04d.svg");
     pictureFormatOf(o.output);
   }
@@ -309,14 +309,14 @@ int runAnimate(AnimateCliOptions& a) {
 }
 
 const CommandRegistration reg(
-    35, "animate", "Frames of an orbit or a camera path as numbered pictures or a video (MP4, WebM, GIF)",
+    35, "animate", "Frames of an orbit or a camera path as numbered pictures or a video (MP4, WebM, GIF, WebP)",
     [](CLI::App& sub) {
       auto a = std::make_shared<AnimateCliOptions>();
       RenderCliOptions& o = a->r;
       sub.add_option("INPUT", o.input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")
           ->required();
       sub.add_option("-o,--output", o.output,
-                     "A video (.mp4: H.264, .webm: VP9, .gif), or numbered pictures: a pattern with one %d "
+                     "A video (.mp4: H.264, .webm: VP9, .gif, .webp: animated WebP), or numbered pictures: a pattern with one %d "
                      "such as frames/f%04d.svg (.svg, .pdf or .png)")
           ->required();
       addPictureOptions(sub, o);

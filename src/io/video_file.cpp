@@ -27,6 +27,8 @@ const char* containerOf(VideoFormat f) {
       return "webm";
     case VideoFormat::Gif:
       return "gif";
+    case VideoFormat::Webp:
+      return "webp";
   }
   return "mp4";
 }
@@ -43,6 +45,7 @@ std::optional<VideoFormat> videoFormatOf(const std::string& path) {
   if (ext == ".mp4") return VideoFormat::Mp4;
   if (ext == ".webm") return VideoFormat::Webm;
   if (ext == ".gif") return VideoFormat::Gif;
+  if (ext == ".webp") return VideoFormat::Webp;
   return std::nullopt;
 }
 

@@ -1,4 +1,4 @@
-// Video files (MP4 with H.264, WebM with VP9, animated GIF) through FFmpeg's
+// Video files (MP4 with H.264, WebM with VP9, animated GIF and WebP) through FFmpeg's
 // libraries, in a module opened only when a video is written (like the
 // image module: FFmpeg loads many shared libraries).
 #pragma once
@@ -10,9 +10,9 @@
 
 namespace silimp {
 
-enum class VideoFormat { Mp4, Webm, Gif };
+enum class VideoFormat { Mp4, Webm, Gif, Webp };
 
-// From the path's extension (.mp4, .webm, .gif; any case); none otherwise.
+// From the path's extension (.mp4, .webm, .gif, .webp; any case); none otherwise.
 std::optional<VideoFormat> videoFormatOf(const std::string& path);
 
 class VideoWriter {

@@ -17,7 +17,8 @@ inline constexpr ModuleAbi kVideoModuleAbi{"silimp_video", 1};
 
 // No exception leaves these: kExitOk, kExitBadInput or kExitFailure
 // (core/error.hpp), with the message in *error.
-// Opens `path` for a video in `container` ("mp4": H.264, "webm": VP9, "gif")
+// Opens `path` for a video in `container` ("mp4": H.264, "webm": VP9, "gif",
+// "webp": animated WebP)
 // of w x h pixels at fps frames a second. quality in [0, 100] sets the
 // encoder's constant-quality level; colour 0 lets a GIF be grey only.
 SILIMP_MODULE_EXPORT int silimp_video_open(const char* path, const char* container, int w, int h, double fps,

@@ -16,6 +16,7 @@ extern "C" {
 #include <libavutil/imgutils.h>
 #include <libswscale/swscale.h>
 }
+#include <webp/demux.h>
 
 #include <chrono>
 #include <cmath>
@@ -170,6 +171,35 @@ Decoded decode(const std::string& path) {
   return d;
 }
 
+// An animated WebP through libwebp's own decoder (what FFmpeg's encoder
+// uses; FFmpeg 5.1 decodes no animated WebP): each frame as RGB.
+Decoded decodeWebp(const std::string& path) {
+  Decoded d;
+  const std::string bytes = slurp(path);
+  WebPData data{reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()};
+  WebPAnimDecoderOptions opt;
+  if (!WebPAnimDecoderOptionsInit(&opt)) return d;
+  opt.color_mode = MODE_RGBA;
+  WebPAnimDecoder* dec = WebPAnimDecoderNew(&data, &opt);
+  if (!dec) return d;
+  WebPAnimInfo info;
+  WebPAnimDecoderGetInfo(dec, &info);
+  d.codec = "webp";
+  d.width = static_cast<int>(info.canvas_width);
+  d.height = static_cast<int>(info.canvas_height);
+  while (WebPAnimDecoderHasMoreFrames(dec)) {
+    std::uint8_t* rgba = nullptr;
+    int timestamp = 0;
+    if (!WebPAnimDecoderGetNext(dec, &rgba, &timestamp)) break;
+    std::vector<std::uint8_t> rgb(static_cast<std::size_t>(d.width) * d.height * 3);
+    for (std::size_t i = 0; i < rgb.size() / 3; ++i)
+      for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+    d.frames.push_back(std::move(rgb));
+  }
+  WebPAnimDecoderDelete(dec);
+  return d;
+}
+
 // A PNG's pixels as RGB (Cairo reads it).
 std::vector<std::uint8_t> pngRgb(const std::string& path, int& w, int& h) {
   cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
@@ -206,7 +236,7 @@ TEST_P(AnimateVideo, ReadsBackWithItsFramesSizeAndPictures) {
   ASSERT_EQ(a.status, 0) << a.err;
   const RunResult p = runSilimp(small(t.file("f%d.png"), {"--frames", "8", "--fps", "12"}));
   ASSERT_EQ(p.status, 0) << p.err;
-  const Decoded d = decode(video);
+  const Decoded d = std::string(GetParam().ext) == "webp" ? decodeWebp(video) : decode(video);
   EXPECT_EQ(d.codec, GetParam().codec);
   EXPECT_EQ(d.width, 240);
   EXPECT_EQ(d.height, 200);
@@ -232,7 +262,7 @@ TEST_P(AnimateVideo, ReadsBackWithItsFramesSizeAndPictures) {
 
 INSTANTIATE_TEST_SUITE_P(All, AnimateVideo,
                          ::testing::Values(VideoCase{"mp4", "h264", 6.0}, VideoCase{"webm", "vp9", 6.0},
-                                           VideoCase{"gif", "gif", 3.0}),
+                                           VideoCase{"gif", "gif", 3.0}, VideoCase{"webp", "webp", 6.0}),
                          [](const auto& info) { return std::string(info.param.ext); });
 
 TEST(AnimateCli, InterruptedLeavesWholeFramesAndNoPartialFile) {

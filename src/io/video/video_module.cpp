@@ -82,6 +82,7 @@ const AVCodec* encoderFor(const std::string& container) {
     return avcodec_find_encoder(AV_CODEC_ID_VP9);
   }
   if (container == "gif") return avcodec_find_encoder(AV_CODEC_ID_GIF);
+  if (container == "webp") return avcodec_find_encoder_by_name("libwebp_anim");
   return nullptr;
 }
 
@@ -96,11 +97,11 @@ int silimp_video_open(const char* path, const char* container, int w, int h, dou
   try {
     auto v = std::make_unique<Video>();
     const std::string kind = container;
-    const bool gif = kind == "gif";
+    const bool gif = kind == "gif", webp = kind == "webp";
     v->width = w;
     v->height = h;
-    v->codedW = gif ? w : w + (w & 1);
-    v->codedH = gif ? h : h + (h & 1);
+    v->codedW = gif || webp ? w : w + (w & 1);  // H.264 and VP9 in 4:2:0 want even sizes
+    v->codedH = gif || webp ? h : h + (h & 1);
     int r = avformat_alloc_output_context2(&v->format, nullptr, container, path);
     if (r < 0 || !v->format) {
       *error = "no " + kind + " container in this FFmpeg (" + avError(r) + ")";
@@ -138,6 +139,10 @@ int silimp_video_open(const char* path, const char* container, int w, int h, dou
       av_opt_set_int(e->priv_data, "cpu-used", 4, 0);
       av_opt_set_int(e->priv_data, "row-mt", 1, 0);
     }
+    if (webp) {
+      av_opt_set_double(e->priv_data, "quality", 100.0 * q, 0);
+      av_opt_set_int(e->priv_data, "compression_level", 4, 0);
+    }
     if (v->format->oformat->flags & AVFMT_GLOBALHEADER) e->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     if ((r = avcodec_open2(e, codec, nullptr)) < 0) {
       *error = std::string("cannot open the ") + codec->name + " encoder (" + avError(r) + ")";
@@ -167,7 +172,11 @@ int silimp_video_open(const char* path, const char* container, int w, int h, dou
       *error = "cannot open for writing (" + avError(r) + ")";
       return silimp::kExitBadInput;
     }
-    if ((r = avformat_write_header(v->format, nullptr)) < 0) {
+    AVDictionary* muxing = nullptr;
+    if (gif || webp) av_dict_set(&muxing, "loop", "0", 0);  // play forever
+    r = avformat_write_header(v->format, &muxing);
+    av_dict_free(&muxing);
+    if (r < 0) {
       *error = "cannot write the header (" + avError(r) + ")";
       return silimp::kExitFailure;
     }
