@@ -344,5 +344,35 @@ TEST(AnimateCli, PathFramesFollowTheKeysAndRenderAsTheirCameras) {
   EXPECT_TRUE(slurp(t.file("p3.svg")) == slurp(t.file("r.svg")));
 }
 
+// The report over 1 degree steps: one entry per frame pair, shares of the
+// sampled length, and the means they give (the closed-form check of the
+// figures themselves is test_render's SphereOrbit).
+TEST(AnimateCli, CoherenceReportGivesEachFramePair) {
+  TempDir t;
+  const RunResult a = runSilimp(
+      small(t.file("f%d.svg"), {"--orbit", "5", "--frames", "6", "--coherence-report", t.file("coherence.json")}));
+  ASSERT_EQ(a.status, 0) << a.err;
+  const json r = json::parse(slurp(t.file("coherence.json")));
+  ASSERT_EQ(r.at("pairs").size(), 5u);
+  EXPECT_GT(r.at("samples").get<int>(), 1000);
+  double drawn = 0.0, traced = 0.0;
+  for (const json& p : r.at("pairs")) {
+    EXPECT_EQ(p.at("to").get<int>(), p.at("from").get<int>() + 1);
+    for (const char* k : {"drawn", "traced"}) {
+      EXPECT_GE(p.at(k).get<double>(), 0.0);
+      EXPECT_LE(p.at(k).get<double>(), 1.0);
+    }
+    drawn += p.at("drawn").get<double>();
+    traced += p.at("traced").get<double>();
+  }
+  EXPECT_NEAR(r.at("mean_drawn").get<double>(), drawn / 5, 1e-12);
+  EXPECT_NEAR(r.at("mean_traced").get<double>(), traced / 5, 1e-12);
+  EXPECT_NEAR(r.at("flicker").get<double>(), (drawn - traced) / 5, 1e-12);
+  // The camera moves, so some visibility changes; a frame pair flips far
+  // less than all of it at 1 degree.
+  EXPECT_GT(traced, 0.0);
+  EXPECT_LT(drawn / 5, 0.1);
+}
+
 }  // namespace
 }  // namespace silimp::test
