@@ -19,6 +19,24 @@ struct Probe {
   int part;        // the point's part (PartId index)
   int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
   double ownReach;  // depth gap up to which the point's own mesh does not hide it
+  const TriMesh* mesh = nullptr;  // a mesh point's mesh and triangle
+  int triangle = -1;
+
+  // Another sheet of the point's own surface: a primitive of its part, facing
+  // the other way, that is not a triangle next to the mesh triangle the point
+  // lies on (those meet it at the point's own fold, within a pixel).
+  // Another sheet of the point's own surface: a primitive of its part, facing
+  // the other way, that is not a triangle next to the mesh triangle the point
+  // lies on (those meet it at the point's own edges, where facing flips).
+  bool otherSheet(int prim) const {
+    if (facing == 0 || buf.partOf(prim) != part || (buf.frontFacing(prim) ? 1 : -1) == facing) return false;
+    if (!mesh) return true;
+    const Eigen::Vector3i &a = mesh->triangles[buf.sourceTriangle(prim)], &b = mesh->triangles[triangle];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (a[i] == b[j]) return false;
+    return true;
+  }
 
   // True when the buffer at buffer coordinates (bx, by) holds a surface
   // nearer than the point, which the point does not lie on: the pixel's
@@ -74,8 +92,7 @@ struct Probe {
     if (!buf.inside(x, y)) return false;
     const int prim = buf.primitive(x, y);
     if (prim < 0) return false;
-    return buf.partOf(prim) == part && (buf.frontFacing(prim) ? 1 : -1) != facing &&
-           buf.planeDepth(prim, bx, by) < z - tolZ;
+    return otherSheet(prim) && buf.planeDepth(prim, bx, by) < z - tolZ;
   }
 
   // Whether primitive `prim` hides the point at (bx, by); `pixelDepth` is
@@ -89,7 +106,7 @@ struct Probe {
     // The own surface, the other sheet of a fold: whatever the distance.
     const int primPart = buf.partOf(prim);
     if (dz < ownReach && primPart == part) return false;
-    if (facing != 0 && primPart == part && (buf.frontFacing(prim) ? 1 : -1) != facing) return true;
+    if (otherSheet(prim)) return true;
     if (!reliable) return false;
     // Distance from the point to the primitive's plane: the depth gap times
     // the cosine of the plane's tilt. A point of the buffer's own surface
@@ -123,13 +140,21 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
   const double pix = cam.pixelSize(sp.depth) / s;  // world size of a buffer pixel here
 
   const double cosView = n.dot(cam.toViewer(p));
-  // Facing rules only for smooth faces (whose tessellation is off the
+  // Smooth faces face as their normal does (their tessellation is off the
   // surface by up to its tolerance); mesh strokes lie on the very triangles
-  // rasterised, and their interpolated normals need not match those.
-  const int facing =
-      kind == StrokeKind::Silhouette || sample.partKind == PartKind::Mesh ? 0 : (cosView > 0.0 ? 1 : -1);
-  const Probe probe{buffer, sp.depth, pix, 0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.part.index,
-                    facing, sample.ownReach};
+  // rasterised, so they face as their triangle does (their interpolated
+  // normals need not match it).
+  int facing = 0;
+  const TriMesh* mesh = sample.meshTriangle >= 0 ? sample.mesh : nullptr;
+  if (kind != StrokeKind::Silhouette && sample.partKind == PartKind::Surface) {
+    facing = cosView > 0.0 ? 1 : -1;
+  } else if (kind != StrokeKind::Silhouette && mesh) {
+    const Eigen::Vector3i& t = mesh->triangles[sample.meshTriangle];
+    const Vec3& a = mesh->positions[t[0]];
+    facing = (mesh->positions[t[1]] - a).cross(mesh->positions[t[2]] - a).dot(cam.toViewer(p)) > 0.0 ? 1 : -1;
+  }
+  const Probe probe{buffer,    sp.depth, pix,  0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.part.index,
+                    facing,    sample.ownReach, mesh, sample.meshTriangle};
   // The image of the normal: outward across the outline at a fold.
   Vec2 out = Vec2::Zero();
   if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
@@ -267,8 +292,12 @@ class Splitter {
     const auto& P = st_.points;
     const int last = static_cast<int>(P.size()) - 1;
     const StrokeParam q = paramAt(g, std::max(last, 1));
-    const StrokeSample s = last <= 0 ? segmentSample(P[0], P[0], 0.0, st_.kind, st_.part, kind_, reach_)
-                                     : segmentSample(P[q.i], P[q.i + 1], q.t, st_.kind, st_.part, kind_, reach_);
+    StrokeSample s = last <= 0 ? segmentSample(P[0], P[0], 0.0, st_.kind, st_.part, kind_, reach_)
+                               : segmentSample(P[q.i], P[q.i + 1], q.t, st_.kind, st_.part, kind_, reach_);
+    if (mesh_) {
+      s.mesh = mesh_->mesh;
+      s.meshTriangle = (last <= 0 || q.t < 0.5 ? P[q.i] : P[q.i + 1]).mesh.triangle;
+    }
     return sampleVisible(buf_, s);
   }
 

@@ -37,6 +37,11 @@ struct StrokeSample {
   PartId part;
   PartKind partKind = PartKind::Surface;
   double ownReach = 0.0;
+  // Mesh points off silhouettes: their mesh and the triangle they lie on,
+  // whose facing (as the buffer rasterised it) is theirs. Unset: no facing
+  // rule (silhouettes, points on no triangle).
+  const TriMesh* mesh = nullptr;
+  int meshTriangle = -1;
 };
 
 // Whether a stroke point is seen. The depth of whatever the buffer holds at
