@@ -316,7 +316,8 @@ const CommandRegistration reg(
       sub.add_option("INPUT", o.input, "Scene JSON, or a STEP, IGES, IRIT (.itd), surface JSON, mesh or teapot file")
           ->required();
       sub.add_option("-o,--output", o.output,
-                     "A video (.mp4: H.264, .webm: VP9, .gif, .webp: animated WebP), or numbered pictures: a pattern with one %d "
+                     "A video (.mp4: H.264, .webm: VP9, .gif, .webp: animated WebP), or numbered pictures: a pattern "
+                     "with one %d "
                      "such as frames/f%04d.svg (.svg, .pdf or .png)")
           ->required();
       addPictureOptions(sub, o);

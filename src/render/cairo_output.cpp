@@ -168,7 +168,8 @@ std::vector<std::uint8_t> drawingRgb(const Drawing& d) {
     }
   }
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(std::string("drawing: cannot paint (") + cairo_status_to_string(st) + ")");
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw InputError(std::string("drawing: cannot paint (") + cairo_status_to_string(st) + ")");
   return rgb;
 }
 

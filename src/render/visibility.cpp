@@ -12,12 +12,12 @@ namespace {
 
 struct Probe {
   const DepthBuffer& buf;
-  double z;        // the point's depth
-  double pix;      // world size of a buffer pixel at that depth
-  double tolZ;     // depth difference always accepted (rounding)
-  double tolPerp;  // distance from a buffer surface within which the point lies on it, beyond its tessellation's
-  int part;        // the point's part (PartId index)
-  int facing;      // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
+  double z;         // the point's depth
+  double pix;       // world size of a buffer pixel at that depth
+  double tolZ;      // depth difference always accepted (rounding)
+  double tolPerp;   // distance from a buffer surface within which the point lies on it, beyond its tessellation's
+  int part;         // the point's part (PartId index)
+  int facing;       // +1 the point faces the viewer, -1 away, 0 either (silhouettes)
   double ownReach;  // depth gap up to which the point's own mesh does not hide it
   const TriMesh* mesh = nullptr;  // a mesh point's mesh and triangle
   int triangle = -1;
@@ -153,8 +153,9 @@ bool sampleVisible(const DepthBuffer& buffer, const StrokeSample& sample) {
     const Vec3& a = mesh->positions[t[0]];
     facing = (mesh->positions[t[1]] - a).cross(mesh->positions[t[2]] - a).dot(cam.toViewer(p)) > 0.0 ? 1 : -1;
   }
-  const Probe probe{buffer,    sp.depth, pix,  0.02 * pix + 1e-6 * std::abs(sp.depth), 0.05 * pix, sample.part.index,
-                    facing,    sample.ownReach, mesh, sample.meshTriangle};
+  const Probe probe{buffer,     sp.depth,           pix,    0.02 * pix + 1e-6 * std::abs(sp.depth),
+                    0.05 * pix, sample.part.index,  facing, sample.ownReach,
+                    mesh,       sample.meshTriangle};
   // The image of the normal: outward across the outline at a fold.
   Vec2 out = Vec2::Zero();
   if (kind == StrokeKind::Silhouette || (facing < 0 && std::abs(cosView) < 0.3)) {
@@ -343,7 +344,8 @@ class Splitter {
       v.mesh = meshPointAt(*mesh_, v.p, a.mesh.triangle, b.mesh.triangle);
     } else {
       const double bu = unwrap(a.uv.x(), b.uv.x(), wrapU_), bv = unwrap(a.uv.y(), b.uv.y(), wrapV_);
-      v.uv = Vec2(rewrap(a.uv.x() + t * (bu - a.uv.x()), u0_, wrapU_), rewrap(a.uv.y() + t * (bv - a.uv.y()), v0_, wrapV_));
+      v.uv = Vec2(rewrap(a.uv.x() + t * (bu - a.uv.x()), u0_, wrapU_),
+                  rewrap(a.uv.y() + t * (bv - a.uv.y()), v0_, wrapV_));
     }
     v.importance = static_cast<float>(a.importance + t * (b.importance - a.importance));
     v.tone = static_cast<float>(a.tone + t * (b.tone - a.tone));
@@ -397,7 +399,7 @@ class Splitter {
   PartKind kind_;
   const DepthBuffer& buf_;
   const VisibilityOptions& o_;
-  const MeshReach* reach_;  // mesh silhouettes: their mesh's reach
+  const MeshReach* reach_;                      // mesh silhouettes: their mesh's reach
   const Face* face_ = nullptr;                  // surface strokes: their face
   const ParametricSurface* surface_ = nullptr;  // and its surface
   const MeshData* mesh_ = nullptr;              // mesh strokes: their mesh
