@@ -127,6 +127,12 @@ int silimp_video_open(const char* path, const char* container, int w, int h, dou
     e->framerate = rate;
     e->pix_fmt = gif ? (colour ? AV_PIX_FMT_RGB8 : AV_PIX_FMT_GRAY8) : AV_PIX_FMT_YUV420P;
     e->gop_size = 60;
+    // The same file for the same frames: no dates or random IDs in it, and
+    // encoder threads fixed (libvpx's output follows their count). x264's
+    // output still varies from run to run (docs/animation.md).
+    e->flags |= AV_CODEC_FLAG_BITEXACT;
+    e->thread_count = 2;
+    v->format->flags |= AVFMT_FLAG_BITEXACT;
     const double q = std::clamp(quality, 0, 100) / 100.0;
     if (kind == "mp4") {
       av_opt_set(e->priv_data, "preset", "fast", 0);
