@@ -117,6 +117,17 @@ TEST(AnimateCli, SameBytesOnOneAndTwoThreads) {
     ASSERT_GT(a.size(), 1000u);
     EXPECT_TRUE(a == slurp(t.file("two/f" + std::to_string(k) + ".png"))) << "frame " << k;
   }
+  // Videos whose encoders are deterministic (not libx264: docs/animation.md).
+  for (const char* ext : {"webm", "gif", "webp"}) {
+    for (const char* threads : {"1", "2"}) {
+      const RunResult r =
+          runSilimp(small(t.file(std::string("v") + threads + "." + ext), {"--frames", "4", "--threads", threads}));
+      ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const std::string one = slurp(t.file(std::string("v1.") + ext));
+    ASSERT_GT(one.size(), 1000u);
+    EXPECT_TRUE(one == slurp(t.file(std::string("v2.") + ext))) << ext;
+  }
 }
 
 // A video as FFmpeg reads it: codec, size, and each frame as RGB.
