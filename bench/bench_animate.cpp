@@ -51,9 +51,7 @@ std::string scenePath() {
 const Scene& scene() {
   static const Scene s = [] {
     Scene s = loadScene(scenePath());
-    const CameraSpec c = cameraSpecFor(s, s.camera);
-    s.style.isoclineDirection =
-        c.eye && c.target ? Vec3((*c.target - *c.eye).normalized()) : c.direction.value_or(defaultViewDirection());
+    s.style.isoclineDirection = sceneViewDirection(s, s.camera);
     return s;
   }();
   return s;

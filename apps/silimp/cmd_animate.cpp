@@ -111,17 +111,6 @@ RenderCliOptions withCamera(RenderCliOptions o, const CameraSpec& c, int width, 
   return o;
 }
 
-// The direction the importance strokes' isoclines follow when none is given:
-// the scene's own view direction (the 3/4 view from above-front unless its
-// camera says otherwise), before a view turns to the shape's front.
-Vec3 sceneViewDirection(const Scene& scene, const CameraSpec& requested) {
-  const CameraSpec c = cameraSpecFor(scene, requested);
-  if (c.eye && c.target) return (*c.target - *c.eye).normalized();
-  if (c.direction) return c.direction->normalized();
-  if (c.eye) return (scene.bounds().center() - *c.eye).normalized();
-  return defaultViewDirection();
-}
-
 // What a frame leaves once drawn: a video's pixels, and the visibility of
 // the interior strokes for the coherence report.
 struct FrameOut {

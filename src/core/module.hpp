@@ -45,6 +45,17 @@ std::filesystem::path codeDirectory();
 // naming the module file (and, on a mismatch, both versions).
 void* moduleSymbol(const ModuleAbi& abi, const char* symbol);
 
+// The same as a function pointer of type Fn; the ModuleError starts with
+// what needs the module ("video files need FFmpeg's libraries").
+template <typename Fn>
+Fn moduleEntry(const ModuleAbi& abi, const char* symbol, const std::string& need) {
+  try {
+    return reinterpret_cast<Fn>(moduleSymbol(abi, symbol));
+  } catch (const ModuleError& e) {
+    throw ModuleError(need + ": " + e.what());
+  }
+}
+
 }  // namespace silimp
 
 SILIMP_MODULE_EXPORT int silimp_module_abi_version();

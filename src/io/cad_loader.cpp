@@ -9,11 +9,8 @@ namespace silimp {
 namespace {
 
 decltype(&silimp_cad_read) cadReader() {
-  try {
-    return reinterpret_cast<decltype(&silimp_cad_read)>(moduleSymbol(kCadModuleAbi, "silimp_cad_read"));
-  } catch (const ModuleError& e) {
-    throw ModuleError(std::string("STEP and IGES files need the CAD module: ") + e.what());
-  }
+  return moduleEntry<decltype(&silimp_cad_read)>(kCadModuleAbi, "silimp_cad_read",
+                                                 "STEP and IGES files need the CAD module");
 }
 
 }  // namespace

@@ -12,11 +12,7 @@ namespace {
 
 template <typename Fn>
 Fn symbol(const char* name) {
-  try {
-    return reinterpret_cast<Fn>(moduleSymbol(kImageModuleAbi, name));
-  } catch (const ModuleError& e) {
-    throw ModuleError(std::string("image files need OpenImageIO: ") + e.what());
-  }
+  return moduleEntry<Fn>(kImageModuleAbi, name, "image files need OpenImageIO");
 }
 
 }  // namespace
@@ -30,8 +26,8 @@ void writeImageFile(const std::string& path, const FloatImage& image, PixelType 
   for (const auto& c : image.channels) names.push_back(c.c_str());
   writeAtomically(path, [&](const std::string& tmp) {
     std::string error;
-    if (write(tmp.c_str(), image.width, image.height, static_cast<int>(names.size()), names.data(),
-              image.pixels.data(), static_cast<int>(type), &error) != kExitOk)
+    if (write(tmp.c_str(), image.width, image.height, static_cast<int>(names.size()), names.data(), image.pixels.data(),
+              static_cast<int>(type), &error) != kExitOk)
       throw InputError(path + ": " + error);
   });
 }

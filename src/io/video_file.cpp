@@ -12,11 +12,7 @@ namespace {
 
 template <typename Fn>
 Fn symbol(const char* name) {
-  try {
-    return reinterpret_cast<Fn>(moduleSymbol(kVideoModuleAbi, name));
-  } catch (const ModuleError& e) {
-    throw ModuleError(std::string("video files need FFmpeg's libraries: ") + e.what());
-  }
+  return moduleEntry<Fn>(kVideoModuleAbi, name, "video files need FFmpeg's libraries");
 }
 
 const char* containerOf(VideoFormat f) {

@@ -82,6 +82,14 @@ AnimationFrames orbitFrames(const PreparedScene& scene, const ViewRequest& base,
   return out;
 }
 
+Vec3 sceneViewDirection(const Scene& scene, const CameraSpec& requested) {
+  const CameraSpec c = cameraSpecFor(scene, requested);
+  if (c.eye && c.target) return (*c.target - *c.eye).normalized();
+  if (c.direction) return c.direction->normalized();
+  if (c.eye) return (scene.bounds().center() - *c.eye).normalized();
+  return defaultViewDirection();
+}
+
 AnimationFrames pathFrames(const PreparedScene& scene, const ViewRequest& base, const CameraPath& path, int frames) {
   if (frames < 1) throw InputError("path: give at least one frame");
   AnimationFrames out;

@@ -34,6 +34,12 @@ struct AnimationFrames {
 // orbit's ends. Frame times are k / fps.
 AnimationFrames orbitFrames(const PreparedScene& scene, const ViewRequest& base, const Orbit& orbit, double fps);
 
+// The direction an animation's importance strokes follow isoclines of when
+// the style gives none (Style::isoclineDirection): the scene's own view
+// direction for `requested` (its camera's, else the 3/4 view from
+// above-front for its up axis), before a view turns to the shape's front.
+Vec3 sceneViewDirection(const Scene& scene, const CameraSpec& requested);
+
 // `frames` cameras at even times over the path (frames >= 2; 1: its start).
 AnimationFrames pathFrames(const PreparedScene& scene, const ViewRequest& base, const CameraPath& path, int frames);
 

@@ -33,11 +33,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 std::string dinner() { return sourcePath("scenes/dinner/dinner.json"); }
 
 // The picture options of the small, quick dinner animations: also `render`'s.

@@ -23,11 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 const char* kSpheres = R"({"faces": [{"type": "sphere", "radius": 1},
   {"type": "torus", "center": [2.5, 0, 0], "major": 0.8, "minor": 0.25}]})";
 

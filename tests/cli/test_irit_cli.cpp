@@ -23,11 +23,6 @@ namespace fs = std::filesystem;
 
 std::string irit(const std::string& stem) { return sharedData("cad/irit/" + stem + ".itd"); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 TEST(IritCli, RendersTheB58WithFiniteNumbers) {
   SILIMP_NEED_SHARED_DATA();
   TempDir t;

@@ -34,11 +34,6 @@ using nlohmann::json;
 
 std::string scenePath(const std::string& rel) { return sourcePath("scenes/" + rel); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 // Everything in the folder except `keep`.

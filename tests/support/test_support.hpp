@@ -39,6 +39,9 @@ Spawned spawnSilimp(const std::vector<std::string>& args, const std::string& err
 bool stillRunning(Spawned& s);
 void signalAndWait(Spawned& s, int sig);
 
+// A file's bytes (empty if it cannot be read).
+std::string slurp(const std::string& path);
+
 // Width and height from a PNG's IHDR chunk ({-1, -1} if it is not a PNG).
 std::pair<int, int> pngSize(const std::string& path);
 
