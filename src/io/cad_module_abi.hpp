@@ -11,8 +11,9 @@
 namespace silimp {
 
 // Up by one whenever silimp_cad_read's signature or the layout of what it
-// fills changes: CadModel, Face, the nurbs surfaces, trims and curves.
-inline constexpr ModuleAbi kCadModuleAbi{"silimp_cad", 1};
+// fills changes: CadModel, Face, the nurbs surfaces (their virtual tables
+// too), trims and curves.
+inline constexpr ModuleAbi kCadModuleAbi{"silimp_cad", 2};
 
 }  // namespace silimp
 

@@ -17,6 +17,13 @@ struct SurfaceDerivs {
   Vec3 suu = Vec3::Zero(), suv = Vec3::Zero(), svv = Vec3::Zero();
 };
 
+// Position and partial derivatives up to third order: what the derivatives
+// of the curvatures need (feature lines: ridges, suggestive contours).
+struct SurfaceJet3 {
+  SurfaceDerivs d;
+  Vec3 suuu = Vec3::Zero(), suuv = Vec3::Zero(), suvv = Vec3::Zero(), svvv = Vec3::Zero();
+};
+
 // Unit normal N = S_u x S_v / |S_u x S_v| and its partials.
 struct NormalFrame {
   Vec3 n = Vec3::UnitZ();

@@ -11,6 +11,31 @@ void ParametricSurface::derivsGrid(std::span<const double> us, std::span<const d
     for (std::size_t a = 0; a < us.size(); ++a) out[b * us.size() + a] = derivs(us[a], vs[b], order);
 }
 
+SurfaceJet3 ParametricSurface::jet3(double u, double v) const {
+  SurfaceJet3 j;
+  j.d = derivs(u, v, 2);
+  const Domain dom = domain();
+  // Central differences of the second derivatives, step h in each
+  // direction, shifted inside at the domain's ends.
+  const auto step = [](double x, double lo, double hi, double& a, double& b) {
+    const double h = 1e-5 * (hi - lo);
+    a = x - h;
+    b = x + h;
+    if (a < lo) a = lo, b = std::min(hi, lo + 2.0 * h);
+    if (b > hi) b = hi, a = std::max(lo, hi - 2.0 * h);
+  };
+  double ua, ub, va, vb;
+  step(u, dom.u0, dom.u1, ua, ub);
+  step(v, dom.v0, dom.v1, va, vb);
+  const SurfaceDerivs pu = derivs(ub, v, 2), mu = derivs(ua, v, 2);
+  const SurfaceDerivs pv = derivs(u, vb, 2), mv = derivs(u, va, 2);
+  j.suuu = (pu.suu - mu.suu) / (ub - ua);
+  j.suuv = (pu.suv - mu.suv) / (ub - ua);
+  j.suvv = (pv.suv - mv.suv) / (vb - va);
+  j.svvv = (pv.svv - mv.svv) / (vb - va);
+  return j;
+}
+
 SurfacePoint ParametricSurface::evaluate(double u, double v) const {
   SurfacePoint sp;
   sp.d = derivs(u, v, 2);

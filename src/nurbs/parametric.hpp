@@ -27,6 +27,10 @@ class ParametricSurface {
   // zero when order is 1).
   virtual SurfaceDerivs derivs(double u, double v, int order = 2) const = 0;
   virtual Vec3 point(double u, double v) const { return derivs(u, v, 1).p; }
+  // Derivatives up to third order. The default differentiates the second
+  // derivatives numerically (central differences, one-sided at the domain's
+  // ends), for surfaces whose evaluator stops at second order; NURBS are exact.
+  virtual SurfaceJet3 jet3(double u, double v) const;
 
   // out[b * us.size() + a] = derivs(us[a], vs[b], order). Implementations
   // reuse basis rows across the grid; the default calls derivs().

@@ -199,6 +199,51 @@ Vec3 NurbsSurface::point(double u, double v) const {
   return d.p;
 }
 
+SurfaceJet3 NurbsSurface::jet3(double u, double v) const {
+  const Domain dom = domain();
+  u = clampTo(u, dom.u0, dom.u1);
+  v = clampTo(v, dom.v0, dom.v1);
+  const int su = findSpan(ku_, pu_, nu_, u), sv = findSpan(kv_, pv_, nv_, v);
+  // Basis derivatives to order 3 (orders above the degree are zero).
+  const int P = pu_ + 1, Q = pv_ + 1;
+  double bu[4 * (kMaxDegree + 1)] = {}, bv[4 * (kMaxDegree + 1)] = {};
+  basisDerivsAny(ku_, pu_, su, u, std::min(3, pu_), bu);
+  basisDerivsAny(kv_, pv_, sv, v, std::min(3, pv_), bv);
+  // Homogeneous A^(k,l) for k + l <= 3: a[k][l].
+  Vec4 a[4][4];
+  for (auto& row : a)
+    for (Vec4& x : row) x = Vec4::Zero();
+  for (int i = 0; i < P; ++i) {
+    const Vec4* row = &hp_[static_cast<std::size_t>(su - pu_ + i) * nv_ + (sv - pv_)];
+    Vec4 t[4] = {Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero()};
+    for (int j = 0; j < Q; ++j)
+      for (int l = 0; l < 4; ++l) t[l] += bv[l * Q + j] * row[j];
+    for (int k = 0; k < 4; ++k)
+      for (int l = 0; k + l < 4; ++l) a[k][l] += bu[k * P + i] * t[l];
+  }
+  // S^(k,l) = (A^(k,l) - sum over (i,j) != (0,0) of C(k,i) C(l,j) w^(i,j) S^(k-i,l-j)) / w,
+  // in increasing total order so that every S on the right is known.
+  static constexpr double C[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
+  Vec3 S[4][4];
+  const double w = a[0][0][3];
+  for (int order = 0; order <= 3; ++order)
+    for (int k = order; k >= 0; --k) {
+      const int l = order - k;
+      Vec3 x = a[k][l].head<3>();
+      for (int i = 0; i <= k; ++i)
+        for (int j = 0; j <= l; ++j)
+          if (i + j > 0) x -= C[k][i] * C[l][j] * a[i][j][3] * S[k - i][l - j];
+      S[k][l] = x / w;
+    }
+  SurfaceJet3 r;
+  r.d = {S[0][0], S[1][0], S[0][1], S[2][0], S[1][1], S[0][2]};
+  r.suuu = S[3][0];
+  r.suuv = S[2][1];
+  r.suvv = S[1][2];
+  r.svvv = S[0][3];
+  return r;
+}
+
 namespace {
 
 // The per-point half of derivsGrid: with the v-contracted rows R (three

@@ -42,6 +42,8 @@ class NurbsSurface : public ParametricSurface {
   bool periodicV() const override { return periodicV_; }
   SurfaceDerivs derivs(double u, double v, int order = 2) const override;
   Vec3 point(double u, double v) const override;
+  // Exact: the basis to third order and the rational quotient rule.
+  SurfaceJet3 jet3(double u, double v) const override;
   void derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
                   int order = 2) const override;
   Box3 bounds() const override;

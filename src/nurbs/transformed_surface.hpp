@@ -18,6 +18,11 @@ class TransformedSurface : public ParametricSurface {
   bool periodicV() const override { return inner_->periodicV(); }
   SurfaceDerivs derivs(double u, double v, int order = 2) const override { return apply(inner_->derivs(u, v, order)); }
   Vec3 point(double u, double v) const override { return xf_ * inner_->point(u, v); }
+  SurfaceJet3 jet3(double u, double v) const override {
+    SurfaceJet3 j = inner_->jet3(u, v);
+    const Mat3 L = xf_.linear();
+    return {apply(j.d), L * j.suuu, L * j.suuv, L * j.suvv, L * j.svvv};
+  }
   void derivsGrid(std::span<const double> us, std::span<const double> vs, std::span<SurfaceDerivs> out,
                   int order = 2) const override {
     inner_->derivsGrid(us, vs, out, order);
