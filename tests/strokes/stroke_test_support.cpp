@@ -1,5 +1,6 @@
 #include "stroke_test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/rng.hpp"
@@ -170,6 +171,24 @@ SceneImportance handMadeImportance(const Scene& scene) {
     }
   }
   return imp;
+}
+
+double totalLength(const std::vector<std::vector<StrokeVertex>>& lines) {
+  double len = 0.0;
+  for (const auto& l : lines)
+    for (std::size_t i = 1; i < l.size(); ++i) len += (l[i].p - l[i - 1].p).norm();
+  return len;
+}
+
+double distanceToLines(const Vec3& p, const std::vector<std::vector<StrokeVertex>>& lines) {
+  double best = INFINITY;
+  for (const auto& l : lines)
+    for (std::size_t i = 0; i + 1 < l.size(); ++i) {
+      const Vec3 a = l[i].p, b = l[i + 1].p;
+      const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+      best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+  return best;
 }
 
 }  // namespace silimp::test

@@ -11,6 +11,7 @@
 #include "mesh/trimesh.hpp"
 #include "nurbs/face.hpp"
 #include "scene/scene.hpp"
+#include "strokes/stroke.hpp"
 
 namespace silimp::test {
 
@@ -27,6 +28,10 @@ inline void PrintTo(const SurfaceCase& c, std::ostream* os) { *os << c.name; }
 NurbsSurface randomRationalSurface(std::uint64_t seed);
 
 Face makeFace(NurbsSurface s, bool reversed = false);
+
+// The 3-D length of polylines, and the distance from p to the nearest of their chords.
+double totalLength(const std::vector<std::vector<StrokeVertex>>& lines);
+double distanceToLines(const Vec3& p, const std::vector<std::vector<StrokeVertex>>& lines);
 
 // A trim from loops of curves (polylines to 1e-7 on the face's surface).
 std::shared_ptr<Trim> makeTrim(const Face& face, const std::vector<std::vector<NurbsCurve2>>& loops);

@@ -26,13 +26,6 @@ ViewSpec persp(const Vec3& eye, const Vec3& target) {
   return v;
 }
 
-double totalLength(const std::vector<std::vector<StrokeVertex>>& lines) {
-  double len = 0.0;
-  for (const auto& l : lines)
-    for (std::size_t i = 1; i < l.size(); ++i) len += (l[i].p - l[i - 1].p).norm();
-  return len;
-}
-
 // Orthographic: the great circle orthogonal to d. Perspective from an eye
 // at distance D: the tangent cone's circle, (p - c).(p - eye) = 0, on the
 // plane at r^2 / D from the centre towards the eye.
@@ -58,7 +51,7 @@ TEST(SurfaceSilhouette, SphereSilhouettesAreTheExpectedCircles) {
         EXPECT_NEAR(silhouetteFunction(view, f.surface->evaluate(v.uv.x(), v.uv.y())), 0.0, 1e-9);
       }
     // The whole circle, once (chords are a little shorter than the arc).
-    EXPECT_NEAR(totalLength(lines), 2 * M_PI * std::sqrt(r * r - offset * offset), 1e-3);
+    EXPECT_NEAR(test::totalLength(lines), 2 * M_PI * std::sqrt(r * r - offset * offset), 1e-3);
   }
 }
 
@@ -70,16 +63,7 @@ void expectComplete(const Face& f, const ViewSpec& view, const std::vector<std::
   const Domain d = s.domain();
   const int n = 160;
   auto g = [&](double u, double v) { return silhouetteFunction(view, s.evaluate(u, v)); };
-  auto distance = [&](const Vec3& q) {
-    double best = 1e300;
-    for (const auto& l : lines)
-      for (std::size_t i = 0; i + 1 < l.size(); ++i) {
-        const Vec3 a = l[i].p, b = l[i + 1].p;
-        const double t = std::clamp((q - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-        best = std::min(best, (a + t * (b - a) - q).norm());
-      }
-    return best;
-  };
+  auto distance = [&](const Vec3& q) { return test::distanceToLines(q, lines); };
   int crossings = 0;
   for (int j = 1; j < n; ++j) {
     const double v = d.v0 + d.height() * j / n;
