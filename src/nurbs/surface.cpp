@@ -209,20 +209,35 @@ SurfaceJet3 NurbsSurface::jet3(double u, double v) const {
   double bu[4 * (kMaxDegree + 1)] = {}, bv[4 * (kMaxDegree + 1)] = {};
   basisDerivsAny(ku_, pu_, su, u, std::min(3, pu_), bu);
   basisDerivsAny(kv_, pv_, sv, v, std::min(3, pv_), bv);
-  // Homogeneous A^(k,l) for k + l <= 3: a[k][l].
+  // Homogeneous A^(k,l) for k + l <= 3: a[k][l], of S - o with o the span's
+  // first pole. The third-derivative sums cancel strongly (basis entries
+  // ~ 1/span^3); on the poles' differences from o, each rounded once, their
+  // rounding scales with the span's extent, not with the distance from the
+  // origin.
+  const Vec4& h0 = hp_[static_cast<std::size_t>(su - pu_) * nv_ + (sv - pv_)];
+  const Vec3 o = h0.head<3>() / h0[3];
   Vec4 a[4][4];
   for (auto& row : a)
     for (Vec4& x : row) x = Vec4::Zero();
   for (int i = 0; i < P; ++i) {
     const Vec4* row = &hp_[static_cast<std::size_t>(su - pu_ + i) * nv_ + (sv - pv_)];
     Vec4 t[4] = {Vec4::Zero(), Vec4::Zero(), Vec4::Zero(), Vec4::Zero()};
-    for (int j = 0; j < Q; ++j)
-      for (int l = 0; l < 4; ++l) t[l] += bv[l * Q + j] * row[j];
+    for (int j = 0; j < Q; ++j) {
+      const Vec4& h = row[j];
+      Vec4 q;
+      if (rational_)  // w P - w o in one rounding
+        q << std::fma(-h[3], o.x(), h[0]), std::fma(-h[3], o.y(), h[1]), std::fma(-h[3], o.z(), h[2]), h[3];
+      else
+        q << h[0] - o.x(), h[1] - o.y(), h[2] - o.z(), 1.0;
+      for (int l = 0; l < 4; ++l) t[l] += bv[l * Q + j] * q;
+    }
     for (int k = 0; k < 4; ++k)
       for (int l = 0; k + l < 4; ++l) a[k][l] += bu[k * P + i] * t[l];
   }
   // S^(k,l) = (A^(k,l) - sum over (i,j) != (0,0) of C(k,i) C(l,j) w^(i,j) S^(k-i,l-j)) / w,
   // in increasing total order so that every S on the right is known.
+  // Polynomial surfaces take A directly, as derivs() does: their w^(i,j) are
+  // rounding noise, which the quotient would multiply by |S|.
   static constexpr double C[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
   Vec3 S[4][4];
   const double w = a[0][0][3];
@@ -230,13 +245,16 @@ SurfaceJet3 NurbsSurface::jet3(double u, double v) const {
     for (int k = order; k >= 0; --k) {
       const int l = order - k;
       Vec3 x = a[k][l].head<3>();
-      for (int i = 0; i <= k; ++i)
-        for (int j = 0; j <= l; ++j)
-          if (i + j > 0) x -= C[k][i] * C[l][j] * a[i][j][3] * S[k - i][l - j];
-      S[k][l] = x / w;
+      if (rational_) {
+        for (int i = 0; i <= k; ++i)
+          for (int j = 0; j <= l; ++j)
+            if (i + j > 0) x -= C[k][i] * C[l][j] * a[i][j][3] * S[k - i][l - j];
+        x /= w;
+      }
+      S[k][l] = x;
     }
   SurfaceJet3 r;
-  r.d = {S[0][0], S[1][0], S[0][1], S[2][0], S[1][1], S[0][2]};
+  r.d = {S[0][0] + o, S[1][0], S[0][1], S[2][0], S[1][1], S[0][2]};
   r.suuu = S[3][0];
   r.suuv = S[2][1];
   r.suvv = S[1][2];

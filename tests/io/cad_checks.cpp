@@ -3,11 +3,13 @@
 #include <BRepBuilderAPI_NurbsConvert.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
+#include <Geom_BSplineSurface.hxx>
 #include <Geom_Surface.hxx>
 #include <Precision.hxx>
 #include <TopoDS.hxx>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -67,6 +69,62 @@ EvalError compareEvaluation(const TopoDS_Face& converted, const Face& native, do
         const SurfacePoint sp = native.surface->evaluate(u, v);
         const double c = std::clamp(sp.f.n.dot(cr.normalized()), -1.0, 1.0);
         err.normal = std::max(err.normal, std::acos(c));
+      }
+      ++err.samples;
+    }
+  return err;
+}
+
+namespace {
+
+// t moved to `margin` past each knot it comes within `margin` of (knots
+// ascending: a cluster pushes it past the cluster), then kept in [lo, hi].
+double offKnots(double t, const std::vector<double>& knots, double margin, double lo, double hi) {
+  for (double k : knots) {
+    if (std::abs(t - k) >= margin) continue;
+    t = k + margin <= hi ? k + margin : k - margin;
+  }
+  return std::clamp(t, lo, hi);
+}
+
+std::vector<double> occtKnots(const Handle(Geom_Surface) & s, bool inU) {
+  std::vector<double> out;
+  const Handle(Geom_BSplineSurface) b = Handle(Geom_BSplineSurface)::DownCast(s);
+  if (b.IsNull()) return out;
+  const int n = inU ? b->NbUKnots() : b->NbVKnots();
+  for (int i = 1; i <= n; ++i) out.push_back(inU ? b->UKnot(i) : b->VKnot(i));
+  return out;
+}
+
+}  // namespace
+
+ThirdDerivError compareThirdDerivatives(const TopoDS_Face& converted, const Face& native, double scale, int n) {
+  ThirdDerivError err;
+  const Handle(Geom_Surface) s = BRep_Tool::Surface(converted);
+  const Domain box = sampleBox(native);
+  std::vector<double> ku = native.surface->breaksU(), kv = native.surface->breaksV();
+  for (double k : occtKnots(s, true)) ku.push_back(k);
+  for (double k : occtKnots(s, false)) kv.push_back(k);
+  std::sort(ku.begin(), ku.end());
+  std::sort(kv.begin(), kv.end());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = offKnots(box.u0 + box.width() * (i + 0.5) / n, ku, 1e-6 * box.width(), box.u0, box.u1);
+      const double v = offKnots(box.v0 + box.height() * (j + 0.5) / n, kv, 1e-6 * box.height(), box.v0, box.v1);
+      gp_Pnt p;
+      gp_Vec du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv;
+      s->D3(u, v, p, du, dv, duu, dvv, duv, duuu, dvvv, duuv, duvv);
+      const SurfaceJet3 jet = native.surface->jet3(u, v);
+      const Vec3 ref[4] = {vec(duuu.XYZ()), vec(duuv.XYZ()), vec(duvv.XYZ()), vec(dvvv.XYZ())};
+      const Vec3 got[4] = {jet.suuu, jet.suuv, jet.suvv, jet.svvv};
+      double s3 = std::max({vec(duu.XYZ()).norm(), vec(duv.XYZ()).norm(), vec(dvv.XYZ()).norm(), 1e-3 * scale});
+      for (int k = 0; k < 4; ++k) s3 = std::max(s3, ref[k].norm());
+      double worst = 0.0;
+      for (int k = 0; k < 4; ++k) worst = std::max(worst, (got[k] - ref[k]).norm() / s3);
+      if (!(worst <= err.worst) && !std::isnan(err.worst)) {  // a NaN stays
+        err.worst = worst;
+        err.u = u;
+        err.v = v;
       }
       ++err.samples;
     }

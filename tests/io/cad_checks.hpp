@@ -26,6 +26,19 @@ struct EvalError {
 // derivative errors to max(|S_u|, |S_v|).
 EvalError compareEvaluation(const TopoDS_Face& converted, const Face& native, double scale, int n = 6);
 
+struct ThirdDerivError {
+  double worst = 0;     // worst relative error of S_uuu, S_uuv, S_uvv, S_vvv
+  double u = 0, v = 0;  // where
+  int samples = 0;
+};
+// Native jet3 against Geom_Surface::D3 of the converted face on compareEvaluation's
+// grid, each sample moved off the knots of either surface by 1e-6 of the grid's
+// extent (third derivatives jump there, and each side picks its own). Errors
+// relative to the largest third derivative, at least the largest second one
+// and 1e-3 `scale` (the face's size): on nearly flat faces both fall to the
+// rounding that either evaluator makes in its sums of poles.
+ThirdDerivError compareThirdDerivatives(const TopoDS_Face& converted, const Face& native, double scale, int n = 6);
+
 struct ClassifyResult {
   int checked = 0, skipped = 0, disagree = 0;
   std::string first;  // the first disagreement, for the failure message

@@ -1,7 +1,7 @@
 // occt::readCad on every CAD file in ../shared/data/cad against OCCT's own
 // reading of the same shape: face counts and boxes, evaluation, trims
 // (BRepTopAdaptor_FClass2d), areas and enclosed volumes (BRepGProp),
-// adjacency, names and colours, units.
+// adjacency, names and colours, units, third derivatives.
 #include <BRepBndLib.hxx>
 #include <BRepTools.hxx>
 #include <BndLib_AddSurface.hxx>
@@ -284,8 +284,8 @@ void checkColoursAreTheFilesOwn(const Loaded& l, const CadFile& param) {
   EXPECT_EQ(coloured > 0, !colours.empty());
 }
 
-// Each test case runs in its own process under CTest: two cases per file,
-// so that the file is read twice, not once per check.
+// Each test case runs in its own process under CTest: three cases per file,
+// so that the file is read three times, not once per check.
 TEST_P(CadRead, GeometryMatchesOcct) {
   const Loaded& l = file();
   checkFaceCounts(l, GetParam());
@@ -300,6 +300,17 @@ TEST_P(CadRead, TopologyAndAttributes) {
   checkTrimLoopsAreOrientedAndClosed(l);
   checkNeighboursShareTheirEdges(l);
   checkColoursAreTheFilesOwn(l, GetParam());
+}
+
+// Third derivatives (the curvature derivatives' input) against OCCT's D3 of
+// the converted faces.
+TEST_P(CadRead, ThirdDerivativesMatchOcct) {
+  const Loaded& l = file();
+  for (const Face& f : l.model.faces) {
+    const test::ThirdDerivError e =
+        test::compareThirdDerivatives(l.occtConverted(f.sourceIndex), f, test::faceDiagonal(f));
+    EXPECT_LE(e.worst, 1e-9) << "face " << f.sourceIndex << " at (" << e.u << ", " << e.v << ")";
+  }
 }
 
 std::string fileName(const ::testing::TestParamInfo<CadFile>& info) {

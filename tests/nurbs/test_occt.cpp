@@ -1,5 +1,5 @@
 // Our evaluator against OpenCASCADE's on the same surfaces: positions and
-// derivatives (Geom_BSplineSurface::D2), normals and principal curvatures
+// derivatives (Geom_BSplineSurface::D2, D3), normals and principal curvatures
 // (GeomLProp_SLProps). OCCT is an independent implementation.
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_BSplineSurface.hxx>
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "families.hpp"
 #include "nurbs/differential.hpp"
@@ -59,6 +60,16 @@ Handle(Geom_BSplineSurface) toOcct(const NurbsSurface& s) {
   return new Geom_BSplineSurface(poles, weights, u.knots, v.knots, u.mults, v.mults, s.degreeU(), s.degreeV());
 }
 
+// The surface in OCCT, or null with a test failure saying why OCCT refused it.
+Handle(Geom_BSplineSurface) occtOrFailure(const NurbsSurface& s) {
+  try {
+    return toOcct(s);
+  } catch (const Standard_Failure& e) {
+    ADD_FAILURE() << "OCCT rejected the surface: " << e.GetMessageString();
+    return {};
+  }
+}
+
 Vec3 v3(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
 Vec3 v3(const gp_Pnt& v) { return {v.X(), v.Y(), v.Z()}; }
 Vec3 v3(const gp_Dir& v) { return {v.X(), v.Y(), v.Z()}; }
@@ -67,12 +78,8 @@ class OcctAgreement : public testing::TestWithParam<Family> {};
 
 TEST_P(OcctAgreement, DerivativesNormalsAndCurvatures) {
   const NurbsSurface s = GetParam().make();
-  Handle(Geom_BSplineSurface) g;
-  try {
-    g = toOcct(s);
-  } catch (const Standard_Failure& e) {
-    FAIL() << "OCCT rejected the surface: " << e.GetMessageString();
-  }
+  const Handle(Geom_BSplineSurface) g = occtOrFailure(s);
+  ASSERT_FALSE(g.IsNull());
   double gu0, gu1, gv0, gv1;
   g->Bounds(gu0, gu1, gv0, gv1);
   const Domain d = s.domain();
@@ -113,6 +120,55 @@ TEST_P(OcctAgreement, DerivativesNormalsAndCurvatures) {
     ++compared;
   }
   EXPECT_GT(compared, 100);
+}
+
+// True when t is at least `margin` from every knot: third derivatives jump
+// at knots, and there the two evaluators may take different sides.
+bool awayFromKnots(double t, const std::vector<double>& knots, double margin) {
+  for (double k : knots)
+    if (std::abs(t - k) < margin) return false;
+  return true;
+}
+
+// jet3 against Geom_BSplineSurface::D3, and its lower orders against derivs().
+TEST_P(OcctAgreement, ThirdDerivativesMatchD3) {
+  const NurbsSurface s = GetParam().make();
+  const Handle(Geom_BSplineSurface) g = occtOrFailure(s);
+  ASSERT_FALSE(g.IsNull());
+  Rng rng(73);
+  const Domain d = s.domain();
+  const double scale = s.bounds().diagonal();
+  int compared = 0;
+  while (compared < 300) {
+    const double u = rng.uniform(d.u0, d.u1), v = rng.uniform(d.v0, d.v1);
+    if (!awayFromKnots(u, s.knotsU(), 1e-6 * d.width()) || !awayFromKnots(v, s.knotsV(), 1e-6 * d.height())) continue;
+    gp_Pnt P;
+    gp_Vec Du, Dv, Duu, Dvv, Duv, Duuu, Dvvv, Duuv, Duvv;
+    g->D3(u, v, P, Du, Dv, Duu, Dvv, Duv, Duuu, Dvvv, Duuv, Duvv);
+    const SurfaceJet3 j = s.jet3(u, v);
+    const SurfaceDerivs e = s.derivs(u, v, 2);
+    const double s1 = std::max({e.su.norm(), e.sv.norm(), 1e-3 * scale});
+    const double s2 = std::max({e.suu.norm(), e.suv.norm(), e.svv.norm(), 1e-3 * scale});
+    const double s3 = std::max({j.suuu.norm(), j.suuv.norm(), j.suvv.norm(), j.svvv.norm(), 1e-3 * scale});
+    // The same quantities as derivs(), by another summation: equal to rounding.
+    EXPECT_LE((j.d.p - e.p).norm(), 1e-14 * std::max(scale, e.p.norm())) << u << " " << v;
+    EXPECT_LE((j.d.su - e.su).norm(), 1e-13 * s1);
+    EXPECT_LE((j.d.sv - e.sv).norm(), 1e-13 * s1);
+    EXPECT_LE((j.d.suu - e.suu).norm(), 1e-13 * s2);
+    EXPECT_LE((j.d.suv - e.suv).norm(), 1e-13 * s2);
+    EXPECT_LE((j.d.svv - e.svv).norm(), 1e-13 * s2);
+    EXPECT_LE((j.d.p - v3(P)).norm(), 1e-10 * scale) << u << " " << v;
+    EXPECT_LE((j.d.su - v3(Du)).norm(), 1e-10 * s1);
+    EXPECT_LE((j.d.sv - v3(Dv)).norm(), 1e-10 * s1);
+    EXPECT_LE((j.d.suu - v3(Duu)).norm(), 1e-10 * s2);
+    EXPECT_LE((j.d.suv - v3(Duv)).norm(), 1e-10 * s2);
+    EXPECT_LE((j.d.svv - v3(Dvv)).norm(), 1e-10 * s2);
+    EXPECT_LE((j.suuu - v3(Duuu)).norm(), 1e-9 * s3) << "S_uuu at " << u << " " << v;
+    EXPECT_LE((j.suuv - v3(Duuv)).norm(), 1e-9 * s3) << "S_uuv at " << u << " " << v;
+    EXPECT_LE((j.suvv - v3(Duvv)).norm(), 1e-9 * s3) << "S_uvv at " << u << " " << v;
+    EXPECT_LE((j.svvv - v3(Dvvv)).norm(), 1e-9 * s3) << "S_vvv at " << u << " " << v;
+    ++compared;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, OcctAgreement, testing::ValuesIn(test::allFamilies()),
