@@ -1,0 +1,169 @@
+#include "strokes/feature_lines.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nurbs/curvature_derivatives.hpp"
+#include "strokes/zero_set.hpp"
+
+namespace silimp {
+namespace {
+
+// Default thresholds, in units of the scene's diagonal: suggestive contours
+// where D_w k_r / |w| >= this / diagonal^2, ridges and valleys where the
+// dominant curvature >= this / diagonal (a radius of at most a tenth of it).
+constexpr double kSuggestiveThreshold = 4.0;
+constexpr double kRidgeThreshold = 10.0;
+
+// Principal curvatures against the outward normal, larger first, with their
+// derivatives along their own directions.
+struct Principal {
+  double kmax = 0, kmin = 0, dmax = 0, dmin = 0;
+  Vec2 dirMax = Vec2::Zero(), dirMin = Vec2::Zero();  // in (u, v), unit in 3-D
+  Vec3 tMax = Vec3::Zero(), tMin = Vec3::Zero();
+  bool valid = false;
+};
+
+Principal outwardPrincipal(const Face& face, const SurfaceJet3& j) {
+  const CurvatureDerivatives cd = curvatureDerivatives(j);
+  const Curvature& c = cd.c;
+  if (!face.reversed) return {c.k1, c.k2, cd.dk1, cd.dk2, c.dir1, c.dir2, c.t1, c.t2, cd.valid};
+  // Against -N every curvature changes sign, and so does their order.
+  return {-c.k2, -c.k1, -cd.dk2, -cd.dk1, c.dir2, c.dir1, c.t2, c.t1, cd.valid};
+}
+
+// The extrema of one principal curvature along its own lines: D_t k = 0,
+// a field without a sign of its own (t has none).
+class RidgeField : public FaceField {
+ public:
+  RidgeField(const Face& face, bool valleys, const FeatureOptions& o) : face_(face), valleys_(valleys), o_(o) {}
+
+  FieldValue at(const Vec2& uv, const SurfacePoint&) const override {
+    const Principal p = principal(uv);
+    if (!p.valid) return {0.0, Vec3::Zero(), false};
+    return valleys_ ? FieldValue{p.dmax, p.tMax} : FieldValue{p.dmin, p.tMin};
+  }
+  double tolerance() const override { return 1e-11 / (o_.size * o_.size); }
+  bool filters() const override { return true; }
+
+  // Dominant (valleys: concave, kmax > |kmin|; ridges: convex, -kmin >
+  // |kmax|), strong enough, and a maximum (valleys) or minimum (ridges)
+  // along the line: the field's slope along t, differenced.
+  bool keep(const Vec2& uv, const SurfacePoint&) const override {
+    const Principal p = principal(uv);
+    if (!p.valid) return false;
+    const double k = valleys_ ? p.kmax : p.kmin, other = valleys_ ? p.kmin : p.kmax;
+    if (!(std::abs(k) > std::abs(other)) || (valleys_ ? k <= 0.0 : k >= 0.0)) return false;
+    if (std::abs(k) < o_.ridgeThreshold) return false;
+    const Vec2 dir = valleys_ ? p.dirMax : p.dirMin;
+    const Vec3 t = valleys_ ? p.tMax : p.tMin;
+    const double h = std::min(1e-4 * o_.size, 1e-2 / std::abs(k));  // 3-D step
+    const Domain dom = face_.surface->domain();
+    const Vec2 a = dom.clamp(uv + h * dir), b = dom.clamp(uv - h * dir);
+    const Principal pa = principal(a), pb = principal(b);
+    if (!pa.valid || !pb.valid) return false;
+    const FieldValue fa = valleys_ ? FieldValue{pa.dmax, pa.tMax} : FieldValue{pa.dmin, pa.tMin};
+    const FieldValue fb = valleys_ ? FieldValue{pb.dmax, pb.tMax} : FieldValue{pb.dmin, pb.tMin};
+    const double slope = alignedValue(fa, t) - alignedValue(fb, t);
+    return valleys_ ? slope < 0.0 : slope > 0.0;
+  }
+
+ private:
+  Principal principal(const Vec2& uv) const { return outwardPrincipal(face_, face_.surface->jet3(uv.x(), uv.y())); }
+
+  const Face& face_;
+  bool valleys_;
+  const FeatureOptions& o_;
+};
+
+// The radial curvature in DeCarlo's sign (convex positive: minus ours
+// against the outward normal).
+class SuggestiveField : public FaceField {
+ public:
+  SuggestiveField(const Face& face, const ViewSpec& view, const FeatureOptions& o)
+      : face_(face),
+        view_(view),
+        o_(o),
+        sign_(face.reversed ? 1.0 : -1.0),
+        cosAngle_(std::cos(o.suggestiveAngleDegrees * M_PI / 180.0)) {}
+
+  FieldValue at(const Vec2& uv, const SurfacePoint&) const override {
+    const RadialCurvature r = radial(uv);
+    if (!r.valid) return {0.0, Vec3::Zero(), false};
+    return {sign_ * r.kr};
+  }
+  double tolerance() const override { return 1e-11 / o_.size; }
+  bool filters() const override { return true; }
+
+  // Front-facing, at least the angle from facing the viewer, and growing
+  // strongly enough towards the contour.
+  bool keep(const Vec2& uv, const SurfacePoint&) const override {
+    const RadialCurvature r = radial(uv);
+    if (!r.valid) return false;
+    const double facing = -sign_ * r.nDotV;  // outward N . towards the viewer
+    if (!(facing > 0.0) || facing > cosAngle_) return false;
+    const double growth = sign_ * r.dwkr / r.wNorm;
+    return growth > 0.0 && growth >= o_.suggestiveThreshold;
+  }
+
+  // Patches whose normals all face away, or all lie within the angle of
+  // facing the viewer, hold none (in perspective the cone is widened by the
+  // angle the patch's box subtends from the eye).
+  bool mayHold(const PatchBounds& pb) const override {
+    if (!(pb.cone.halfAngle < 0.5 * M_PI)) return true;
+    Vec3 towards = -view_.direction;
+    double widen = 0.0;
+    if (view_.projection == Projection::Perspective) {
+      const Vec3 c = pb.box.center();
+      const double radius = 0.5 * (pb.box.hi - pb.box.lo).norm(), dist = (view_.eye - c).norm();
+      if (!(dist > radius)) return true;
+      towards = (view_.eye - c) / dist;
+      widen = std::asin(radius / dist);
+    }
+    const Vec3 axis = face_.reversed ? Vec3(-pb.cone.axis) : pb.cone.axis;
+    const double angle = std::acos(std::clamp(axis.dot(towards), -1.0, 1.0));
+    const double spread = pb.cone.halfAngle + widen;
+    const double theta = o_.suggestiveAngleDegrees * M_PI / 180.0;
+    return angle - spread < 0.5 * M_PI && angle + spread > theta;
+  }
+
+ private:
+  RadialCurvature radial(const Vec2& uv) const {
+    const std::optional<Vec3> eye =
+        view_.projection == Projection::Perspective ? std::optional<Vec3>(view_.eye) : std::nullopt;
+    return radialCurvature(face_.surface->jet3(uv.x(), uv.y()), -view_.direction, eye);
+  }
+
+  const Face& face_;
+  const ViewSpec& view_;
+  const FeatureOptions& o_;
+  double sign_, cosAngle_;
+};
+
+ZeroSetOptions zeroSetOptions(const FeatureOptions& o) {
+  ZeroSetOptions z;
+  z.chordTol = o.chordTol;
+  return z;
+}
+
+}  // namespace
+
+std::vector<std::vector<StrokeVertex>> surfaceSuggestiveContours(const Face& face, std::span<const PatchBounds> patches,
+                                                                 const ViewSpec& view, const FeatureOptions& options) {
+  return zeroSet(face, patches, SuggestiveField(face, view, options), zeroSetOptions(options));
+}
+
+RidgeLines surfaceRidges(const Face& face, std::span<const PatchBounds> patches, const FeatureOptions& options,
+                         bool ridges, bool valleys) {
+  RidgeLines out;
+  if (ridges) out.ridges = zeroSet(face, patches, RidgeField(face, false, options), zeroSetOptions(options));
+  if (valleys) out.valleys = zeroSet(face, patches, RidgeField(face, true, options), zeroSetOptions(options));
+  return out;
+}
+
+FeatureDefaults featureDefaults(double diagonal) {
+  const double d = diagonal > 0.0 ? diagonal : 1.0;
+  return {kSuggestiveThreshold / (d * d), kRidgeThreshold / d};
+}
+
+}  // namespace silimp
