@@ -170,6 +170,19 @@ void BM_Silhouettes(benchmark::State& state) {
   s.style.silhouettes = true;
   run(state, s, true);
 }
+// Feature lines (docs/feature-lines.md): suggestive contours per view (the
+// views cycle, like BM_Silhouettes, their baseline), and ridges and valleys,
+// which are made once per prepared scene.
+void BM_SuggestiveContours(benchmark::State& state) {
+  Scene s = seededOnly(0, 0);
+  s.style.suggestive = true;
+  run(state, s, true);
+}
+void BM_RidgesAndValleys(benchmark::State& state) {
+  Scene s = seededOnly(0, 0);
+  s.style.ridges = s.style.valleys = true;
+  run(state, s, false);
+}
 void BM_BoundariesAndCreases(benchmark::State& state) {
   Scene s = seededOnly(0, 0);
   s.style.boundaries = s.style.creases = true;
@@ -202,6 +215,8 @@ BENCHMARK(BM_IsoclinesAndOrthoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisec
 BENCHMARK(BM_Isoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Orthoclines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Silhouettes)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SuggestiveContours)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RidgesAndValleys)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_BoundariesAndCreases)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_OrthoclinesStopAtSeams)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Welding)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -34,22 +34,23 @@ Vec3 parseVec3(const std::string& text, const char* option) {
 constexpr int kDefaultCurvature = 2000, kDefaultIsoparametric = 400;
 
 void applyKinds(const std::string& list, Style& s) {
-  std::map<std::string, bool> on{{"silhouette", false},   {"boundary", false},   {"crease", false},
-                                 {"isocline", false},     {"orthocline", false}, {"curvature", false},
-                                 {"isoparametric", false}};
+  std::map<std::string, bool> on;
+  for (int k = 0; k < kStrokeKindCount; ++k) on[std::string(strokeKindName(StrokeKind(k)))] = false;
   std::istringstream in(list);
   std::string k;
   while (std::getline(in, k, ',')) {
     if (k.empty()) continue;
     auto it = on.find(k);
     if (it == on.end())
-      throw InputError("--kinds: unknown stroke kind \"" + k +
-                       "\" (expected silhouette, boundary, crease, isocline, orthocline, curvature, isoparametric)");
+      throw InputError("--kinds: unknown stroke kind \"" + k + "\" (expected " + strokeKindNames() + ")");
     it->second = true;
   }
   s.silhouettes = on["silhouette"];
   s.boundaries = on["boundary"];
   s.creases = on["crease"];
+  s.suggestive = on["suggestive"];
+  s.ridges = on["ridge"];
+  s.valleys = on["valley"];
   auto count = [](bool enabled, int current, int fallback) {
     return enabled ? (current != 0 ? current : fallback) : 0;
   };
@@ -105,8 +106,7 @@ void addPictureOptions(CLI::App& sub, RenderCliOptions& o) {
     sub.get_option(name)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sub.add_option("--light", o.light, "Direction towards the (first) light x,y,z");
   sub.add_option("--kinds", o.kinds,
-                 "Stroke kinds to draw, comma-separated: silhouette, boundary, crease, isocline, orthocline, "
-                 "curvature, isoparametric (the others are off)");
+                 "Stroke kinds to draw, comma-separated: " + strokeKindNames() + " (the others are off)");
   sub.add_flag("--no-silhouettes", o.noSilhouettes, "No silhouette lines");
   sub.add_flag("--no-boundaries", o.noBoundaries, "No boundary lines");
   sub.add_flag("--no-creases", o.noCreases, "No crease lines");
@@ -130,6 +130,12 @@ void addPictureOptions(CLI::App& sub, RenderCliOptions& o) {
   sub.add_flag("--absolute-length", o.absoluteLength, "--length is in scene units");
   sub.add_option("--threshold", o.threshold, "Importance threshold in [0, 1] for importance strokes")
       ->check(numberIn(0.0, 1.0));
+  sub.add_option("--suggestive-threshold", o.suggestiveThreshold,
+                 "Suggestive contours where D_w k_r / |w| is at least this (1/length^2, scene units)")
+      ->check(numberIn(0.0, 1e300));
+  sub.add_option("--ridge-threshold", o.ridgeThreshold,
+                 "Ridges and valleys where the dominant curvature is at least this (1/length, scene units)")
+      ->check(numberIn(0.0, 1e300));
   sub.add_option("--line-width", o.lineWidth, "Base stroke width in pixels")->check(numberIn(0.0, 100.0));
   sub.add_option("--silhouette-width", o.silhouetteWidth, "Silhouette width in pixels")->check(numberIn(0.0, 100.0));
   sub.add_option("--seed", o.seed, "Random seed (same seed, same picture)")->check(seedNumber());
@@ -217,6 +223,8 @@ void applyStyleOptions(const RenderCliOptions& o, Scene& scene) {
     s.lengthAbsolute = o.absoluteLength;
   }
   if (o.threshold) s.threshold = *o.threshold;
+  if (o.suggestiveThreshold) s.suggestiveThreshold = *o.suggestiveThreshold;
+  if (o.ridgeThreshold) s.ridgeThreshold = *o.ridgeThreshold;
   if (o.tone) s.tone = *o.tone;
   if (o.jitter) s.jitter = *o.jitter;
   if (o.normalSmoothing) s.normalSmoothing = *o.normalSmoothing;

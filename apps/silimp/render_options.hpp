@@ -28,6 +28,7 @@ struct RenderCliOptions {
   std::string kinds;
   bool noSilhouettes = false, noBoundaries = false, noCreases = false, noIsoclines = false, noOrthoclines = false;
   std::optional<int> isoclines, orthoclines, curvature, isoparametric;
+  std::optional<double> suggestiveThreshold, ridgeThreshold;
   std::optional<double> length, threshold, lineWidth, silhouetteWidth, tone, jitter, normalSmoothing;
   std::string style;  // a preset (scene/style_preset.hpp)
   bool absoluteLength = false;

@@ -134,21 +134,41 @@ std::vector<Face> selectFaces(const std::vector<Face>& faces, const json& sel, c
 
 void parseStyle(const json& j, Style& s, const std::string& where) {
   if (!j.is_object()) fail(where, "expected an object");
-  checkKeys(j, where, {"silhouettes",      "boundaries",
-                       "creases",          "isoclines",
-                       "orthoclines",      "curvature",
-                       "isoparametric",    "length",
-                       "length_absolute",  "length_by_importance",
-                       "threshold",        "crease_angle",
-                       "separation",       "placement",
-                       "inverse_shading",  "shading_direction",
-                       "hidden",           "line_width",
-                       "silhouette_width", "seed",
-                       "background",       "colors",
-                       "color_source",     "tone",
-                       "preset",           "curved_shading",
-                       "jitter",           "normal_smoothing",
-                       "isocline_direction"});
+  checkKeys(j, where,
+            {"silhouettes",
+             "boundaries",
+             "creases",
+             "isoclines",
+             "orthoclines",
+             "curvature",
+             "isoparametric",
+             "length",
+             "length_absolute",
+             "length_by_importance",
+             "threshold",
+             "crease_angle",
+             "separation",
+             "placement",
+             "inverse_shading",
+             "shading_direction",
+             "hidden",
+             "line_width",
+             "silhouette_width",
+             "seed",
+             "background",
+             "colors",
+             "color_source",
+             "tone",
+             "preset",
+             "curved_shading",
+             "jitter",
+             "normal_smoothing",
+             "isocline_direction",
+             "suggestive",
+             "ridges",
+             "valleys",
+             "suggestive_threshold",
+             "ridge_threshold"});
   // A preset first: the other keys override it.
   if (j.contains("preset")) {
     const std::string name = string(j.at("preset"), where + ".preset");
@@ -181,6 +201,9 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   b("silhouettes", s.silhouettes);
   b("boundaries", s.boundaries);
   b("creases", s.creases);
+  b("suggestive", s.suggestive);
+  b("ridges", s.ridges);
+  b("valleys", s.valleys);
   seeds("isoclines", s.isoclines);
   seeds("orthoclines", s.orthoclines);
   count("curvature", s.curvatureLines);
@@ -189,6 +212,13 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
   b("length_absolute", s.lengthAbsolute);
   b("length_by_importance", s.lengthByImportance);
   real("threshold", s.threshold, 0.0, 1.0);
+  for (auto [k, t] :
+       {std::pair{"suggestive_threshold", &s.suggestiveThreshold}, {"ridge_threshold", &s.ridgeThreshold}})
+    if (j.contains(k)) {
+      double v = 0.0;
+      real(k, v, 0.0, 1e300);
+      *t = v;
+    }
   real("tone", s.tone, 0.001, 1.0);
   real("jitter", s.jitter, 0.0, 100.0);
   b("curved_shading", s.curvedShading);
@@ -215,7 +245,8 @@ void parseStyle(const json& j, Style& s, const std::string& where) {
       fail(where + ".shading_direction", "expected \"orthocline\" or \"isocline\"");
     s.shadingIsoclines = d == "isocline";
   }
-  if (j.contains("isocline_direction")) s.isoclineDirection = direction(j.at("isocline_direction"), where + ".isocline_direction");
+  if (j.contains("isocline_direction"))
+    s.isoclineDirection = direction(j.at("isocline_direction"), where + ".isocline_direction");
   if (j.contains("hidden")) {
     const std::string h = string(j.at("hidden"), where + ".hidden");
     if (h != "drop" && h != "dashed") fail(where + ".hidden", "expected \"drop\" or \"dashed\"");

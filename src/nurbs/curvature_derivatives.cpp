@@ -117,6 +117,7 @@ RadialCurvature radialCurvature(const SurfaceJet3& j, const Vec3& towardsViewer,
   if (!(out.wNorm > 1e-9)) return out;
   const Jet kr = II / I;
   out.kr = kr.v;
+  out.gradKr = Vec2(kr.du, kr.dv);
   out.dwkr = kr.du * a.v + kr.dv * b.v;
   out.valid = std::isfinite(out.kr) && std::isfinite(out.dwkr);
   return out;

@@ -32,10 +32,11 @@ CurvatureDerivatives curvatureDerivatives(const SurfaceJet3& j);
 // and D_w k_r includes that. Signs are with respect to N.
 struct RadialCurvature {
   double kr = 0.0, dwkr = 0.0;
-  double wNorm = 0.0;     // |w|
-  double nDotV = 0.0;     // N . (unit vector towards the viewer)
-  Vec2 w = Vec2::Zero();  // w in parameters: w = S_u w.x + S_v w.y
-  bool valid = false;     // false where N is undefined or the view is along N (|w| ~ 0)
+  Vec2 gradKr = Vec2::Zero();  // (d/du, d/dv) of k_r; it and dwkr need the third derivatives, kr does not
+  double wNorm = 0.0;          // |w|
+  double nDotV = 0.0;          // N . (unit vector towards the viewer)
+  Vec2 w = Vec2::Zero();       // w in parameters: w = S_u w.x + S_v w.y
+  bool valid = false;          // false where N is undefined or the view is along N (|w| ~ 0)
 };
 // towardsViewer: for orthographic views the unit vector towards the viewer
 // (minus the view direction); with an eye, ignored, and the unit vector is

@@ -51,6 +51,9 @@ PenTable defaultPens() {
   set(StrokeKind::Silhouette, 1);
   set(StrokeKind::Boundary, 1);
   set(StrokeKind::Crease, 1);
+  set(StrokeKind::Suggestive, 2);
+  set(StrokeKind::Ridge, 2);
+  set(StrokeKind::Valley, 2);
   set(StrokeKind::Isocline, 2);
   set(StrokeKind::Curvature, 2);
   set(StrokeKind::Isoparametric, 2);

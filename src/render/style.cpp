@@ -8,12 +8,17 @@
 namespace silimp {
 namespace {
 
-// Drawing order: hatching below, outlines on top.
+// Drawing order: hatching below, feature lines over the seeded strokes,
+// outlines on top.
 constexpr StrokeKind kOrder[kStrokeKindCount] = {
-    StrokeKind::Orthocline, StrokeKind::Isoparametric, StrokeKind::Curvature, StrokeKind::Isocline,
-    StrokeKind::Crease,     StrokeKind::Boundary,      StrokeKind::Silhouette};
+    StrokeKind::Orthocline, StrokeKind::Isoparametric, StrokeKind::Curvature,  StrokeKind::Isocline,
+    StrokeKind::Valley,     StrokeKind::Ridge,         StrokeKind::Suggestive, StrokeKind::Crease,
+    StrokeKind::Boundary,   StrokeKind::Silhouette};
 
 bool importanceKind(StrokeKind k) { return k == StrokeKind::Isocline || k == StrokeKind::Curvature; }
+bool featureKind(StrokeKind k) {
+  return k == StrokeKind::Suggestive || k == StrokeKind::Ridge || k == StrokeKind::Valley;
+}
 
 // Filled outline of a variable-width polyline: (x, y, half-width) points,
 // offset both ways along the mitred normals, joined at the ends.
@@ -87,6 +92,10 @@ StrokeStyle strokeStyleFor(const Style& s) {
   set(StrokeKind::Orthocline, {0.2, 0.2, 0.2}, Style::kShadingWidthShare * L, 0.15, true, false);
   set(StrokeKind::Curvature, {0.12, 0.12, 0.12}, L, 0.25, true, false);
   set(StrokeKind::Isoparametric, {0.3, 0.3, 0.3}, 0.6 * L, 0.5, true, false);
+  // Feature lines by importance, so that those on important regions dominate.
+  set(StrokeKind::Suggestive, {0.05, 0.05, 0.05}, std::max(L, 0.6 * S), 0.4, true, false);
+  set(StrokeKind::Ridge, {0.1, 0.1, 0.15}, std::max(L, 0.5 * S), 0.4, true, false);
+  set(StrokeKind::Valley, {0.15, 0.1, 0.1}, std::max(L, 0.5 * S), 0.4, true, false);
   for (int k = 0; k < kStrokeKindCount; ++k)
     if (const std::optional<Vec3>& c = s.kindColors[k]) {
       st.kinds[k].color = rgbOf(*c);
@@ -101,7 +110,8 @@ StrokeStyle strokeStyleFor(const Style& s) {
 }
 
 double pictureWidthScale(StrokeKind kind, int width, int height) {
-  const bool outline = kind == StrokeKind::Silhouette || kind == StrokeKind::Boundary || kind == StrokeKind::Crease;
+  const bool outline =
+      kind == StrokeKind::Silhouette || kind == StrokeKind::Boundary || kind == StrokeKind::Crease || featureKind(kind);
   return std::clamp(std::sqrt(double(width) * double(height)) / 1024.0, outline ? 0.25 : 0.125, 1.0);
 }
 

@@ -50,7 +50,7 @@ StrokeStyle strokeStyleFor(const Style& style);
 // Widths are for pictures of 1024 pixels or more (their geometric mean
 // side). A smaller picture is the 1024 one scaled down, its widths too, so
 // that lines do not swamp it and the tone stays: seeded strokes to an eighth
-// at most, outlines (silhouettes, boundaries, creases) to a quarter (at 256
+// at most, outlines (silhouettes, boundaries, creases, feature lines) to a quarter (at 256
 // px, half a pixel: a thin part's outlines at 1 px would ink more than the
 // tone by themselves).
 double pictureWidthScale(StrokeKind kind, int width, int height);
@@ -66,9 +66,9 @@ StrokeStyle strokeStyleFor(const PreparedScene& scene, int width, int height);
 // below the threshold).
 double penWidth(const StrokeStyle& style, StrokeKind k, const StrokeVertex& v, double arc);
 
-// The picture: one group per stroke kind (all seven, in drawing order:
-// shading and importance strokes below, then creases, boundaries,
-// silhouettes on top), preceded by "hidden-<kind>" groups for the dashed
+// The picture: one group per stroke kind (all of them, in drawing order:
+// shading and importance strokes below, then feature lines, creases,
+// boundaries, silhouettes on top), preceded by "hidden-<kind>" groups for the dashed
 // style. Paths are simplified within StrokeStyle::simplify pixels
 // (variable-width strokes in (x, y, half-width), so widths keep that
 // accuracy too).

@@ -63,6 +63,13 @@ struct Style {
   static constexpr int kFollowTone = -1;
   static constexpr int kNominalSeeds = 4000;
   bool silhouettes = true, boundaries = true, creases = true;
+  // Feature lines (docs/feature-lines.md): suggestive contours (on in the
+  // sketch style), ridges, valleys.
+  bool suggestive = false, ridges = false, valleys = false;
+  // Their thresholds in scene units (suggestive: D_w k_r / |w| in
+  // 1/length^2; ridges and valleys: curvature in 1/length); unset: relative
+  // to the scene's size (featureDefaults in strokes/feature_lines.hpp).
+  std::optional<double> suggestiveThreshold, ridgeThreshold;
   int isoclines = kFollowTone;    // importance strokes (seed count; 0: none)
   int orthoclines = kFollowTone;  // cosine shading strokes (seed count; 0: none)
   // The share of an object's area on screen that its outlines and seeded

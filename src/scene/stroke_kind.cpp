@@ -11,6 +11,9 @@ std::string_view strokeKindName(StrokeKind k) {
     case StrokeKind::Orthocline: return "orthocline";
     case StrokeKind::Curvature: return "curvature";
     case StrokeKind::Isoparametric: return "isoparametric";
+    case StrokeKind::Suggestive: return "suggestive";
+    case StrokeKind::Ridge: return "ridge";
+    case StrokeKind::Valley: return "valley";
   }
   return "unknown";
 }

@@ -8,10 +8,22 @@
 
 namespace silimp {
 
-enum class StrokeKind { Silhouette, Boundary, Crease, Isocline, Orthocline, Curvature, Isoparametric };
-constexpr int kStrokeKindCount = 7;
+enum class StrokeKind {
+  Silhouette,
+  Boundary,
+  Crease,
+  Isocline,
+  Orthocline,
+  Curvature,
+  Isoparametric,
+  Suggestive,  // suggestive contours (view-dependent feature lines)
+  Ridge,       // ridges and valleys (view-independent feature lines)
+  Valley
+};
+constexpr int kStrokeKindCount = 10;
 
-// "silhouette", "boundary", "crease", "isocline", "orthocline", "curvature", "isoparametric".
+// "silhouette", "boundary", "crease", "isocline", "orthocline", "curvature", "isoparametric",
+// "suggestive", "ridge", "valley".
 std::string_view strokeKindName(StrokeKind k);
 // The kind with that name; none for any other text.
 std::optional<StrokeKind> strokeKindNamed(std::string_view name);

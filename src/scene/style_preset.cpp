@@ -8,6 +8,7 @@ void applyStylePreset(std::string_view name, Style& s) {
   const Style defaults;
   if (name == "illustration") {
     s.silhouettes = s.boundaries = s.creases = true;
+    s.suggestive = false;
     s.isoclines = s.orthoclines = Style::kFollowTone;
     s.curvedShading = true;
     s.hidden = HiddenStyle::Drop;
@@ -17,6 +18,7 @@ void applyStylePreset(std::string_view name, Style& s) {
     s.jitter = 0.0;
   } else if (name == "technical") {
     s.silhouettes = s.boundaries = s.creases = true;
+    s.suggestive = false;
     s.isoclines = 0;
     s.orthoclines = Style::kFollowTone;
     s.curvedShading = false;
@@ -24,6 +26,7 @@ void applyStylePreset(std::string_view name, Style& s) {
     s.jitter = 0.0;
   } else if (name == "sketch") {
     s.silhouettes = s.boundaries = s.creases = true;
+    s.suggestive = true;
     s.isoclines = s.orthoclines = Style::kFollowTone;
     s.curvedShading = true;
     s.hidden = HiddenStyle::Drop;

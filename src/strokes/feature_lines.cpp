@@ -14,6 +14,8 @@ namespace {
 // dominant curvature >= this / diagonal (a radius of at most a tenth of it).
 constexpr double kSuggestiveThreshold = 4.0;
 constexpr double kRidgeThreshold = 10.0;
+// How sharp a ridge's extremum must be: D_tt k >= this |k|^3 (dimensionless).
+constexpr double kRidgeSharpness = 0.5;
 
 // Principal curvatures against the outward normal, larger first, with their
 // derivatives along their own directions.
@@ -41,8 +43,13 @@ class RidgeField : public FaceField {
   FieldValue at(const Vec2& uv, const SurfacePoint&) const override {
     const Principal p = principal(uv);
     if (!p.valid) return {0.0, Vec3::Zero(), false};
-    return valleys_ ? FieldValue{p.dmax, p.tMax} : FieldValue{p.dmin, p.tMin};
+    // Near points the filter keeps: the right sign, dominant and strong, with slack.
+    const double k = valleys_ ? p.kmax : p.kmin, other = valleys_ ? p.kmin : p.kmax;
+    const bool mayKeep = (valleys_ ? k > 0.0 : k < 0.0) && std::abs(k) >= 0.5 * std::abs(other) &&
+                         std::abs(k) >= 0.5 * o_.ridgeThreshold;
+    return valleys_ ? FieldValue{p.dmax, p.tMax, true, mayKeep} : FieldValue{p.dmin, p.tMin, true, mayKeep};
   }
+  int cells(const PatchBounds& pb) const override { return cellsByTurning(pb); }
   double tolerance() const override { return 1e-11 / (o_.size * o_.size); }
   bool filters() const override { return true; }
 
@@ -64,8 +71,12 @@ class RidgeField : public FaceField {
     if (!pa.valid || !pb.valid) return false;
     const FieldValue fa = valleys_ ? FieldValue{pa.dmax, pa.tMax} : FieldValue{pa.dmin, pa.tMin};
     const FieldValue fb = valleys_ ? FieldValue{pb.dmax, pb.tMax} : FieldValue{pb.dmin, pb.tMin};
-    const double slope = alignedValue(fa, t) - alignedValue(fb, t);
-    return valleys_ ? slope < 0.0 : slope > 0.0;
+    // D_tt k, signed so that an extremum of the right kind is positive. A
+    // line of constant curvature (a cylinder, a fillet) has D_t k = 0
+    // everywhere and D_tt k = 0: its zero set is noise, so the extremum
+    // must be sharp against the curvature itself, D_tt k >= c |k|^3.
+    const double bend = (valleys_ ? -1.0 : 1.0) * (alignedValue(fa, t) - alignedValue(fb, t)) / (2.0 * h);
+    return bend >= kRidgeSharpness * std::abs(k * k * k);
   }
 
  private:
@@ -87,11 +98,21 @@ class SuggestiveField : public FaceField {
         sign_(face.reversed ? 1.0 : -1.0),
         cosAngle_(std::cos(o.suggestiveAngleDegrees * M_PI / 180.0)) {}
 
-  FieldValue at(const Vec2& uv, const SurfacePoint&) const override {
-    const RadialCurvature r = radial(uv);
-    if (!r.valid) return {0.0, Vec3::Zero(), false};
-    return {sign_ * r.kr};
+  FieldValue at(const Vec2& uv, const SurfacePoint&) const override { return valueOf(radial(uv)); }
+
+  // The nodes need k_r alone, which takes second derivatives only: from the
+  // grid evaluator.
+  void row(const ParametricSurface& s, std::span<const double> us, double v, std::span<FieldValue> out) const override {
+    std::vector<SurfaceDerivs> d(us.size());
+    s.derivsGrid(us, std::span<const double>(&v, 1), d, 2);
+    for (std::size_t a = 0; a < us.size(); ++a) out[a] = valueOf(radial(SurfaceJet3{d[a]}));
   }
+
+  Inclination partials(const ParametricSurface&, const Vec2& uv, const SurfacePoint&, const Vec3&) const override {
+    const RadialCurvature r = radial(uv);
+    return {sign_ * r.kr, sign_ * r.gradKr.x(), sign_ * r.gradKr.y()};
+  }
+  int cells(const PatchBounds& pb) const override { return cellsByTurning(pb); }
   double tolerance() const override { return 1e-11 / o_.size; }
   bool filters() const override { return true; }
 
@@ -128,10 +149,17 @@ class SuggestiveField : public FaceField {
   }
 
  private:
-  RadialCurvature radial(const Vec2& uv) const {
+  RadialCurvature radial(const SurfaceJet3& j) const {
     const std::optional<Vec3> eye =
         view_.projection == Projection::Perspective ? std::optional<Vec3>(view_.eye) : std::nullopt;
-    return radialCurvature(face_.surface->jet3(uv.x(), uv.y()), -view_.direction, eye);
+    return radialCurvature(j, -view_.direction, eye);
+  }
+  RadialCurvature radial(const Vec2& uv) const { return radial(face_.surface->jet3(uv.x(), uv.y())); }
+
+  FieldValue valueOf(const RadialCurvature& r) const {
+    if (!r.valid) return {0.0, Vec3::Zero(), false};
+    // Near points the filter keeps: facing the viewer, or nearly.
+    return {sign_ * r.kr, Vec3::Zero(), true, -sign_ * r.nDotV > -0.2};
   }
 
   const Face& face_;

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "strokes/edges.hpp"
+#include "strokes/feature_lines.hpp"
 #include "strokes/hatching.hpp"
 #include "strokes/line_joins.hpp"
 #include "strokes/mesh_tracer.hpp"
@@ -93,6 +94,7 @@ class Generator {
     FixedStrokes out;
     if (scene_.scene().objects.empty()) return out;
     std::vector<Stroke> built = edgeLines();
+    for (Stroke& s : ridges()) built.push_back(std::move(s));
     if (style_.isoclines != 0) {
       std::vector<SeedTarget> targets = importanceTargets(true);
       out.isoclines = seedCount(style_.isoclines, tone, false, targets);
@@ -121,6 +123,7 @@ class Generator {
     std::vector<Stroke> built;
     if (!scene_.scene().objects.empty()) {
       built = silhouettes(view);
+      for (Stroke& s : suggestiveContours(view)) built.push_back(std::move(s));
       if (style_.isoclines != 0 && !style_.isoclineDirection) {
         Family f = importanceIsoclines(fixed.isoclineSeeds);
         f.towards = Towards::View;
@@ -172,6 +175,63 @@ class Generator {
       for (Stroke& s : job) out.push_back(std::move(s));
     // Silhouettes that run on from face to face are one line.
     joinLines(out, 4.0 * scene_.lineTolerance(), 0);
+    return out;
+  }
+
+  // --- feature lines -------------------------------------------------------------
+  FeatureOptions featureOptions() const {
+    FeatureOptions o;
+    o.chordTol = scene_.lineTolerance();
+    o.size = diag_;
+    const FeatureDefaults d = featureDefaults(diag_);
+    o.suggestiveThreshold = style_.suggestiveThreshold.value_or(d.suggestiveThreshold);
+    o.ridgeThreshold = style_.ridgeThreshold.value_or(d.ridgeThreshold);
+    return o;
+  }
+
+  // Lines of one kind per surface part (one job each), with importance,
+  // joined where they run on from face to face.
+  template <class Lines>
+  std::vector<Stroke> perSurface(StrokeKind kind, const Lines& lines) const {
+    const auto surfaces = scene_.surfaces();
+    std::vector<std::vector<Stroke>> jobs(surfaces.size());
+    parallelFor(jobs.size(), 1, [&](std::size_t a, std::size_t b) {
+      for (std::size_t j = a; j < b; ++j) {
+        const SurfacePart& p = surfaces[j];
+        for (auto& line : lines(p)) {
+          sampleImportance(p, line);
+          jobs[j].push_back({kind, p.id, std::move(line)});
+        }
+      }
+    });
+    std::vector<Stroke> out;
+    for (auto& job : jobs)
+      for (Stroke& s : job) out.push_back(std::move(s));
+    joinLines(out, 4.0 * scene_.lineTolerance(), 0);
+    return out;
+  }
+
+  std::vector<Stroke> suggestiveContours(const ViewSpec& view) const {
+    if (!style_.suggestive) return {};
+    const FeatureOptions o = featureOptions();
+    return perSurface(StrokeKind::Suggestive,
+                      [&](const SurfacePart& p) { return surfaceSuggestiveContours(*p.face, p.patches, view, o); });
+  }
+
+  // Ridges and valleys, view-free: made once with the fixed strokes.
+  std::vector<Stroke> ridges() const {
+    std::vector<Stroke> out;
+    if (!style_.ridges && !style_.valleys) return out;
+    const FeatureOptions o = featureOptions();
+    for (const bool valleys : {false, true}) {
+      if (!(valleys ? style_.valleys : style_.ridges)) continue;
+      std::vector<Stroke> kind =
+          perSurface(valleys ? StrokeKind::Valley : StrokeKind::Ridge, [&](const SurfacePart& p) {
+            RidgeLines r = surfaceRidges(*p.face, p.patches, o, !valleys, valleys);
+            return std::move(valleys ? r.valleys : r.ridges);
+          });
+      for (Stroke& s : kind) out.push_back(std::move(s));
+    }
     return out;
   }
 

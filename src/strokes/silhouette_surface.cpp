@@ -60,10 +60,7 @@ class SilhouetteField : public FaceField {
     return wide.maySilhouette((c - view_.eye) / dist);
   }
 
-  // As finely as the normal cone turns: about a cell per 0.1 rad.
-  int cells(const PatchBounds& pb) const override {
-    return pb.cone.halfAngle >= 0.5 * M_PI ? 16 : std::clamp(int(std::ceil(2.0 * pb.cone.halfAngle / 0.2)), 3, 24);
-  }
+  int cells(const PatchBounds& pb) const override { return cellsByTurning(pb); }
 
  private:
   const ViewSpec& view_;

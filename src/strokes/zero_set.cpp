@@ -221,6 +221,7 @@ class ZeroSetFinder {
         const FieldValue& nc = g_[node(i + 1, j + 1)];
         const FieldValue& nd = g_[node(i, j + 1)];
         if (!na.valid || !nb.valid || !nc.valid || !nd.valid) continue;
+        if (!na.mayKeep && !nb.mayKeep && !nc.mayKeep && !nd.mayKeep) continue;
         const Vec3& ref = na.orient;
         const bool sa = na.f >= 0.0, sb = alignedValue(nb, ref) >= 0.0;
         const bool sc = alignedValue(nc, ref) >= 0.0, sd = alignedValue(nd, ref) >= 0.0;

@@ -3,6 +3,8 @@
 // (suggestive contours, ridges and valleys; docs/feature-lines.md).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -20,6 +22,9 @@ struct FieldValue {
   // whose flip flips f. Zero for fields with a sign of their own.
   Vec3 orient = Vec3::Zero();
   bool valid = true;  // false: undefined here (an umbilic, a pole); cells touching it are skipped
+  // The field's filter (FaceField::keep) may pass points near here, by a
+  // cheap test with some slack: cells with no such corner are skipped.
+  bool mayKeep = true;
 };
 
 // f aligned with a reference direction: flipped when its orientation opposes it.
@@ -49,6 +54,13 @@ class FaceField {
   virtual bool filters() const { return false; }
   virtual bool keep(const Vec2& /*uv*/, const SurfacePoint& /*sp*/) const { return true; }
 };
+
+// Grid cells per side for a patch, as finely as its normal cone turns (about
+// a cell per 0.1 rad, 3 to 24; 16 when the cone says nothing): fields made
+// of the normal and its derivatives vary about that fast.
+inline int cellsByTurning(const PatchBounds& pb) {
+  return pb.cone.halfAngle >= 0.5 * M_PI ? 16 : std::clamp(int(std::ceil(2.0 * pb.cone.halfAngle / 0.2)), 3, 24);
+}
 
 struct ZeroSetOptions {
   double chordTol = 1e-4;  // 3-D: chords of the polylines stay this close to the curve

@@ -635,5 +635,42 @@ TEST(RenderCli, ATrimOfTenMillionPointsStaysWithinTheMemoryBound) {
   EXPECT_EQ(othersIn(t.path()), std::vector<std::string>{});
 }
 
+// Feature lines reach every output: an ellipsoid (semi-axes 3, 2, 1) has a
+// ridge along its sharpest principal ellipse, and valleys seen from inside
+// (reversed); a torus seen obliquely has suggestive contours by its hole.
+TEST(RenderCli, FeatureLinesInEveryOutput) {
+  TempDir t;
+  t.write("ellipsoid.json", R"({"faces": [{"type": "sphere", "radius": 1}]})");
+  t.write("inside.json", R"({"faces": [{"type": "sphere", "radius": 1, "reversed": true}]})");
+  t.write("torus.json", R"({"faces": [{"type": "torus", "center": [0, 0, 0], "major": 1.5, "minor": 0.5}]})");
+  const std::string scene = t.write("scene.json", R"({"objects": [
+    {"file": "ellipsoid.json", "transform": {"scale": [3, 2, 1]}},
+    {"file": "inside.json", "transform": {"scale": [3, 2, 1], "translate": [0, -6, 0]}},
+    {"file": "torus.json", "transform": {"translate": [0, 5, 0]}}],
+    "camera": {"projection": "orthographic", "direction": [0.3, 1.0, -0.6], "up": [0, 0, 1]}})");
+  const std::set<std::string> kinds{"suggestive", "ridge", "valley"};
+  for (const char* ext : {"svg", "pdf", "png"}) {
+    SCOPED_TRACE(ext);
+    const std::string out = t.file(std::string("features.") + ext),
+                      js = t.file(std::string("features-") + ext + ".json");
+    const RunResult r =
+        runSilimp({"render", scene, "-o", out, "--lines-json", js, "--kinds", "silhouette,suggestive,ridge,valley",
+                   "--hidden", "dashed", "--width", "300", "--height", "200", "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::set<std::string> types;
+    const json lines = json::parse(slurp(js));
+    for (const json& s : lines["strokes"]) types.insert(s["type"].get<std::string>());
+    for (const std::string& k : kinds) EXPECT_TRUE(types.count(k)) << k;
+    const std::string bytes = slurp(out);
+    if (std::string(ext) == "svg") {
+      for (const std::string& k : kinds) EXPECT_NE(bytes.find("<g id=\"" + k + "\""), std::string::npos) << k;
+    } else if (std::string(ext) == "pdf") {
+      EXPECT_EQ(bytes.rfind("%PDF-", 0), 0u);
+    } else {
+      EXPECT_EQ(pngSize(out), std::make_pair(300, 200));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace silimp::test

@@ -153,6 +153,20 @@ TEST_F(SceneJson, NormalSmoothingIsReadAndDefaultsToCalm) {
   EXPECT_DOUBLE_EQ(s.style.normalSmoothing, 1.5);
 }
 
+TEST_F(SceneJson, FeatureLinesAndTheirThresholds) {
+  // Off unless asked; the sketch style draws suggestive contours.
+  const Scene plain = parse(R"({"objects": [{"surface": {"type": "torus"}}]})");
+  EXPECT_FALSE(plain.style.suggestive || plain.style.ridges || plain.style.valleys);
+  EXPECT_TRUE(
+      parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"preset": "sketch"}})").style.suggestive);
+  EXPECT_FALSE(plain.style.suggestiveThreshold || plain.style.ridgeThreshold);
+  const Scene s = parse(R"({"objects": [{"surface": {"type": "torus"}}], "style": {"suggestive": true,
+      "ridges": true, "valleys": true, "suggestive_threshold": 0.5, "ridge_threshold": 2}})");
+  EXPECT_TRUE(s.style.suggestive && s.style.ridges && s.style.valleys);
+  EXPECT_EQ(s.style.suggestiveThreshold, 0.5);
+  EXPECT_EQ(s.style.ridgeThreshold, 2.0);
+}
+
 class SceneJsonErrors : public SceneJson, public ::testing::WithParamInterface<Bad> {};
 
 TEST_P(SceneJsonErrors, NameTheKey) {
@@ -164,8 +178,7 @@ TEST_P(SceneJsonErrors, NameTheKey) {
 INSTANTIATE_TEST_SUITE_P(
     All, SceneJsonErrors,
     ::testing::Values(
-        Bad{"syntax", R"({"objects": [})", "invalid JSON"},
-        Bad{"noobjects", R"({"camera": {}})", "objects"},
+        Bad{"syntax", R"({"objects": [})", "invalid JSON"}, Bad{"noobjects", R"({"camera": {}})", "objects"},
         Bad{"typo", R"({"objects": [{"surface": {"type": "torus"}}], "stlye": {}})", "unknown key \"stlye\""},
         Bad{"twosources", R"({"objects": [{"file": "a", "surface": {"type": "torus"}}]})", "exactly one"},
         Bad{"missingfile", R"({"objects": [{"file": "nowhere.step"}]})", "nowhere.step"},
@@ -175,6 +188,8 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"fov", R"({"objects": [{"surface": {"type": "torus"}}], "camera": {"fov": 200}})", "camera.fov"},
         Bad{"threshold", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"threshold": 2}})",
             "style.threshold"},
+        Bad{"ridgethreshold", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"ridge_threshold": -1}})",
+            "style.ridge_threshold"},
         Bad{"smoothing", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"normal_smoothing": 11}})",
             "style.normal_smoothing"},
         Bad{"placement", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"placement": "grid"}})",
@@ -182,21 +197,22 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"size", R"({"objects": [{"surface": {"type": "torus"}}], "output": {"width": 100000}})", "output.width"},
         Bad{"background", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"background": "white"}})",
             "style.background"},
-        Bad{"kindcolour", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"outline": "#000000"}}})",
+        Bad{"kindcolour",
+            R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"outline": "#000000"}}})",
             "style.colors.outline"},
         Bad{"colourtext", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"colors": {"crease": "#12345"}}})",
             "style.colors.crease"},
         Bad{"seedword", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"isoclines": "many"}})",
             "style.isoclines"},
         Bad{"tone", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"tone": 0}})", "style.tone"},
-        Bad{"preset", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"preset": "oil"}})",
-            "style.preset"},
+        Bad{"preset", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"preset": "oil"}})", "style.preset"},
         Bad{"colorsource", R"({"objects": [{"surface": {"type": "torus"}}], "style": {"color_source": "paint"}})",
             "style.color_source"},
         Bad{"objectcolour", R"({"objects": [{"surface": {"type": "torus"}, "color": [1, 0, 0]}]})", ".color"},
         Bad{"singular", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"scale": 0}}]})", "scale"},
         Bad{"affine", R"({"objects": [{"surface": {"type": "torus"}, "transform": {"matrix":
-            [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}}]})", "affine"}),
+            [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}}]})",
+            "affine"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -82,6 +82,11 @@ TEST_P(CurvatureDerivativesTest, RadialCurvatureMatchesEulerAndDifferences) {
       const double km = eulerRadial(s, u - h * r.w.x(), v - h * r.w.y(), towards, eye);
       const double fd = (kp - km) / (2.0 * h);
       EXPECT_NEAR(r.dwkr, fd, 1e-4 * std::max(std::abs(fd), ks / box.diagonal())) << u << " " << v;
+      // Its gradient, both ways.
+      const double hu = 1e-6 * d.width(), hv = 1e-6 * d.height();
+      const Vec2 grad((eulerRadial(s, u + hu, v, towards, eye) - eulerRadial(s, u - hu, v, towards, eye)) / (2 * hu),
+                      (eulerRadial(s, u, v + hv, towards, eye) - eulerRadial(s, u, v - hv, towards, eye)) / (2 * hv));
+      EXPECT_LE((r.gradKr - grad).norm(), 1e-4 * std::max(grad.norm(), ks / std::max(d.width(), d.height())));
       ++compared;
     }
   EXPECT_GT(compared, 40);
