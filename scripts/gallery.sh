@@ -88,6 +88,14 @@ for style in illustration technical sketch; do
   echo "$out/style-$style.png"
 done
 
+# Feature lines (docs/feature-lines.md) on shared IRIT models: the importance
+# drawing, then outlines with suggestive contours, ridges and valleys.
+for m in ai_wiggl ir_wdgls; do
+  f=$here/../shared/data/cad/irit/$m.itd
+  render "features-$m-importance" "$f" --width 600 --height 600
+  render "features-$m-lines" "$f" --width 600 --height 600 --kinds silhouette,boundary,crease,suggestive,ridge,valley
+done
+
 # Calm scanned meshes (docs/importance.md): the armadillo's importance
 # isoclines with its normals as scanned, then filtered (the default).
 for smooth in 0 3; do
