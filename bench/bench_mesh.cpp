@@ -19,9 +19,11 @@
 #include "core/parallel.hpp"
 #include "io/mesh_reader.hpp"
 #include "mesh/mesh_curvature.hpp"
+#include "mesh/mesh_data.hpp"
 #include "mesh/mesh_topology.hpp"
 #include "mesh/normal_filter.hpp"
 #include "mesh/subdivision.hpp"
+#include "strokes/feature_lines.hpp"
 
 namespace silimp {
 namespace {
@@ -110,6 +112,27 @@ void BM_Curvature(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(meshCurvature(m, topo, g, n).k1.data());
 }
 BENCHMARK(BM_Curvature)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Suggestive contours of the ~1.1M-triangle bunny per view (docs/feature-lines.md),
+// the views cycling round it; BM_Curvature above is their view-free part.
+void BM_MeshSuggestiveContours(benchmark::State& state) {
+  const TriMesh& m = bigMesh();
+  const MeshData md = prepareMesh(m, nullptr, nullptr, true);
+  FeatureOptions o;
+  o.size = m.bounds().diagonal();
+  const FeatureDefaults d = featureDefaults(o.size);
+  o.suggestiveThreshold = d.suggestiveThreshold;
+  ThreadLimit limit(static_cast<int>(state.range(0)));
+  std::size_t lines = 0, k = 0;
+  for (auto _ : state) {
+    ViewSpec view;
+    const double a = 0.7 * double(k++);
+    view.direction = Vec3(std::cos(a), -0.3, std::sin(a)).normalized();
+    lines = meshSuggestiveContours(md, view, o).size();
+  }
+  state.counters["lines"] = double(lines);
+}
+BENCHMARK(BM_MeshSuggestiveContours)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 const PolygonMesh& spot() {
   static const PolygonMesh m = [] {

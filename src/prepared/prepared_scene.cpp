@@ -101,9 +101,9 @@ void PreparedScene::build() {
     for (std::size_t i = b; i < e; ++i) {
       MeshPart& m = meshes_[i];
       const SceneObject& obj = scene_.objects[m.object];
-      m.data = prepareMesh(*obj.mesh, m.importance ? m.importance->topology : nullptr,
-                           m.importance ? m.importance->faces : nullptr, curvatureLines && obj.importance,
-                           importance_.options.normalSmoothing);
+      m.data = prepareMesh(
+          *obj.mesh, m.importance ? m.importance->topology : nullptr, m.importance ? m.importance->faces : nullptr,
+          (curvatureLines && obj.importance) || scene_.style.suggestive, importance_.options.normalSmoothing);
       m.flat = flatRegions(m.data);
     }
   });

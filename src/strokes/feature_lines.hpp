@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "mesh/mesh_data.hpp"
 #include "nurbs/face.hpp"
 #include "scene/view.hpp"
 #include "strokes/stroke.hpp"
@@ -35,6 +36,15 @@ struct FeatureOptions {
 // on the front-facing side.
 std::vector<std::vector<StrokeVertex>> surfaceSuggestiveContours(const Face& face, std::span<const PatchBounds> patches,
                                                                  const ViewSpec& view, const FeatureOptions& options);
+
+// The same on a mesh, from its per-vertex curvature tensors (MeshData::
+// curvature, Rusinkiewicz 2004; none without them): k_r per vertex by
+// Euler's formula, its zero set (strokes/mesh_zero_set.hpp) kept in the
+// triangles that pass the filters, D_w k_r taken from k_r's gradient in
+// each triangle and w averaged over its corners.
+std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m, const ViewSpec& view,
+                                                              const FeatureOptions& options,
+                                                              std::span<const float> vertexImportance = {});
 
 // Ridges: where the curvature of larger magnitude is convex (negative) and
 // has a minimum along its own line of curvature. Valleys: concave, a maximum.

@@ -214,8 +214,19 @@ class Generator {
   std::vector<Stroke> suggestiveContours(const ViewSpec& view) const {
     if (!style_.suggestive) return {};
     const FeatureOptions o = featureOptions();
-    return perSurface(StrokeKind::Suggestive,
-                      [&](const SurfacePart& p) { return surfaceSuggestiveContours(*p.face, p.patches, view, o); });
+    std::vector<Stroke> out = perSurface(StrokeKind::Suggestive, [&](const SurfacePart& p) {
+      return surfaceSuggestiveContours(*p.face, p.patches, view, o);
+    });
+    const auto meshes = scene_.meshes();
+    std::vector<std::vector<Stroke>> jobs(meshes.size());
+    parallelFor(jobs.size(), 1, [&](std::size_t a, std::size_t b) {
+      for (std::size_t j = a; j < b; ++j)
+        for (auto& line : meshSuggestiveContours(meshes[j].data, view, o, vertexImportance(meshes[j])))
+          jobs[j].push_back({StrokeKind::Suggestive, meshes[j].id, std::move(line)});
+    });
+    for (auto& job : jobs)
+      for (Stroke& s : job) out.push_back(std::move(s));
+    return out;
   }
 
   // Ridges and valleys, view-free: made once with the fixed strokes.

@@ -1,6 +1,7 @@
 #include "strokes/silhouette_mesh.hpp"
 
 #include "strokes/chain.hpp"
+#include "strokes/mesh_zero_set.hpp"
 
 namespace silimp {
 
@@ -36,28 +37,9 @@ std::vector<std::vector<StrokeVertex>> meshSilhouetteEdges(const MeshData& m, co
 std::vector<std::vector<StrokeVertex>> meshSmoothSilhouettes(const MeshData& m, const ViewSpec& view,
                                                              std::span<const float> vertexImportance) {
   const TriMesh& mesh = *m.mesh;
-  const MeshTopology& topo = *m.topology;
   std::vector<double> g(mesh.vertexCount());
   for (int v = 0; v < mesh.vertexCount(); ++v) g[v] = m.vertexNormals[v].dot(view.toViewer(mesh.positions[v]));
-  auto crosses = [&](int e) { return (g[topo.edges[e][0]] >= 0.0) != (g[topo.edges[e][1]] >= 0.0); };
-  std::vector<std::pair<int, int>> segs;
-  for (int t = 0; t < mesh.triangleCount(); ++t) {
-    int p[3], k = 0;
-    for (int j = 0; j < 3; ++j)
-      if (crosses(topo.triangleEdges[t][j])) p[k++] = topo.triangleEdges[t][j];
-    if (k == 2) segs.emplace_back(p[0], p[1]);
-  }
-  std::vector<std::vector<StrokeVertex>> out;
-  for (const Chain& c : chainSegments(topo.edgeCount(), segs)) {
-    std::vector<StrokeVertex> line;
-    for (int e : c) {
-      const int a = topo.edges[e][0], b = topo.edges[e][1];
-      const double s = g[a] / (g[a] - g[b]);
-      line.push_back(meshEdgeVertex(m, topo.facesOf(e)[0], a, b, s, vertexImportance));
-    }
-    out.push_back(std::move(line));
-  }
-  return out;
+  return meshZeroSet(m, g, {}, vertexImportance);
 }
 
 }  // namespace silimp

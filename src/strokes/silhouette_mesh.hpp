@@ -17,10 +17,8 @@ namespace silimp {
 std::vector<std::vector<StrokeVertex>> meshSilhouetteEdges(const MeshData& m, const ViewSpec& view,
                                                            std::span<const float> vertexImportance = {});
 
-// g_i = N_i . (unit direction from P_i to the viewer) per vertex; on every
-// edge whose ends differ in sign the crossing at s = g_a / (g_a - g_b); each
-// triangle with two crossings adds the segment between them; chained over
-// shared edges (closed loops repeat their first vertex).
+// The zero set (strokes/mesh_zero_set.hpp) of g_i = N_i . (unit direction
+// from P_i to the viewer) per vertex.
 std::vector<std::vector<StrokeVertex>> meshSmoothSilhouettes(const MeshData& m, const ViewSpec& view,
                                                              std::span<const float> vertexImportance = {});
 

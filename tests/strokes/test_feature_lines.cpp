@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/rng.hpp"
+#include "mesh/mesh_data.hpp"
 #include "nurbs/construct.hpp"
 #include "stroke_test_support.hpp"
 #include "strokes/feature_lines.hpp"
@@ -133,6 +135,78 @@ TEST(FeatureLines, TorusSuggestiveContoursAreTheRadialZeros) {
       }
     EXPECT_GT(checked, 50) << dir.transpose();
   }
+}
+
+// A torus mesh (R, r) on an n x n (lon, lat) grid, outward, each quad split in two.
+TriMesh torusMesh(double R, double r, int n) {
+  TriMesh m;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) m.positions.push_back(torusAt(R, r, 2 * M_PI * i / n, 2 * M_PI * j / n).p);
+  const auto at = [n](int i, int j) { return (i % n) * n + (j % n); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+// The mesh form converges to the analytic one: the mean distance from the
+// mesh contours' vertices to the NURBS torus's suggestive contours falls
+// with the grid spacing h at order >= 1 (reported).
+TEST(FeatureLines, MeshSuggestiveContoursConvergeToTheAnalyticOnes) {
+  const double R = 3.0, r = 1.0;
+  const Face f = test::makeFace(torus(Vec3::Zero(), R, r));
+  FeatureOptions o;
+  o.size = 2.0 * (R + r);
+  o.chordTol = 1e-5;
+  ViewSpec view;
+  view.direction = Vec3(0.0, -0.6, -0.8).normalized();
+  const auto exact = surfaceSuggestiveContours(f, f.surface->patches(), view, o);
+  ASSERT_FALSE(exact.empty());
+  std::vector<double> mean;
+  for (int n : {48, 96, 192}) {
+    const TriMesh mesh = torusMesh(R, r, n);
+    const MeshData md = prepareMesh(mesh, nullptr, nullptr, true);
+    const auto lines = meshSuggestiveContours(md, view, o);
+    ASSERT_FALSE(lines.empty()) << n;
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& l : lines)
+      for (const StrokeVertex& v : l) {
+        sum += test::distanceToLines(v.p, exact);
+        ++count;
+      }
+    mean.push_back(sum / count);
+  }
+  const double order1 = std::log2(mean[0] / mean[1]), order2 = std::log2(mean[1] / mean[2]);
+  RecordProperty("order", std::to_string(order2));
+  std::printf("mesh suggestive contours: mean distance %.3g, %.3g, %.3g; order %.2f, %.2f\n", mean[0], mean[1], mean[2],
+              order1, order2);
+  EXPECT_GE(order2, 1.0);
+  EXPECT_LT(mean[2], 2e-2 * r);
+}
+
+// Noise draws small loops; filtering the normals over a larger scale removes
+// them: the number of suggestive-contour lines on a noisy sphere falls as the
+// smoothing grows (a smooth sphere has none).
+TEST(FeatureLines, MeshSuggestiveLoopsFallWithSmoothing) {
+  TriMesh mesh = test::sphereMesh(Vec3::Zero(), 1.0, 48);
+  Rng rng(17, 0);
+  for (Vec3& p : mesh.positions) p *= 1.0 + 0.004 * (rng.uniform() - 0.5);
+  FeatureOptions o;
+  o.size = 2.0 * std::sqrt(3.0);
+  ViewSpec view;
+  view.direction = Vec3(0.2, -0.4, -0.9).normalized();
+  std::vector<std::size_t> counts;
+  for (double smoothing : {0.0, 1.0, 3.0}) {
+    const MeshData md = prepareMesh(mesh, nullptr, nullptr, true, smoothing);
+    counts.push_back(meshSuggestiveContours(md, view, o).size());
+  }
+  std::printf("noisy sphere: %zu, %zu, %zu suggestive lines at smoothing 0, 1, 3\n", counts[0], counts[1], counts[2]);
+  EXPECT_GT(counts[0], 20u);
+  EXPECT_LT(counts[1], counts[0]);
+  EXPECT_LT(counts[2], counts[1]);
 }
 
 }  // namespace
