@@ -670,6 +670,17 @@ TEST(RenderCli, FeatureLinesInEveryOutput) {
       EXPECT_EQ(pngSize(out), std::make_pair(300, 200));
     }
   }
+  // The same bytes on one and two threads.
+  std::string svg[2];
+  for (int threads : {1, 2}) {
+    const std::string out = t.file("threads-" + std::to_string(threads) + ".svg");
+    const RunResult r =
+        runSilimp({"render", scene, "-o", out, "--kinds", "silhouette,suggestive,ridge,valley", "--threads",
+                   std::to_string(threads), "--width", "300", "--height", "200", "--quiet"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    svg[threads - 1] = slurp(out);
+  }
+  EXPECT_EQ(svg[0], svg[1]);
 }
 
 }  // namespace
