@@ -190,21 +190,23 @@ std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m,
   const TriMesh& mesh = *m.mesh;
   const MeshCurvature& c = *m.curvature;
   const int nv = mesh.vertexCount();
-  // Per vertex: k_r in DeCarlo's sign, w, and the facing N . v.
-  std::vector<double> kr(nv, 0.0), facing(nv, 0.0);
-  std::vector<Vec3> w(nv, Vec3::Zero());
-  std::vector<char> valid(nv, 0);
+  // w at vertex i, the unit vector towards the viewer in its tangent plane
+  // (unnormalised), and N . that vector.
+  const auto tangentView = [&](int i, double& facing) {
+    const Vec3& n = m.vertexNormals[i];
+    const Vec3 v = view.toViewer(mesh.positions[i]);
+    facing = n.dot(v);
+    return Vec3(v - facing * n);
+  };
+  // Per vertex: k_r in DeCarlo's sign (NaN where the view is along N).
+  std::vector<double> kr(nv);
   parallelFor(std::size_t(nv), 4096, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3& n = m.vertexNormals[i];
-      const Vec3 v = view.toViewer(mesh.positions[i]);
-      facing[i] = n.dot(v);
-      w[i] = v - facing[i] * n;
-      const double w2 = w[i].squaredNorm();
-      if (!(w2 > 1e-18)) continue;
-      const double a = w[i].dot(c.dir1[i]), b = w[i].dot(c.dir2[i]);
-      kr[i] = -(c.k1[i] * a * a + c.k2[i] * b * b) / w2;
-      valid[i] = std::isfinite(kr[i]);
+      double facing;
+      const Vec3 w = tangentView(int(i), facing);
+      const double w2 = w.squaredNorm();
+      const double a = w.dot(c.dir1[i]), b = w.dot(c.dir2[i]);
+      kr[i] = w2 > 1e-18 ? -(c.k1[i] * a * a + c.k2[i] * b * b) / w2 : NAN;
     }
   });
   const double cosAngle = std::cos(o.suggestiveAngleDegrees * M_PI / 180.0);
@@ -212,11 +214,15 @@ std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m,
   parallelFor(std::size_t(mesh.triangleCount()), 4096, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t t = lo; t < hi; ++t) {
       const Eigen::Vector3i& tri = mesh.triangles[t];
-      if (!valid[tri[0]] || !valid[tri[1]] || !valid[tri[2]]) continue;
-      const bool s0 = kr[tri[0]] >= 0.0;
-      if (s0 == (kr[tri[1]] >= 0.0) && s0 == (kr[tri[2]] >= 0.0)) continue;  // no zero here
-      const double f = (facing[tri[0]] + facing[tri[1]] + facing[tri[2]]) / 3.0;
-      if (!(f > 0.0) || f > cosAngle) continue;
+      const double k0 = kr[tri[0]], k1 = kr[tri[1]], k2 = kr[tri[2]];
+      const bool s0 = k0 >= 0.0;
+      if (s0 == (k1 >= 0.0) && s0 == (k2 >= 0.0)) continue;  // no zero here
+      if (!std::isfinite(k0) || !std::isfinite(k1) || !std::isfinite(k2)) continue;
+      double f[3];
+      Vec3 wt = Vec3::Zero();
+      for (int j = 0; j < 3; ++j) wt += tangentView(tri[j], f[j]) / 3.0;
+      const double facing = (f[0] + f[1] + f[2]) / 3.0;
+      if (!(facing > 0.0) || facing > cosAngle) continue;
       // The gradient of the linear k_r over the triangle: sum of k_i n x e_i / (2A),
       // e_i the edge opposite corner i, anticlockwise about n.
       const Vec3 p0 = mesh.positions[tri[0]], p1 = mesh.positions[tri[1]], p2 = mesh.positions[tri[2]];
@@ -224,9 +230,7 @@ std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m,
       const double area2 = cr.norm();
       if (!(area2 > 0.0)) continue;
       const Vec3 n = cr / area2;
-      const Vec3 grad =
-          (kr[tri[0]] * n.cross(p2 - p1) + kr[tri[1]] * n.cross(p0 - p2) + kr[tri[2]] * n.cross(p1 - p0)) / area2;
-      const Vec3 wt = (w[tri[0]] + w[tri[1]] + w[tri[2]]) / 3.0;
+      const Vec3 grad = (k0 * n.cross(p2 - p1) + k1 * n.cross(p0 - p2) + k2 * n.cross(p1 - p0)) / area2;
       const double wn = wt.norm();
       if (!(wn > 0.0)) continue;
       const double growth = grad.dot(wt) / wn;
