@@ -53,7 +53,7 @@ void addPlotOptions(CLI::App& sub, PlotCliOptions& o) {
   sub.add_option("--pen", o.pens, "Define pen N: N:WIDTH[:#RRGGBB], width in mm (repeatable)")->group(g);
   sub.add_option("--pen-map", o.penMap,
                  "Pens per stroke kind: KIND=N,... (kinds as --kinds, and hidden); default: outlines 1, "
-                 "importance strokes 2, shading 3, hidden lines 4")
+                 "importance strokes and feature lines 2, shading 3, hidden lines 4")
       ->group(g);
   sub.add_option("--plot-simplify", o.simplifyMm, "Simplification tolerance, mm")
       ->check(numberIn(0.0, 10.0))
