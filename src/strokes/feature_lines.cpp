@@ -43,13 +43,12 @@ class RidgeField : public FaceField {
   RidgeField(const Face& face, bool valleys, const FeatureOptions& o) : face_(face), valleys_(valleys), o_(o) {}
 
   FieldValue at(const Vec2& uv, const SurfacePoint&) const override {
-    const Principal p = principal(uv);
-    if (!p.valid) return {0.0, Vec3::Zero(), false};
+    const Followed c = followed(uv);
+    if (!c.valid) return {0.0, Vec3::Zero(), false};
     // Near points the filter keeps: the right sign, dominant and strong, with slack.
-    const double k = valleys_ ? p.kmax : p.kmin, other = valleys_ ? p.kmin : p.kmax;
-    const bool mayKeep = (valleys_ ? k > 0.0 : k < 0.0) && std::abs(k) >= 0.5 * std::abs(other) &&
-                         std::abs(k) >= 0.5 * o_.ridgeThreshold;
-    return valleys_ ? FieldValue{p.dmax, p.tMax, true, mayKeep} : FieldValue{p.dmin, p.tMin, true, mayKeep};
+    const bool mayKeep = (valleys_ ? c.k > 0.0 : c.k < 0.0) && std::abs(c.k) >= 0.5 * std::abs(c.other) &&
+                         std::abs(c.k) >= 0.5 * o_.ridgeThreshold;
+    return {c.dk, c.t, true, mayKeep};
   }
   int cells(const PatchBounds& pb) const override { return cellsByTurning(pb); }
   double tolerance() const override { return 1e-11 / (o_.size * o_.size); }
@@ -59,20 +58,17 @@ class RidgeField : public FaceField {
   // |kmax|), strong enough, and a maximum (valleys) or minimum (ridges)
   // along the line: the field's slope along t, differenced.
   bool keep(const Vec2& uv, const SurfacePoint&) const override {
-    const Principal p = principal(uv);
-    if (!p.valid) return false;
-    const double k = valleys_ ? p.kmax : p.kmin, other = valleys_ ? p.kmin : p.kmax;
-    if (!(std::abs(k) > std::abs(other)) || (valleys_ ? k <= 0.0 : k >= 0.0)) return false;
+    const Followed c = followed(uv);
+    if (!c.valid) return false;
+    const double k = c.k;
+    if (!(std::abs(k) > std::abs(c.other)) || (valleys_ ? k <= 0.0 : k >= 0.0)) return false;
     if (std::abs(k) < o_.ridgeThreshold) return false;
-    const Vec2 dir = valleys_ ? p.dirMax : p.dirMin;
-    const Vec3 t = valleys_ ? p.tMax : p.tMin;
     const double h = std::min(1e-4 * o_.size, 1e-2 / std::abs(k));  // 3-D step
     const Domain dom = face_.surface->domain();
-    const Vec2 a = dom.clamp(uv + h * dir), b = dom.clamp(uv - h * dir);
-    const Principal pa = principal(a), pb = principal(b);
-    if (!pa.valid || !pb.valid) return false;
-    const FieldValue fa = valleys_ ? FieldValue{pa.dmax, pa.tMax} : FieldValue{pa.dmin, pa.tMin};
-    const FieldValue fb = valleys_ ? FieldValue{pb.dmax, pb.tMax} : FieldValue{pb.dmin, pb.tMin};
+    const Followed ca = followed(dom.clamp(uv + h * c.dir)), cb = followed(dom.clamp(uv - h * c.dir));
+    if (!ca.valid || !cb.valid) return false;
+    const FieldValue fa{ca.dk, ca.t}, fb{cb.dk, cb.t};
+    const Vec3& t = c.t;
     // D_tt k, signed so that an extremum of the right kind is positive. A
     // line of constant curvature (a cylinder, a fillet) has D_t k = 0
     // everywhere and D_tt k = 0: its zero set is noise, so the extremum
@@ -82,7 +78,19 @@ class RidgeField : public FaceField {
   }
 
  private:
-  Principal principal(const Vec2& uv) const { return outwardPrincipal(face_, face_.surface->jet3(uv.x(), uv.y())); }
+  // The principal curvature the lines follow (kmax for valleys, kmin for
+  // ridges), the other one, and the followed one's derivative and direction.
+  struct Followed {
+    double k = 0, other = 0, dk = 0;
+    Vec2 dir = Vec2::Zero();
+    Vec3 t = Vec3::Zero();
+    bool valid = false;
+  };
+  Followed followed(const Vec2& uv) const {
+    const Principal p = outwardPrincipal(face_, face_.surface->jet3(uv.x(), uv.y()));
+    return valleys_ ? Followed{p.kmax, p.kmin, p.dmax, p.dirMax, p.tMax, p.valid}
+                    : Followed{p.kmin, p.kmax, p.dmin, p.dirMin, p.tMin, p.valid};
+  }
 
   const Face& face_;
   bool valleys_;
@@ -240,12 +248,9 @@ std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m,
   return meshZeroSet(m, kr, kept, vertexImportance);
 }
 
-RidgeLines surfaceRidges(const Face& face, std::span<const PatchBounds> patches, const FeatureOptions& options,
-                         bool ridges, bool valleys) {
-  RidgeLines out;
-  if (ridges) out.ridges = zeroSet(face, patches, RidgeField(face, false, options), zeroSetOptions(options));
-  if (valleys) out.valleys = zeroSet(face, patches, RidgeField(face, true, options), zeroSetOptions(options));
-  return out;
+std::vector<std::vector<StrokeVertex>> surfaceRidges(const Face& face, std::span<const PatchBounds> patches,
+                                                     const FeatureOptions& options, StrokeKind kind) {
+  return zeroSet(face, patches, RidgeField(face, kind == StrokeKind::Valley, options), zeroSetOptions(options));
 }
 
 FeatureDefaults featureDefaults(double diagonal) {

@@ -46,13 +46,11 @@ std::vector<std::vector<StrokeVertex>> meshSuggestiveContours(const MeshData& m,
                                                               const FeatureOptions& options,
                                                               std::span<const float> vertexImportance = {});
 
-// Ridges: where the curvature of larger magnitude is convex (negative) and
-// has a minimum along its own line of curvature. Valleys: concave, a maximum.
-struct RidgeLines {
-  std::vector<std::vector<StrokeVertex>> ridges, valleys;
-};
-RidgeLines surfaceRidges(const Face& face, std::span<const PatchBounds> patches, const FeatureOptions& options,
-                         bool ridges = true, bool valleys = true);
+// Ridges (kind StrokeKind::Ridge): where the curvature of larger magnitude
+// is convex (negative) and has a minimum along its own line of curvature.
+// Valleys (StrokeKind::Valley): concave, a maximum.
+std::vector<std::vector<StrokeVertex>> surfaceRidges(const Face& face, std::span<const PatchBounds> patches,
+                                                     const FeatureOptions& options, StrokeKind kind);
 
 // The thresholds a style that gives none gets, for a scene of this diagonal.
 struct FeatureDefaults {

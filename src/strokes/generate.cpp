@@ -147,10 +147,12 @@ class Generator {
   }
 
   // --- lines -----------------------------------------------------------------
-  // Silhouettes: one job per surface part, then one per mesh part.
-  std::vector<Stroke> silhouettes(const ViewSpec& view) const {
-    std::vector<Stroke> out;
-    if (!style_.silhouettes) return out;
+  // Lines of one kind, one job per surface part and then per mesh part,
+  // with importance, joined where they run on from part to part (surface
+  // lines carry `level`, the equation their points satisfy, if any).
+  template <class OnSurface, class OnMesh>
+  std::vector<Stroke> perPart(StrokeKind kind, const std::optional<StrokeLevel>& level, const OnSurface& onSurface,
+                              const OnMesh& onMesh) const {
     const auto surfaces = scene_.surfaces();
     const auto meshes = scene_.meshes();
     std::vector<std::vector<Stroke>> jobs(surfaces.size() + meshes.size());
@@ -158,24 +160,31 @@ class Generator {
       for (std::size_t j = a; j < b; ++j) {
         if (j < surfaces.size()) {
           const SurfacePart& p = surfaces[j];
-          SilhouetteOptions so;
-          so.chordTol = scene_.lineTolerance();
-          for (auto& line : surfaceSilhouettes(*p.face, p.patches, view, so)) {
+          for (auto& line : onSurface(p)) {
             sampleImportance(p, line);
-            jobs[j].push_back({StrokeKind::Silhouette, p.id, std::move(line), silhouetteLevel(view)});
+            jobs[j].push_back({kind, p.id, std::move(line), level});
           }
         } else {
           const MeshPart& m = meshes[j - surfaces.size()];
-          for (auto& line : meshSmoothSilhouettes(m.data, view, vertexImportance(m)))
-            jobs[j].push_back({StrokeKind::Silhouette, m.id, std::move(line)});
+          for (auto& line : onMesh(m)) jobs[j].push_back({kind, m.id, std::move(line)});
         }
       }
     });
+    std::vector<Stroke> out;
     for (auto& job : jobs)
       for (Stroke& s : job) out.push_back(std::move(s));
-    // Silhouettes that run on from face to face are one line.
     joinLines(out, 4.0 * scene_.lineTolerance(), 0);
     return out;
+  }
+
+  std::vector<Stroke> silhouettes(const ViewSpec& view) const {
+    if (!style_.silhouettes) return {};
+    SilhouetteOptions so;
+    so.chordTol = scene_.lineTolerance();
+    return perPart(
+        StrokeKind::Silhouette, silhouetteLevel(view),
+        [&](const SurfacePart& p) { return surfaceSilhouettes(*p.face, p.patches, view, so); },
+        [&](const MeshPart& m) { return meshSmoothSilhouettes(m.data, view, vertexImportance(m)); });
   }
 
   // --- feature lines -------------------------------------------------------------
@@ -189,59 +198,26 @@ class Generator {
     return o;
   }
 
-  // Lines of one kind per surface part (one job each), with importance,
-  // joined where they run on from face to face.
-  template <class Lines>
-  std::vector<Stroke> perSurface(StrokeKind kind, const Lines& lines) const {
-    const auto surfaces = scene_.surfaces();
-    std::vector<std::vector<Stroke>> jobs(surfaces.size());
-    parallelFor(jobs.size(), 1, [&](std::size_t a, std::size_t b) {
-      for (std::size_t j = a; j < b; ++j) {
-        const SurfacePart& p = surfaces[j];
-        for (auto& line : lines(p)) {
-          sampleImportance(p, line);
-          jobs[j].push_back({kind, p.id, std::move(line)});
-        }
-      }
-    });
-    std::vector<Stroke> out;
-    for (auto& job : jobs)
-      for (Stroke& s : job) out.push_back(std::move(s));
-    joinLines(out, 4.0 * scene_.lineTolerance(), 0);
-    return out;
-  }
-
   std::vector<Stroke> suggestiveContours(const ViewSpec& view) const {
     if (!style_.suggestive) return {};
     const FeatureOptions o = featureOptions();
-    std::vector<Stroke> out = perSurface(StrokeKind::Suggestive, [&](const SurfacePart& p) {
-      return surfaceSuggestiveContours(*p.face, p.patches, view, o);
-    });
-    const auto meshes = scene_.meshes();
-    std::vector<std::vector<Stroke>> jobs(meshes.size());
-    parallelFor(jobs.size(), 1, [&](std::size_t a, std::size_t b) {
-      for (std::size_t j = a; j < b; ++j)
-        for (auto& line : meshSuggestiveContours(meshes[j].data, view, o, vertexImportance(meshes[j])))
-          jobs[j].push_back({StrokeKind::Suggestive, meshes[j].id, std::move(line)});
-    });
-    for (auto& job : jobs)
-      for (Stroke& s : job) out.push_back(std::move(s));
-    return out;
+    return perPart(
+        StrokeKind::Suggestive, std::nullopt,
+        [&](const SurfacePart& p) { return surfaceSuggestiveContours(*p.face, p.patches, view, o); },
+        [&](const MeshPart& m) { return meshSuggestiveContours(m.data, view, o, vertexImportance(m)); });
   }
 
-  // Ridges and valleys, view-free: made once with the fixed strokes.
+  // Ridges and valleys (smooth faces only), view-free: made once with the
+  // fixed strokes.
   std::vector<Stroke> ridges() const {
     std::vector<Stroke> out;
-    if (!style_.ridges && !style_.valleys) return out;
     const FeatureOptions o = featureOptions();
-    for (const bool valleys : {false, true}) {
-      if (!(valleys ? style_.valleys : style_.ridges)) continue;
-      std::vector<Stroke> kind =
-          perSurface(valleys ? StrokeKind::Valley : StrokeKind::Ridge, [&](const SurfacePart& p) {
-            RidgeLines r = surfaceRidges(*p.face, p.patches, o, !valleys, valleys);
-            return std::move(valleys ? r.valleys : r.ridges);
-          });
-      for (Stroke& s : kind) out.push_back(std::move(s));
+    for (const StrokeKind kind : {StrokeKind::Ridge, StrokeKind::Valley}) {
+      if (!(kind == StrokeKind::Ridge ? style_.ridges : style_.valleys)) continue;
+      for (Stroke& s : perPart(
+               kind, std::nullopt, [&](const SurfacePart& p) { return surfaceRidges(*p.face, p.patches, o, kind); },
+               [](const MeshPart&) { return std::vector<std::vector<StrokeVertex>>{}; }))
+        out.push_back(std::move(s));
     }
     return out;
   }

@@ -27,11 +27,12 @@ TEST(FeatureLines, EllipsoidRidgesLieOnThePrincipalEllipses) {
     FeatureOptions o;
     o.size = 2.0 * axes.norm();
     o.chordTol = 1e-4;
-    const RidgeLines lines = surfaceRidges(f, f.surface->patches(), o);
+    const auto ridges = surfaceRidges(f, f.surface->patches(), o, StrokeKind::Ridge);
+    const auto valleys = surfaceRidges(f, f.surface->patches(), o, StrokeKind::Valley);
     // Reversed, the outward normal points in: the surface is concave, and
     // its ridges are valleys.
-    const auto& found = reversed ? lines.valleys : lines.ridges;
-    const auto& none = reversed ? lines.ridges : lines.valleys;
+    const auto& found = reversed ? valleys : ridges;
+    const auto& none = reversed ? ridges : valleys;
     EXPECT_TRUE(none.empty());
     ASSERT_FALSE(found.empty());
     for (const auto& l : found)
@@ -51,9 +52,8 @@ TEST(FeatureLines, NoneOnASphere) {
   const Face f = test::makeFace(sphere(Vec3(0.1, 0.2, 0.3), 2.0));
   FeatureOptions o;
   o.size = 7.0;
-  const RidgeLines r = surfaceRidges(f, f.surface->patches(), o);
-  EXPECT_TRUE(r.ridges.empty());
-  EXPECT_TRUE(r.valleys.empty());
+  EXPECT_TRUE(surfaceRidges(f, f.surface->patches(), o, StrokeKind::Ridge).empty());
+  EXPECT_TRUE(surfaceRidges(f, f.surface->patches(), o, StrokeKind::Valley).empty());
   ViewSpec view;
   view.direction = Vec3(0.2, -0.3, -1.0).normalized();
   EXPECT_TRUE(surfaceSuggestiveContours(f, f.surface->patches(), view, o).empty());
